@@ -1,0 +1,18 @@
+# froude::core — mesh, case I/O, fields, BCs and (later) the finite-volume machinery.
+file(GLOB_RECURSE FROUDE_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(froude_core SHARED ${FROUDE_CORE_SOURCES})
+add_library(froude::core ALIAS froude_core)
+set_target_properties(froude_core PROPERTIES OUTPUT_NAME froude_core VERSION ${PROJECT_VERSION})
+target_include_directories(froude_core PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(froude_core PUBLIC cxx_std_20)
+if(FROUDE_LABEL64)
+    target_compile_definitions(froude_core PUBLIC FROUDE_LABEL64)
+endif()
+target_compile_definitions(froude_core PRIVATE FROUDE_SOURCE_ETC="${PROJECT_SOURCE_DIR}/etc")
+# HDF5 and zlib stay private: they never appear in public headers.
+target_include_directories(froude_core PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(froude_core PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB froude_warnings)
+install(TARGETS froude_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

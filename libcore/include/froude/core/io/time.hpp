@@ -1,0 +1,43 @@
+#pragma once
+// Simulated time: the current value, step index and time step, and OpenFOAM's write-time logic
+// (writeControl timeStep / runTime / adjustableRunTime, with the time step adjusted to land on
+// write times when asked).
+#include <string>
+
+#include "froude/core/io/run_control.hpp"
+
+namespace froude {
+
+class Time {
+public:
+    Time(const RunControl& control, double start_value);
+
+    double value() const { return value_; }
+    double delta_t() const { return delta_t_; }
+    long index() const { return index_; }
+    std::string name() const { return control_.time_name(value_); }
+    const RunControl& control() const { return control_; }
+
+    /// Proposes a time step (e.g. from a Courant limit); clipped to maxDeltaT, to a 20% increase
+    /// per step, and (adjustableRunTime) so that the next write time is hit exactly.
+    void set_delta_t(double dt);
+    /// Steps forward; false when endTime has been reached (nothing is advanced then).
+    bool advance();
+    bool is_write_time() const { return write_time_; }
+    bool finished() const;
+    /// Ask for a write at the current time and a stop (used on SIGINT/SIGTERM).
+    void request_write_and_stop() { write_time_ = true; stop_requested_ = true; }
+
+private:
+    void adjust_to_write_time();
+    RunControl control_;
+    double value_;
+    double start_value_;
+    double delta_t_;
+    long index_ = 0;
+    long write_time_index_ = 0;
+    bool write_time_ = false;
+    bool stop_requested_ = false;
+};
+
+}  // namespace froude

@@ -1,0 +1,112 @@
+#pragma once
+// The small fixed-size type family used everywhere in Froude: label, scalar, Vec3, SymmTensor,
+// Tensor. Component order follows OpenFOAM (xx xy xz yy yz zz for SymmTensor, row-major Tensor),
+// so files written by either code read the same.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+#include <type_traits>
+
+namespace froude {
+
+#ifdef FROUDE_LABEL64
+using label = std::int64_t;
+#else
+using label = std::int32_t;
+#endif
+using scalar = double;
+
+/// N-component value with component-wise arithmetic; the base of Vec3, SymmTensor and Tensor.
+template <class Derived, int N>
+struct VectorSpace {
+    std::array<scalar, N> c{};
+
+    static constexpr int n_components = N;
+    constexpr scalar& operator[](int i) { return c[static_cast<std::size_t>(i)]; }
+    constexpr scalar operator[](int i) const { return c[static_cast<std::size_t>(i)]; }
+
+    constexpr Derived& operator+=(const Derived& o) {
+        for (int i = 0; i < N; ++i) c[i] += o.c[i];
+        return self();
+    }
+    constexpr Derived& operator-=(const Derived& o) {
+        for (int i = 0; i < N; ++i) c[i] -= o.c[i];
+        return self();
+    }
+    constexpr Derived& operator*=(scalar s) {
+        for (auto& x : c) x *= s;
+        return self();
+    }
+    constexpr Derived& operator/=(scalar s) { return *this *= (1.0 / s); }
+    friend constexpr Derived operator+(Derived a, const Derived& b) { return a += b; }
+    friend constexpr Derived operator-(Derived a, const Derived& b) { return a -= b; }
+    friend constexpr Derived operator-(Derived a) { return a *= -1.0; }
+    friend constexpr Derived operator*(Derived a, scalar s) { return a *= s; }
+    friend constexpr Derived operator*(scalar s, Derived a) { return a *= s; }
+    friend constexpr Derived operator/(Derived a, scalar s) { return a /= s; }
+    friend constexpr bool operator==(const Derived& a, const Derived& b) { return a.c == b.c; }
+
+private:
+    constexpr Derived& self() { return static_cast<Derived&>(*this); }
+};
+
+struct Vec3 : VectorSpace<Vec3, 3> {
+    constexpr Vec3() = default;
+    constexpr Vec3(scalar x, scalar y, scalar z) { c = {x, y, z}; }
+    constexpr scalar x() const { return c[0]; }
+    constexpr scalar y() const { return c[1]; }
+    constexpr scalar z() const { return c[2]; }
+};
+
+struct SymmTensor : VectorSpace<SymmTensor, 6> {};
+struct Tensor : VectorSpace<Tensor, 9> {};
+
+constexpr scalar dot(const Vec3& a, const Vec3& b) {
+    return a.c[0] * b.c[0] + a.c[1] * b.c[1] + a.c[2] * b.c[2];
+}
+constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
+    return {a.c[1] * b.c[2] - a.c[2] * b.c[1], a.c[2] * b.c[0] - a.c[0] * b.c[2],
+            a.c[0] * b.c[1] - a.c[1] * b.c[0]};
+}
+inline scalar mag(const Vec3& a) { return std::sqrt(dot(a, a)); }
+constexpr scalar mag_sqr(const Vec3& a) { return dot(a, a); }
+
+/// Number of scalar components of a field value type.
+template <class T>
+constexpr int n_components_v = T::n_components;
+template <>
+constexpr int n_components_v<scalar> = 1;
+template <>
+constexpr int n_components_v<label> = 1;
+
+/// Component access that also works for scalar.
+template <class T>
+constexpr scalar& component(T& v, int i) {
+    if constexpr (std::is_same_v<T, scalar>) {
+        return v;
+    } else {
+        return v[i];
+    }
+}
+template <class T>
+constexpr scalar component(const T& v, int i) {
+    if constexpr (std::is_same_v<T, scalar>) {
+        return v;
+    } else {
+        return v[i];
+    }
+}
+
+/// OpenFOAM's name of the value type, as it appears in `List<vector>` and field classes.
+template <class T> constexpr std::string_view foam_type_name();
+template <> constexpr std::string_view foam_type_name<scalar>() { return "scalar"; }
+template <> constexpr std::string_view foam_type_name<label>() { return "label"; }
+template <> constexpr std::string_view foam_type_name<Vec3>() { return "vector"; }
+template <> constexpr std::string_view foam_type_name<SymmTensor>() { return "symmTensor"; }
+template <> constexpr std::string_view foam_type_name<Tensor>() { return "tensor"; }
+
+template <class T>
+constexpr T zero_value() { return T{}; }
+
+}  // namespace froude

@@ -1,0 +1,80 @@
+#include "froude/core/io/case.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+#include "froude/core/io/file_io.hpp"
+
+namespace froude {
+
+Case::Case(std::filesystem::path root) : root_(std::filesystem::absolute(std::move(root)).lexically_normal()) {
+    if (!root_.empty() && root_.filename().empty()) root_ = root_.parent_path();
+    if (!std::filesystem::is_directory(root_)) {
+        InputErrorInfo info;
+        info.pos.file = root_.string();
+        info.message = "case directory does not exist";
+        info.hint = "give the case with -case DIR";
+        throw InputError(std::move(info));
+    }
+    opts_.case_dir = root_;
+}
+
+const Dict& Case::dict(const std::string& relative_path) {
+    auto it = dicts_.find(relative_path);
+    if (it != dicts_.end()) return *it->second;
+    auto d = std::make_unique<Dict>(read_dictionary(root_ / relative_path, opts_));
+    return *dicts_.emplace(relative_path, std::move(d)).first->second;
+}
+
+bool Case::has_file(const std::string& relative_path) const {
+    return find_file_or_gz(root_ / relative_path).has_value();
+}
+
+std::vector<std::pair<double, std::string>> Case::times() const {
+    std::vector<std::pair<double, std::string>> out;
+    for (const auto& e : std::filesystem::directory_iterator(root_)) {
+        if (!e.is_directory()) continue;
+        const std::string n = e.path().filename().string();
+        double v = 0;
+        auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), v);
+        if (ec == std::errc() && p == n.data() + n.size()) out.emplace_back(v, n);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string Case::latest_time() const {
+    const auto t = times();
+    return t.empty() ? std::string() : t.back().second;
+}
+
+std::vector<const Entry*> Case::unread_entries() const {
+    std::vector<const Entry*> out;
+    for (const auto& [name, d] : dicts_) d->collect_unread(out);
+    return out;
+}
+
+std::string Case::unread_report() const {
+    std::string s;
+    for (const Entry* e : unread_entries()) {
+        std::string rel = e->pos().file;
+        const std::string root = root_.string() + "/";
+        if (rel.rfind(root, 0) == 0) rel = rel.substr(root.size());
+        s += "warning: " + rel + ":" + std::to_string(e->pos().line) + ": key '" + e->key_path() +
+             "' was never read";
+        if (e->parent()) {
+            // Suggest a key the code did read nearby: a likely typo of it.
+            std::vector<std::string> read_keys;
+            for (std::size_t i = 0; i < e->parent()->size(); ++i) {
+                const Entry& other = e->parent()->entry(i);
+                if (other.was_read() && &other != e) read_keys.push_back(other.key());
+            }
+            const std::string guess = did_you_mean(e->key(), read_keys);
+            if (!guess.empty()) s += "; did you mean '" + guess + "'?";
+        }
+        s += "\n";
+    }
+    return s;
+}
+
+}  // namespace froude

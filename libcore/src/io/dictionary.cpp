@@ -1,0 +1,303 @@
+#include "froude/core/io/dictionary.hpp"
+
+#include <algorithm>
+
+namespace froude {
+
+// ---------------------------------------------------------------- Entry
+
+Entry::Entry(std::string key, bool is_pattern, SourcePos pos, Tokens tokens)
+    : key_(std::move(key)), is_pattern_(is_pattern), pos_(std::move(pos)), tokens_(std::move(tokens)) {
+    if (is_pattern_) {
+        try {
+            regex_.emplace(key_, std::regex::ECMAScript);
+        } catch (const std::regex_error& e) {
+            InputErrorInfo info;
+            info.pos = pos_;
+            info.message = "invalid regular expression key \"" + key_ + "\": " + e.what();
+            info.expected = "a valid regular expression (ECMAScript syntax)";
+            throw InputError(std::move(info));
+        }
+    }
+}
+
+Entry::Entry(std::string key, bool is_pattern, SourcePos pos, std::unique_ptr<Dict> dict)
+    : Entry(std::move(key), is_pattern, std::move(pos), Tokens{}) {
+    dict_ = std::move(dict);
+}
+
+bool Entry::matches(std::string_view name) const {
+    if (!is_pattern_) return key_ == name;
+    return std::regex_match(name.begin(), name.end(), *regex_);
+}
+
+const Dict& Entry::dict() const {
+    if (!dict_) fail("expected a dictionary { ... } but found a value", "key { ... }");
+    mark_read();
+    return *dict_;
+}
+
+Dict& Entry::dict() {
+    if (!dict_) fail("expected a dictionary { ... } but found a value", "key { ... }");
+    mark_read();
+    return *dict_;
+}
+
+std::string Entry::key_path() const {
+    std::string p = parent_ ? parent_->path() : std::string();
+    return p.empty() ? key_ : p + " / " + key_;
+}
+
+void Entry::fail(const std::string& message, const std::string& expected,
+                 std::vector<std::string> choices) const {
+    InputErrorInfo info;
+    info.pos = pos_;
+    info.message = message;
+    info.key_path = key_path();
+    std::string found;
+    for (const auto& t : tokens_) found += (found.empty() ? "" : " ") + t.spelling();
+    info.found = found;
+    info.expected = expected;
+    info.choices = std::move(choices);
+    throw InputError(std::move(info));
+}
+
+std::unique_ptr<Entry> Entry::clone() const {
+    std::unique_ptr<Entry> e;
+    if (dict_) {
+        e = std::make_unique<Entry>(key_, is_pattern_, pos_, std::make_unique<Dict>(dict_->clone()));
+    } else {
+        e = std::make_unique<Entry>(key_, is_pattern_, pos_, tokens_);
+    }
+    e->read_ = read_;
+    e->exempt_ = exempt_;
+    return e;
+}
+
+// ---------------------------------------------------------------- Dict
+
+Dict::Dict(std::string name, SourcePos pos) : name_(std::move(name)), pos_(std::move(pos)) {}
+
+Dict::Dict(Dict&& o) noexcept
+    : name_(std::move(o.name_)), pos_(std::move(o.pos_)), parent_(o.parent_), entries_(std::move(o.entries_)) {
+    for (auto& e : entries_) adopt(*e);
+}
+
+Dict& Dict::operator=(Dict&& o) noexcept {
+    name_ = std::move(o.name_);
+    pos_ = std::move(o.pos_);
+    parent_ = o.parent_;
+    entries_ = std::move(o.entries_);
+    for (auto& e : entries_) adopt(*e);
+    return *this;
+}
+
+Dict::~Dict() = default;
+
+void Dict::adopt(Entry& e) {
+    e.parent_ = this;
+    if (e.dict_) e.dict_->parent_ = this;
+}
+
+Dict Dict::clone() const {
+    Dict d(name_, pos_);
+    for (const auto& e : entries_) {
+        d.entries_.push_back(e->clone());
+        d.adopt(*d.entries_.back());
+    }
+    return d;
+}
+
+const Dict& Dict::top() const {
+    const Dict* d = this;
+    while (d->parent_) d = d->parent_;
+    return *d;
+}
+
+std::string Dict::path() const {
+    if (!parent_) return {};
+    const std::string p = parent_->path();
+    return p.empty() ? name_ : p + " / " + name_;
+}
+
+const Entry* Dict::find_local(std::string_view key, bool mark) const {
+    const Entry* hit = nullptr;
+    for (const auto& e : entries_) {
+        if (!e->is_pattern_ && e->key_ == key) {
+            hit = e.get();
+            break;
+        }
+    }
+    if (!hit) {
+        for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+            if ((*it)->is_pattern_ && (*it)->matches(key)) {
+                hit = it->get();
+                break;
+            }
+        }
+    }
+    if (hit && mark) hit->mark_read();
+    return hit;
+}
+
+const Entry* Dict::find(std::string_view key) const { return find_local(key, true); }
+
+const Entry* Dict::find_recursive(std::string_view key) const {
+    for (const Dict* d = this; d; d = d->parent_) {
+        if (const Entry* e = d->find_local(key, true)) return e;
+    }
+    return nullptr;
+}
+
+const Entry* Dict::find_scoped(std::string_view name) const {
+    if (name.empty()) return nullptr;
+    if (name[0] == ':') return top().find_scoped(name.substr(1));
+    if (name[0] == '.') {
+        // `.a` is this dictionary's a; each further dot climbs one level.
+        std::size_t dots = 0;
+        while (dots < name.size() && name[dots] == '.') ++dots;
+        const Dict* d = this;
+        for (std::size_t k = 1; k < dots && d; ++k) d = d->parent_;
+        if (!d) return nullptr;
+        const std::string_view rest = name.substr(dots);
+        const Entry* e = d->find_local(rest, true);
+        if (e) return e;
+        const auto sep = rest.find_first_of("./");
+        if (sep == std::string_view::npos) return nullptr;
+        const Entry* head = d->find_local(rest.substr(0, sep), true);
+        if (!head || !head->is_dict()) return nullptr;
+        return head->dict_->find_scoped("." + std::string(rest.substr(sep + 1)));
+    }
+    if (const Entry* e = find_recursive(name)) return e;
+    const auto sep = name.find_first_of("./");
+    if (sep == std::string_view::npos) return nullptr;
+    const Entry* head = find_recursive(name.substr(0, sep));
+    if (!head || !head->is_dict()) return nullptr;
+    return head->dict_->find_scoped("." + std::string(name.substr(sep + 1)));
+}
+
+bool Dict::contains(std::string_view key) const { return find_local(key, false) != nullptr; }
+
+const Entry& Dict::at(std::string_view key) const {
+    if (const Entry* e = find(key)) return *e;
+    InputErrorInfo info;
+    info.pos = pos_;
+    info.message = "missing required key '" + std::string(key) + "'";
+    info.key_path = path();
+    info.expected = "an entry '" + std::string(key) + "' in " + (path().empty() ? "this file" : path());
+    const std::string guess = did_you_mean(key, keys());
+    if (!guess.empty()) info.hint = "did you mean '" + guess + "'? (found '" + guess + "' here)";
+    throw InputError(std::move(info));
+}
+
+const Dict& Dict::sub(std::string_view key) const { return at(key).dict(); }
+
+const Dict* Dict::sub_or_null(std::string_view key) const {
+    const Entry* e = find(key);
+    return e && e->is_dict() ? e->dict_.get() : nullptr;
+}
+
+std::string Dict::get_choice(std::string_view key, const std::vector<std::string>& choices) const {
+    const Entry& e = at(key);
+    const std::string w = e.get<std::string>();
+    if (std::find(choices.begin(), choices.end(), w) != choices.end()) return w;
+    const std::string guess = did_you_mean(w, choices);
+    InputErrorInfo info;
+    info.pos = e.pos();
+    info.message = "unknown " + std::string(key) + " '" + w + "'";
+    info.key_path = e.key_path();
+    info.found = w;
+    info.choices = choices;
+    if (!guess.empty()) info.hint = "did you mean '" + guess + "'?";
+    throw InputError(std::move(info));
+}
+
+std::string Dict::get_choice_or(std::string_view key, const std::vector<std::string>& choices,
+                                const std::string& fallback) const {
+    return contains(key) ? get_choice(key, choices) : fallback;
+}
+
+Entry& Dict::add(std::unique_ptr<Entry> entry) {
+    for (auto& e : entries_) {
+        if (e->key_ == entry->key_ && e->is_pattern_ == entry->is_pattern_) {
+            if (e->dict_ && entry->dict_) {
+                e->dict_->merge(*entry->dict_);
+                return *e;
+            }
+            e = std::move(entry);
+            adopt(*e);
+            return *e;
+        }
+    }
+    entries_.push_back(std::move(entry));
+    adopt(*entries_.back());
+    return *entries_.back();
+}
+
+Entry& Dict::set(std::string key, Tokens tokens, SourcePos pos) {
+    return add(std::make_unique<Entry>(std::move(key), false, std::move(pos), std::move(tokens)));
+}
+
+Dict& Dict::set_dict(std::string key, Dict dict) {
+    dict.name_ = key;
+    auto e = std::make_unique<Entry>(key, false, dict.pos_, std::make_unique<Dict>(std::move(dict)));
+    remove(key);
+    return add(std::move(e)).dict();
+}
+
+bool Dict::remove(std::string_view key) {
+    const auto n = entries_.size();
+    std::erase_if(entries_, [&](const auto& e) { return e->matches(key) || e->key_ == key; });
+    return entries_.size() != n;
+}
+
+void Dict::merge(const Dict& other) {
+    for (const auto& e : other.entries_) {
+        auto copy = e->clone();
+        if (copy->dict_) copy->dict_->name_ = copy->key_;
+        add(std::move(copy));
+    }
+}
+
+std::vector<std::string> Dict::keys() const {
+    std::vector<std::string> k;
+    k.reserve(entries_.size());
+    for (const auto& e : entries_) k.push_back(e->key_);
+    return k;
+}
+
+void Dict::collect_unread(std::vector<const Entry*>& out) const {
+    for (const auto& e : entries_) {
+        if (e->exempt_) continue;
+        if (!e->read_) {
+            out.push_back(e.get());
+        } else if (e->dict_) {
+            e->dict_->collect_unread(out);
+        }
+    }
+}
+
+void Dict::mark_all_read() const {
+    for (const auto& e : entries_) {
+        e->read_ = true;
+        if (e->dict_) e->dict_->mark_all_read();
+    }
+}
+
+void Dict::set_all_exempt() {
+    for (auto& e : entries_) {
+        e->exempt_ = true;
+        if (e->dict_) e->dict_->set_all_exempt();
+    }
+}
+
+void Dict::fail(const std::string& message, const std::string& expected) const {
+    InputErrorInfo info;
+    info.pos = pos_;
+    info.message = message;
+    info.key_path = path();
+    info.expected = expected;
+    throw InputError(std::move(info));
+}
+
+}  // namespace froude

@@ -1,0 +1,66 @@
+#include "froude/core/io/time.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace froude {
+
+Time::Time(const RunControl& control, double start_value)
+    : control_(control), value_(start_value), start_value_(start_value), delta_t_(control.delta_t) {
+    if (control_.write_control == WriteControl::runTime ||
+        control_.write_control == WriteControl::adjustableRunTime) {
+        write_time_index_ = static_cast<long>((value_ - start_value_ + 0.5 * delta_t_) / control_.write_interval);
+    }
+    if (control_.write_control == WriteControl::adjustableRunTime) adjust_to_write_time();
+}
+
+void Time::adjust_to_write_time() {
+    // Shorten or stretch the step so that an integer number of steps reaches the next write.
+    const double to_next = std::max(0.0, (static_cast<double>(write_time_index_) + 1) * control_.write_interval -
+                                             (value_ - start_value_));
+    const double n_steps = to_next / delta_t_ - 1e-15;
+    if (n_steps < static_cast<double>(std::numeric_limits<long>::max())) {
+        const double n = std::floor(n_steps) + 1;
+        const double dt = to_next / n;
+        delta_t_ = dt >= delta_t_ ? std::min(dt, 2.0 * delta_t_) : std::max(dt, 0.2 * delta_t_);
+    }
+}
+
+void Time::set_delta_t(double dt) {
+    delta_t_ = std::min({dt, 1.2 * delta_t_, control_.max_delta_t});
+    if (control_.write_control == WriteControl::adjustableRunTime) adjust_to_write_time();
+}
+
+bool Time::finished() const {
+    return stop_requested_ || value_ >= control_.end_time - 0.5 * delta_t_;
+}
+
+bool Time::advance() {
+    if (finished()) return false;
+    value_ += delta_t_;
+    ++index_;
+    write_time_ = false;
+    switch (control_.write_control) {
+        case WriteControl::timeStep:
+            write_time_ = index_ % std::max<long>(1, std::lround(control_.write_interval)) == 0;
+            break;
+        case WriteControl::runTime:
+        case WriteControl::adjustableRunTime: {
+            const long w = static_cast<long>((value_ - start_value_ + 0.5 * delta_t_) / control_.write_interval);
+            if (w > write_time_index_) {
+                write_time_ = true;
+                write_time_index_ = w;
+            }
+            break;
+        }
+        case WriteControl::cpuTime:
+        case WriteControl::clockTime:
+            write_time_ = false;  // wall-clock writes are decided by the run, not by simulated time
+            break;
+    }
+    if (value_ >= control_.end_time - 0.5 * delta_t_) write_time_ = true;
+    return true;
+}
+
+}  // namespace froude

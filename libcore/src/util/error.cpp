@@ -1,0 +1,94 @@
+#include "froude/core/util/error.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace froude {
+
+std::string SourcePos::str() const {
+    if (file.empty()) return {};
+    std::string s = file;
+    if (line > 0) {
+        s += ":" + std::to_string(line);
+        if (column > 0) s += ":" + std::to_string(column);
+    }
+    return s;
+}
+
+std::string format_input_error(const InputErrorInfo& info) {
+    std::ostringstream os;
+    os << "error: ";
+    const std::string where = info.pos.str();
+    if (!where.empty()) os << where << ": ";
+    os << info.message;
+    if (!info.key_path.empty() || !info.found.empty()) {
+        os << "\n  in " << (info.key_path.empty() ? std::string("(top level)") : info.key_path);
+        if (!info.found.empty()) os << " -> \"" << info.found << "\"";
+    }
+    if (!info.expected.empty()) os << "\n  expected " << info.expected;
+    if (!info.choices.empty()) {
+        os << "\n  valid choices: ";
+        for (std::size_t i = 0; i < info.choices.size(); ++i) {
+            os << (i ? ", " : "") << info.choices[i];
+        }
+    }
+    if (!info.hint.empty()) os << "\n  " << info.hint;
+    return os.str();
+}
+
+InputError::InputError(InputErrorInfo info, std::source_location where)
+    : std::runtime_error(format_input_error(info)), info_(std::move(info)), where_(where) {}
+
+static std::string join_errors(const std::vector<InputError>& errors) {
+    std::string s;
+    for (const auto& e : errors) {
+        if (!s.empty()) s += "\n";
+        s += e.what();
+    }
+    return s;
+}
+
+InputErrors::InputErrors(std::vector<InputError> errors)
+    : std::runtime_error(join_errors(errors)), errors_(std::move(errors)) {}
+
+NumericalError::NumericalError(const std::string& what, std::source_location where)
+    : std::runtime_error(what), where_(where) {}
+
+int edit_distance(std::string_view a, std::string_view b) {
+    std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        cur[0] = static_cast<int>(i);
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const int subst = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, subst});
+        }
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& choices) {
+    std::string best;
+    int best_d = 1 << 30;
+    for (const auto& c : choices) {
+        const int d = edit_distance(word, c);
+        if (d < best_d) {
+            best_d = d;
+            best = c;
+        }
+    }
+    // A typo: at most a third of the word's letters differ (and at least one may).
+    const int limit = std::max(1, static_cast<int>(word.size()) / 3);
+    return best_d <= limit ? best : std::string();
+}
+
+void throw_contract_error(const char* condition, const std::string& detail,
+                          std::source_location where) {
+    std::string msg = std::string(where.file_name()) + ":" + std::to_string(where.line()) +
+                      ": requirement failed: " + condition;
+    if (!detail.empty()) msg += " (" + detail + ")";
+    throw ContractError(msg);
+}
+
+}  // namespace froude

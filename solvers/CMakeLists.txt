@@ -1,0 +1,1 @@
+# One folder per solver executable; the first (flow) arrives with the finite-volume core issue.

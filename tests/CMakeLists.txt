@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(unit)
+add_subdirectory(regression)
+if(FROUDE_BENCH)
+    add_subdirectory(bench)
+endif()

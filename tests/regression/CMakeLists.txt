@@ -1,0 +1,1 @@
+# Tutorial regression checks (see tests/regression/README.md).
