@@ -62,6 +62,19 @@ std::string read_file(const fs::path& path) {
 
 void set_atomic_write_hook(std::function<void(const fs::path&)> hook) { atomic_hook() = std::move(hook); }
 
+void commit_atomic(const fs::path& tmp, const fs::path& target) {
+    if (atomic_hook()) {
+        try {
+            atomic_hook()(tmp);
+        } catch (...) {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw;
+        }
+    }
+    fs::rename(tmp, target);
+}
+
 fs::path write_file_atomic(const fs::path& path, std::string_view content, bool gzip) {
     fs::path target = path;
     if (gzip && !ends_with_gz(target)) target += ".gz";
@@ -92,16 +105,7 @@ fs::path write_file_atomic(const fs::path& path, std::string_view content, bool 
             io_fail(tmp, "write failed (disk full?)");
         }
     }
-    if (atomic_hook()) {
-        try {
-            atomic_hook()(tmp);
-        } catch (...) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw;
-        }
-    }
-    fs::rename(tmp, target);
+    commit_atomic(tmp, target);
     // A stale file of the other compression would shadow or duplicate this one.
     fs::path other = gzip ? path : fs::path(path.string() + ".gz");
     if (gzip && ends_with_gz(path)) other = fs::path(path.string().substr(0, path.string().size() - 3));

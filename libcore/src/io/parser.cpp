@@ -366,6 +366,41 @@ Dict read_dictionary(const std::filesystem::path& file, const ParseOptions& opts
     return parse_dictionary(text, found ? found->string() : file.string(), opts);
 }
 
+void parse_dictionary_body(Lexer& lex, Dict& d, const ParseOptions& opts) {
+    Parser(opts, 0).parse_into(lex, d, false, 1, false);
+}
+
+void parse_dictionary_tokens(const Tokens& tokens, std::size_t& i, Dict& d) {
+    auto fail_tok = [&](const Token& t, const std::string& m) { fail_at(t, m, "key value; or key { ... }", d.path()); };
+    while (i < tokens.size()) {
+        const Token& key = tokens[i++];
+        if (key.is_punct('}')) return;
+        if (key.is_punct(';')) continue;
+        if (key.kind != TokenKind::Word && key.kind != TokenKind::String) fail_tok(key, "expected a keyword, found '" + key.spelling() + "'");
+        if (i < tokens.size() && tokens[i].is_punct('{')) {
+            ++i;
+            auto sub = std::make_unique<Dict>(key.text, pos_of(key));
+            Entry& e = d.add(std::make_unique<Entry>(key.text, key.kind == TokenKind::String, pos_of(key), std::move(sub)));
+            parse_dictionary_tokens(tokens, i, *e.raw_dict());
+            continue;
+        }
+        Tokens value;
+        int depth = 0;
+        while (i < tokens.size()) {
+            const Token& t = tokens[i];
+            if (depth == 0 && (t.is_punct(';') || t.is_punct('}'))) break;
+            if (t.is_punct('(') || t.is_punct('[') || t.is_punct('{')) ++depth;
+            if (t.is_punct(')') || t.is_punct(']') || t.is_punct('}')) --depth;
+            value.push_back(t);
+            ++i;
+        }
+        if (i >= tokens.size() || !tokens[i].is_punct(';')) fail_tok(key, "missing ';' after the value of '" + key.text + "'");
+        ++i;
+        d.add(std::make_unique<Entry>(key.text, key.kind == TokenKind::String, pos_of(key), std::move(value)));
+    }
+    fail_at(tokens.empty() ? Token{} : tokens.back(), "unbalanced braces: dictionary '" + d.name() + "' is never closed");
+}
+
 Dict read_foam_header(Lexer& lex) {
     Dict d;
     auto t = lex.peek();

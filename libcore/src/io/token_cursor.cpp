@@ -117,6 +117,7 @@ T TokenCursor::read_value() {
 template <class T>
 std::vector<T> TokenCursor::read_list() {
     std::vector<T> out;
+    if (peek().is_word() && peek().text.rfind("List<", 0) == 0) ++i_;
     const Token& first = peek();
     if constexpr (!std::is_same_v<T, std::string>) {
         if (first.kind == TokenKind::Block) {

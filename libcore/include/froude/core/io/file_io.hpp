@@ -21,6 +21,10 @@ std::string read_file(const fs::path& path);
 /// file. Returns the path written.
 fs::path write_file_atomic(const fs::path& path, std::string_view content, bool gzip = false);
 
+/// Moves a finished temporary file into place (the last step of every atomic write; files
+/// written by other libraries, such as HDF5, finish through it too).
+void commit_atomic(const fs::path& tmp, const fs::path& target);
+
 /// Test hook: called between writing the temporary file and renaming it (simulates a crash).
 void set_atomic_write_hook(std::function<void(const fs::path& tmp)> hook);
 

@@ -22,6 +22,15 @@ Dict parse_dictionary(std::string_view text, const std::string& file, const Pars
 /// Read and parse a file (gzip allowed); InputError if it is missing or malformed.
 Dict read_dictionary(const std::filesystem::path& file, const ParseOptions& opts = {});
 
+/// Parse dictionary entries from `lex` up to and including the closing '}' into `d` (the
+/// opening '{' already read). Used by readers of lists of dictionaries (polyMesh/boundary).
+void parse_dictionary_body(Lexer& lex, Dict& d, const ParseOptions& opts = {});
+
+/// Build a dictionary from already-expanded tokens `{ key value; sub { ... } }` starting at
+/// tokens[i] (just after the opening '{'); advances i past the closing '}'. Used for
+/// dictionaries nested in list values (blockMeshDict boundary, polyMesh lists).
+void parse_dictionary_tokens(const Tokens& tokens, std::size_t& i, Dict& d);
+
 /// Parse only the FoamFile header at the start of a lexer's text (if any) and set the lexer's
 /// binary format from it; the header dictionary is returned (empty if there is none).
 Dict read_foam_header(Lexer& lexer);

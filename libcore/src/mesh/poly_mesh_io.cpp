@@ -1,0 +1,257 @@
+#include "froude/core/mesh/poly_mesh_io.hpp"
+
+#include <cstring>
+
+#include "froude/core/io/file_io.hpp"
+#include "froude/core/io/parser.hpp"
+#include "froude/core/io/token_cursor.hpp"
+#include "froude/core/io/writer.hpp"
+
+namespace froude {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct OpenFile {
+    std::string text;
+    std::unique_ptr<Lexer> lex;
+    Dict header;
+    std::string path;
+};
+
+OpenFile open_foam_file(const fs::path& p) {
+    OpenFile f;
+    const auto found = find_file_or_gz(p);
+    f.path = found ? found->string() : p.string();
+    f.text = read_file(p);
+    f.lex = std::make_unique<Lexer>(f.text, f.path);
+    f.header = read_foam_header(*f.lex);
+    return f;
+}
+
+std::vector<label> to_labels(const NumericBlock& b) {
+    std::vector<label> v(b.values.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<label>(b.values[i]);
+    return v;
+}
+
+std::vector<label> read_label_file(const fs::path& p) {
+    OpenFile f = open_foam_file(p);
+    return to_labels(*f.lex->read_numeric_list(1, true).block);
+}
+
+std::vector<Vec3> read_points(const fs::path& p) {
+    OpenFile f = open_foam_file(p);
+    const auto block = f.lex->read_numeric_list(3, false).block;
+    std::vector<Vec3> pts(block->n_items());
+    std::memcpy(static_cast<void*>(pts.data()), block->values.data(), block->values.size() * sizeof(double));
+    return pts;
+}
+
+void read_faces(const fs::path& p, std::vector<label>& offsets, std::vector<label>& labels) {
+    OpenFile f = open_foam_file(p);
+    const std::string cls = f.header.get_or<std::string>("class", "faceList");
+    if (cls == "faceCompactList") {
+        offsets = to_labels(*f.lex->read_numeric_list(1, true).block);
+        labels = to_labels(*f.lex->read_numeric_list(1, true).block);
+        if (offsets.empty() || offsets.back() != static_cast<label>(labels.size())) {
+            f.lex->fail("faceCompactList offsets do not match the number of point labels");
+        }
+    } else {
+        f.lex->read_label_list_list(offsets, labels);
+    }
+}
+
+/// `N ( name { ... } ... )` as in polyMesh/boundary and the zone files.
+std::vector<std::pair<std::string, Dict>> read_dict_list(const fs::path& p) {
+    OpenFile f = open_foam_file(p);
+    std::vector<std::pair<std::string, Dict>> out;
+    auto count = f.lex->next();
+    if (!count || !count->is_number()) f.lex->fail("expected the number of entries", "N ( name { ... } ... )");
+    auto open = f.lex->next();
+    if (!open || !open->is_punct('(')) f.lex->fail("expected '(' opening the list", "N ( ... )");
+    while (true) {
+        auto t = f.lex->next();
+        if (!t) f.lex->fail("list not closed", "')'");
+        if (t->is_punct(')')) break;
+        if (!t->is_word() && t->kind != TokenKind::String) f.lex->fail("expected a name", "name { ... }");
+        auto brace = f.lex->next();
+        if (!brace || !brace->is_punct('{')) f.lex->fail("expected '{' after " + t->text, "name { ... }");
+        Dict d(t->text, SourcePos{f.path, t->line, t->column});
+        parse_dictionary_body(*f.lex, d);
+        out.emplace_back(t->text, std::move(d));
+    }
+    if (static_cast<std::size_t>(count->number) != out.size()) {
+        f.lex->fail("list has " + std::to_string(out.size()) + " entries but its size says " + count->text);
+    }
+    return out;
+}
+
+std::vector<Patch> read_boundary(const fs::path& p) {
+    std::vector<Patch> patches;
+    for (auto& [name, d] : read_dict_list(p)) {
+        Patch patch;
+        patch.name = name;
+        patch.type = d.get<std::string>("type");
+        patch.size = d.get<label>("nFaces");
+        patch.start = d.get<label>("startFace");
+        if (d.contains("inGroups")) patch.in_groups = d.get<std::vector<std::string>>("inGroups");
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            const Entry& e = d.entry(i);
+            if (e.key() == "type" || e.key() == "nFaces" || e.key() == "startFace" || e.key() == "inGroups") continue;
+            if (e.is_dict()) {
+                patch.extra.emplace_back(e.key(), "{\n" + write_dict_entries(*const_cast<Entry&>(e).raw_dict(), 2) + "    }");
+            } else {
+                patch.extra.emplace_back(e.key(), write_tokens(e.tokens()));
+            }
+        }
+        patches.push_back(std::move(patch));
+    }
+    return patches;
+}
+
+std::vector<Zone> read_zones(const fs::path& p, const char* labels_key) {
+    std::vector<Zone> zones;
+    if (!find_file_or_gz(p)) return zones;
+    for (auto& [name, d] : read_dict_list(p)) {
+        Zone z;
+        z.name = name;
+        z.items = d.get<std::vector<label>>(labels_key);
+        if (d.contains("flipMap")) {
+            for (label v : d.get<std::vector<label>>("flipMap")) z.flip_map.push_back(static_cast<char>(v != 0));
+        }
+        zones.push_back(std::move(z));
+    }
+    return zones;
+}
+
+// ---- writing ----
+
+template <class T>
+void append_raw(std::string& s, const T* data, std::size_t n) {
+    s.append(reinterpret_cast<const char*>(data), n * sizeof(T));
+}
+
+std::string label_list_body(std::span<const label> v, bool binary) {
+    std::string s = std::to_string(v.size()) + "\n(";
+    if (binary) {
+        append_raw(s, v.data(), v.size());
+        return s + ")\n";
+    }
+    s += "\n";
+    for (label x : v) s += std::to_string(x) + "\n";
+    return s + ")\n";
+}
+
+std::string write_header(const char* cls, const char* object, bool binary, const std::string& note = {}) {
+    return foam_header({cls, object, "constant/polyMesh", binary, note});
+}
+
+}  // namespace
+
+PolyMesh read_poly_mesh(const fs::path& dir) {
+    std::vector<label> offsets, labels;
+    read_faces(dir / "faces", offsets, labels);
+    PolyMesh mesh(read_points(dir / "points"), std::move(offsets), std::move(labels), read_label_file(dir / "owner"),
+                  read_label_file(dir / "neighbour"), read_boundary(dir / "boundary"));
+    mesh.cell_zones() = read_zones(dir / "cellZones", "cellLabels");
+    mesh.face_zones() = read_zones(dir / "faceZones", "faceLabels");
+    mesh.point_zones() = read_zones(dir / "pointZones", "pointLabels");
+    return mesh;
+}
+
+void write_poly_mesh(const PolyMesh& mesh, const fs::path& dir, const MeshWriteOptions& opts) {
+    const bool bin = opts.binary;
+    const std::string note = "nPoints:" + std::to_string(mesh.n_points()) + "  nCells:" + std::to_string(mesh.n_cells()) +
+                             "  nFaces:" + std::to_string(mesh.n_faces()) +
+                             "  nInternalFaces:" + std::to_string(mesh.n_internal_faces());
+    {
+        std::string s = write_header("vectorField", "points", bin);
+        const auto pts = mesh.points();
+        s += std::to_string(pts.size()) + "\n(";
+        if (bin) {
+            append_raw(s, reinterpret_cast<const double*>(pts.data()), pts.size() * 3);
+            s += ")\n";
+        } else {
+            s += "\n";
+            for (const Vec3& p : pts) {
+                s += "(" + format_scalar(p.x(), opts.precision) + " " + format_scalar(p.y(), opts.precision) + " " +
+                     format_scalar(p.z(), opts.precision) + ")\n";
+            }
+            s += ")\n";
+        }
+        write_file_atomic(dir / "points", s + foam_footer(), opts.compress);
+    }
+    {
+        std::string s = write_header(bin ? "faceCompactList" : "faceList", "faces", bin);
+        if (bin) {
+            s += label_list_body(mesh.face_offsets(), true) + "\n" + label_list_body(mesh.face_point_labels(), true);
+        } else {
+            s += std::to_string(mesh.n_faces()) + "\n(\n";
+            for (label f = 0; f < mesh.n_faces(); ++f) {
+                const auto pts = mesh.face(f);
+                s += std::to_string(pts.size()) + "(";
+                for (std::size_t i = 0; i < pts.size(); ++i) s += (i ? " " : "") + std::to_string(pts[i]);
+                s += ")\n";
+            }
+            s += ")\n";
+        }
+        write_file_atomic(dir / "faces", s + foam_footer(), opts.compress);
+    }
+    write_file_atomic(dir / "owner", write_header("labelList", "owner", bin, note) + label_list_body(mesh.owner(), bin) + foam_footer(),
+                      opts.compress);
+    write_file_atomic(dir / "neighbour",
+                      write_header("labelList", "neighbour", bin, note) + label_list_body(mesh.neighbour(), bin) + foam_footer(),
+                      opts.compress);
+    {
+        std::string s = write_header("polyBoundaryMesh", "boundary", false);
+        s += std::to_string(mesh.patches().size()) + "\n(\n";
+        for (const Patch& p : mesh.patches()) {
+            s += "    " + p.name + "\n    {\n";
+            auto kv = [&](const std::string& k, const std::string& v) {
+                std::string key = k;
+                key.resize(std::max<std::size_t>(16, k.size() + 1), ' ');
+                s += "        " + key + v + ";\n";
+            };
+            kv("type", p.type);
+            if (!p.in_groups.empty()) {
+                std::string g = std::to_string(p.in_groups.size()) + "(";
+                for (std::size_t i = 0; i < p.in_groups.size(); ++i) g += (i ? " " : "") + p.in_groups[i];
+                kv("inGroups", g + ")");
+            }
+            kv("nFaces", std::to_string(p.size));
+            kv("startFace", std::to_string(p.start));
+            for (const auto& [k, v] : p.extra) {
+                if (!v.empty() && v[0] == '{') {
+                    s += "        " + k + "\n        " + v + "\n";
+                } else {
+                    kv(k, v);
+                }
+            }
+            s += "    }\n";
+        }
+        s += ")\n";
+        write_file_atomic(dir / "boundary", s + foam_footer(), false);
+    }
+    auto write_zones = [&](const std::vector<Zone>& zones, const char* file, const char* type, const char* key) {
+        if (zones.empty()) return;
+        std::string s = foam_header({"regIOobject", file, "constant/polyMesh", false, ""});
+        s += std::to_string(zones.size()) + "\n(\n";
+        for (const Zone& z : zones) {
+            s += z.name + "\n{\n    type " + type + ";\n" + key + " List<label> " + label_list_body(z.items, false);
+            if (!z.flip_map.empty()) {
+                std::vector<label> flips(z.flip_map.begin(), z.flip_map.end());
+                s += ";\nflipMap List<bool> " + label_list_body(flips, false);
+            }
+            s += ";\n}\n";
+        }
+        s += ")\n";
+        write_file_atomic(dir / file, s + foam_footer(), opts.compress);
+    };
+    write_zones(mesh.cell_zones(), "cellZones", "cellZone", "cellLabels");
+    write_zones(mesh.face_zones(), "faceZones", "faceZone", "faceLabels");
+    write_zones(mesh.point_zones(), "pointZones", "pointZone", "pointLabels");
+}
+
+}  // namespace froude

@@ -1,0 +1,117 @@
+#include "froude/core/util/command_line.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "froude/core/util/error.hpp"
+
+namespace froude {
+
+CommandLine::CommandLine(std::string tool, std::string summary) : tool_(std::move(tool)), summary_(std::move(summary)) {
+    option("case", "DIR", "case directory (default: the current directory)");
+    flag("help", "print this help and exit");
+}
+
+CommandLine& CommandLine::flag(std::string name, std::string help) {
+    opts_.push_back({std::move(name), "", std::move(help), false, std::nullopt, false});
+    return *this;
+}
+
+CommandLine& CommandLine::option(std::string name, std::string value_name, std::string help) {
+    opts_.push_back({std::move(name), std::move(value_name), std::move(help), true, std::nullopt, false});
+    return *this;
+}
+
+CommandLine::Opt* CommandLine::find(const std::string& name) {
+    for (auto& o : opts_)
+        if (o.name == name) return &o;
+    return nullptr;
+}
+
+bool CommandLine::parse(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        std::string name = a;
+        if (name.rfind("--", 0) == 0) name = name.substr(2);
+        else if (name.rfind("-", 0) == 0) name = name.substr(1);
+        else name.clear();
+        if (name == "h") name = "help";
+        Opt* o = name.empty() ? nullptr : find(name);
+        if (!o) {
+            InputErrorInfo info;
+            info.message = "unknown command-line argument '" + a + "' for " + tool_;
+            std::vector<std::string> names;
+            for (const auto& x : opts_) {
+                info.choices.push_back("-" + x.name);
+                names.push_back(x.name);
+            }
+            const std::string guess = did_you_mean(name.empty() ? a : name, names);
+            if (!guess.empty()) info.hint = "did you mean '-" + guess + "'?";
+            throw InputError(std::move(info));
+        }
+        o->given = true;
+        if (o->takes_value) {
+            if (i + 1 >= argc) {
+                InputErrorInfo info;
+                info.message = "option -" + o->name + " needs a value";
+                info.expected = "-" + o->name + " " + o->value_name;
+                throw InputError(std::move(info));
+            }
+            o->value = argv[++i];
+        }
+    }
+    if (has("help")) {
+        std::cout << help();
+        return false;
+    }
+    return true;
+}
+
+bool CommandLine::has(const std::string& name) const {
+    for (const auto& o : opts_)
+        if (o.name == name) return o.given;
+    return false;
+}
+
+std::optional<std::string> CommandLine::value(const std::string& name) const {
+    for (const auto& o : opts_)
+        if (o.name == name) return o.value;
+    return std::nullopt;
+}
+
+std::string CommandLine::case_dir() const {
+    const auto v = value("case");
+    return v ? *v : std::filesystem::current_path().string();
+}
+
+std::string CommandLine::help() const {
+    std::string s = "Usage: froude " + tool_ + " [OPTIONS]\n\n" + summary_ + "\n\nOptions:\n";
+    for (const auto& o : opts_) {
+        std::string left = "  -" + o.name + (o.takes_value ? " " + o.value_name : "");
+        if (left.size() < 24) left.resize(24, ' ');
+        else left += "  ";
+        s += left + o.help + "\n";
+    }
+    s += "\nEvery option may also be written with two dashes (--case DIR).\n";
+    return s;
+}
+
+int run_tool(const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const InputErrors& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    } catch (const InputError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    } catch (const NumericalError& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 3;
+    }
+}
+
+}  // namespace froude

@@ -1,0 +1,51 @@
+// froude blockMesh: writes constant/polyMesh from system/blockMeshDict, numbered as OpenFOAM's
+// blockMesh numbers it, and an XDMF view of the mesh for ParaView.
+#include <iostream>
+
+#include "froude/core/io/case.hpp"
+#include "froude/core/io/run_control.hpp"
+#include "froude/core/mesh/block_mesh.hpp"
+#include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/output/xdmf_writer.hpp"
+#include "froude/core/util/command_line.hpp"
+
+int main(int argc, char** argv) {
+    return froude::run_tool([&] {
+        froude::CommandLine cl("blockMesh", "Generate a hexahedral block mesh from system/blockMeshDict.");
+        cl.option("dict", "FILE", "blockMeshDict to read (default: system/blockMeshDict)");
+        cl.flag("strict", "treat keys that were never read as errors");
+        cl.flag("noXdmf", "do not write the XDMF/HDF5 view of the mesh");
+        if (!cl.parse(argc, argv)) return 0;
+        froude::Case run(cl.case_dir());
+        const std::string dict_path = cl.value("dict").value_or("system/blockMeshDict");
+        std::cout << "Creating block mesh from \"" << dict_path << "\"\n";
+        const froude::Dict& dict = run.dict(dict_path);
+        froude::MeshWriteOptions opts;
+        if (run.has_file("system/controlDict")) {
+            const froude::Dict& control = run.dict("system/controlDict");
+            opts.binary = control.get_choice_or("writeFormat", {"ascii", "binary"}, "ascii") == "binary";
+            opts.precision = control.get_or<froude::label>("writePrecision", 6);
+            control.mark_all_read();  // blockMesh needs only the output format
+        }
+        const froude::PolyMesh mesh = froude::block_mesh(dict);
+        const std::string unread = run.unread_report();
+        std::cerr << unread;
+        if (cl.has("strict") && !unread.empty()) {
+            std::cerr << "error: -strict: keys above were never read\n";
+            return 1;
+        }
+        std::cout << "Writing polyMesh with " << mesh.n_points() << " points, " << mesh.n_cells() << " cells, "
+                  << mesh.n_faces() << " faces (" << mesh.n_internal_faces() << " internal), "
+                  << mesh.patches().size() << " patches\n";
+        for (const auto& p : mesh.patches()) {
+            std::cout << "    patch " << p.name << " (" << p.type << "): " << p.size << " faces\n";
+        }
+        froude::write_poly_mesh(mesh, run.root() / "constant" / "polyMesh", opts);
+        if (!cl.has("noXdmf")) {
+            const auto xdmf = froude::write_mesh_xdmf(mesh, run.root());
+            std::cout << "Wrote " << xdmf.string() << " (open it in ParaView)\n";
+        }
+        std::cout << "End\n";
+        return 0;
+    });
+}
