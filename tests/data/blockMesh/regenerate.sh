@@ -15,5 +15,9 @@ for tutorial in incompressible/icoFoam/cavity/cavity multiphase/interFoam/lamina
 done
 for dir in "$here"/*/; do
     (cd "$dir" && rm -rf constant && blockMesh > /dev/null && rm -f constant/polyMesh/*Zones.orig)
+    # OpenFOAM's checkMesh figures for the quality test (checkMesh needs fvSchemes/fvSolution).
+    cp "$examples/incompressible/icoFoam/cavity/cavity/system/fvSchemes" "$examples/incompressible/icoFoam/cavity/cavity/system/fvSolution" "$dir/system/"
+    (cd "$dir" && checkMesh 2>/dev/null | sed -n '/^Checking geometry/,/^Mesh OK\|^Failed/p' > checkMesh.log || true)
+    rm -rf "$dir/system/fvSchemes" "$dir/system/fvSolution" "$dir/constant/polyMesh/sets"
     echo "regenerated $(basename "$dir")"
 done

@@ -98,3 +98,42 @@ TEST(BlockMesh, BadVertexLabelNamesTheBlock) {
         EXPECT_NE(std::string(e.what()).find("a vertex label between 0 and 0"), std::string::npos) << e.what();
     }
 }
+
+// ---- checkMesh figures against OpenFOAM's checkMesh on the same meshes ----
+
+#include <fstream>
+#include <regex>
+
+#include "froude/core/mesh/mesh_check.hpp"
+
+namespace {
+
+double figure(const std::string& log, const std::string& pattern) {
+    std::smatch m;
+    if (!std::regex_search(log, m, std::regex(pattern))) ADD_FAILURE() << "no '" << pattern << "' in the log";
+    return m.size() > 1 ? std::stod(m[1].str()) : 0;
+}
+
+void expect_checkmesh_figures(const std::string& name) {
+    std::ifstream in(data_dir / name / "checkMesh.log");
+    const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const PolyMesh mesh = read_poly_mesh(data_dir / name / "constant" / "polyMesh");
+    const MeshCheckReport r = check_mesh(mesh);
+    auto near = [](double ours, double theirs, double rel) { EXPECT_NEAR(ours, theirs, rel * std::max(1.0, std::abs(theirs))); };
+    near(r.aspect_ratio.value, figure(log, R"(Max aspect ratio = ([-\d.e+]+))"), 1e-9);
+    near(r.non_orthogonality.value, figure(log, R"(non-orthogonality Max: ([-\d.e+]+))"), 1e-9);
+    near(r.average_non_orthogonality, figure(log, R"(average: ([-\d.e+]+))"), 1e-9);
+    near(r.skewness.value, figure(log, R"(Max skewness = ([-\d.e+]+))"), 1e-9);
+    near(r.min_volume.value, figure(log, R"(Min volume = ([-\d.e+]+))"), 1e-12);
+    near(r.max_volume, figure(log, R"(Max volume = ([-\d.e+]+))"), 1e-12);
+    near(r.total_volume, figure(log, R"(Total volume = ([-\d.e+]+))"), 1e-12);
+    near(r.min_face_area.value, figure(log, R"(Minimum face area = ([-\d.e+]+))"), 1e-12);
+    EXPECT_EQ(r.ok(), log.find("Mesh OK.") != std::string::npos);
+}
+
+}  // namespace
+
+TEST(CheckMesh, SkewedGradedBlockMatchesOpenFoamFigures) { expect_checkmesh_figures("graded"); }
+TEST(CheckMesh, CurvedBlockMatchesOpenFoamFigures) { expect_checkmesh_figures("arcs"); }
+TEST(CheckMesh, DamBreakMatchesOpenFoamFigures) { expect_checkmesh_figures("damBreak"); }
+TEST(CheckMesh, TwoBlocksMatchOpenFoamFigures) { expect_checkmesh_figures("twoBlocks"); }
