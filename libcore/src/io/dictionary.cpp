@@ -79,7 +79,12 @@ std::unique_ptr<Entry> Entry::clone() const {
 Dict::Dict(std::string name, SourcePos pos) : name_(std::move(name)), pos_(std::move(pos)) {}
 
 Dict::Dict(Dict&& o) noexcept
-    : name_(std::move(o.name_)), pos_(std::move(o.pos_)), parent_(o.parent_), entries_(std::move(o.entries_)) {
+    : name_(std::move(o.name_)),
+      pos_(std::move(o.pos_)),
+      parent_(o.parent_),
+      entries_(std::move(o.entries_)),
+      index_(std::move(o.index_)),
+      n_patterns_(o.n_patterns_) {
     for (auto& e : entries_) adopt(*e);
 }
 
@@ -88,8 +93,22 @@ Dict& Dict::operator=(Dict&& o) noexcept {
     pos_ = std::move(o.pos_);
     parent_ = o.parent_;
     entries_ = std::move(o.entries_);
+    index_ = std::move(o.index_);
+    n_patterns_ = o.n_patterns_;
     for (auto& e : entries_) adopt(*e);
     return *this;
+}
+
+void Dict::rebuild_index() {
+    index_.clear();
+    n_patterns_ = 0;
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+        if (entries_[i]->is_pattern_) {
+            ++n_patterns_;
+        } else {
+            index_[entries_[i]->key_] = i;
+        }
+    }
 }
 
 Dict::~Dict() = default;
@@ -105,6 +124,7 @@ Dict Dict::clone() const {
         d.entries_.push_back(e->clone());
         d.adopt(*d.entries_.back());
     }
+    d.rebuild_index();
     return d;
 }
 
@@ -122,13 +142,8 @@ std::string Dict::path() const {
 
 const Entry* Dict::find_local(std::string_view key, bool mark) const {
     const Entry* hit = nullptr;
-    for (const auto& e : entries_) {
-        if (!e->is_pattern_ && e->key_ == key) {
-            hit = e.get();
-            break;
-        }
-    }
-    if (!hit) {
+    if (auto it = index_.find(std::string(key)); it != index_.end()) hit = entries_[it->second].get();
+    if (!hit && n_patterns_ > 0) {
         for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
             if ((*it)->is_pattern_ && (*it)->matches(key)) {
                 hit = it->get();
@@ -218,20 +233,32 @@ std::string Dict::get_choice_or(std::string_view key, const std::vector<std::str
 }
 
 Entry& Dict::add(std::unique_ptr<Entry> entry) {
-    for (auto& e : entries_) {
-        if (e->key_ == entry->key_ && e->is_pattern_ == entry->is_pattern_) {
-            if (e->dict_ && entry->dict_) {
-                e->dict_->merge(*entry->dict_);
-                return *e;
-            }
-            e = std::move(entry);
-            adopt(*e);
+    std::unique_ptr<Entry>* same = nullptr;
+    if (!entry->is_pattern_) {
+        if (auto it = index_.find(entry->key_); it != index_.end()) same = &entries_[it->second];
+    } else {
+        for (auto& e : entries_)
+            if (e->is_pattern_ && e->key_ == entry->key_) same = &e;
+    }
+    if (same) {
+        auto& e = *same;
+        if (e->dict_ && entry->dict_) {
+            e->dict_->absorb(std::move(*entry->dict_));
             return *e;
         }
+        e = std::move(entry);
+        adopt(*e);
+        return *e;
     }
     entries_.push_back(std::move(entry));
-    adopt(*entries_.back());
-    return *entries_.back();
+    Entry& added = *entries_.back();
+    adopt(added);
+    if (added.is_pattern_) {
+        ++n_patterns_;
+    } else {
+        index_[added.key_] = entries_.size() - 1;
+    }
+    return added;
 }
 
 Entry& Dict::set(std::string key, Tokens tokens, SourcePos pos) {
@@ -248,15 +275,20 @@ Dict& Dict::set_dict(std::string key, Dict dict) {
 bool Dict::remove(std::string_view key) {
     const auto n = entries_.size();
     std::erase_if(entries_, [&](const auto& e) { return e->matches(key) || e->key_ == key; });
+    rebuild_index();
     return entries_.size() != n;
 }
 
-void Dict::merge(const Dict& other) {
-    for (const auto& e : other.entries_) {
-        auto copy = e->clone();
-        if (copy->dict_) copy->dict_->name_ = copy->key_;
-        add(std::move(copy));
+void Dict::merge(const Dict& other) { absorb(other.clone()); }
+
+void Dict::absorb(Dict&& other) {
+    for (auto& e : other.entries_) {
+        if (e->dict_) e->dict_->name_ = e->key_;
+        add(std::move(e));
     }
+    other.entries_.clear();
+    other.index_.clear();
+    other.n_patterns_ = 0;
 }
 
 std::vector<std::string> Dict::keys() const {

@@ -1,7 +1,9 @@
 #include "froude/core/io/lexer.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace froude {
 
@@ -294,8 +296,16 @@ double Lexer::read_number_ascii() {
 }
 
 label Lexer::read_count() {
+    const label n = read_label_ascii();
+    if (n < 0) fail("bad list size", "a non-negative integer");
+    return n;
+}
+
+label Lexer::read_label_ascii() {
     const double v = read_number_ascii();
-    if (v < 0 || v != static_cast<double>(static_cast<label>(v))) fail("bad list size", "a non-negative integer");
+    constexpr double lo = static_cast<double>(std::numeric_limits<label>::min());
+    constexpr double hi = static_cast<double>(std::numeric_limits<label>::max());
+    if (!(v >= lo && v <= hi) || v != std::floor(v)) fail("expected an integer label", "an integer that fits a label");
     return static_cast<label>(v);
 }
 
@@ -332,6 +342,7 @@ Token Lexer::read_numeric_list_after_count(ListItemType type, label n) {
         for (auto& x : item) x = read_number_ascii();
         if (paren) expect_char(')', "closing a list item");
         expect_char('}', "closing a uniform list N{...}");
+        if (static_cast<std::size_t>(n) * nc > (std::size_t{1} << 31)) fail("uniform list N{...} too large", "a size below 2^31 values");
         block->values.reserve(static_cast<std::size_t>(n) * nc);
         for (label k = 0; k < n; ++k) block->values.insert(block->values.end(), item.begin(), item.end());
         t.block = std::move(block);
@@ -340,6 +351,8 @@ Token Lexer::read_numeric_list_after_count(ListItemType type, label n) {
     expect_char('(', "opening a list");
     if (format_.binary && n > 0) {
         const std::size_t count = static_cast<std::size_t>(n) * nc;
+        const std::size_t item_bytes = static_cast<std::size_t>(type.is_label ? format_.label_bytes : format_.scalar_bytes);
+        if (count > (text_.size() - i_) / item_bytes) fail("binary list of " + std::to_string(n) + " items runs past the end of the file");
         block->values.resize(count);
         if (type.is_label) {
             if (format_.label_bytes == 4) {
@@ -362,7 +375,8 @@ Token Lexer::read_numeric_list_after_count(ListItemType type, label n) {
         t.block = std::move(block);
         return t;
     }
-    if (n >= 0) block->values.reserve(static_cast<std::size_t>(n) * nc);
+    // Each ASCII item takes at least two characters: never reserve more than the text can hold.
+    if (n >= 0) block->values.reserve(std::min(static_cast<std::size_t>(n) * nc, (text_.size() - i_) / 2 + 1));
     label count = 0;
     while (true) {
         skip_space_and_comments();
@@ -394,20 +408,22 @@ void Lexer::read_label_list_list(std::vector<label>& offsets, std::vector<label>
     expect_char('(', "opening a list of lists");
     offsets.clear();
     items.clear();
-    offsets.reserve(static_cast<std::size_t>(n) + 1);
-    items.reserve(static_cast<std::size_t>(n) * 4);
+    const std::size_t room = (text_.size() - i_) / 2 + 1;
+    offsets.reserve(std::min(static_cast<std::size_t>(n) + 1, room));
+    items.reserve(std::min(static_cast<std::size_t>(n) * 4, room));
     offsets.push_back(0);
     for (label f = 0; f < n; ++f) {
         const label k = read_count();
         skip_space_and_comments();
         if (cur() == '{') {
             advance();
-            const double v = read_number_ascii();
+            const label v = read_label_ascii();
             expect_char('}', "closing a uniform list");
+            if (static_cast<std::size_t>(k) > text_.size()) fail("uniform face list too large");
             for (label j = 0; j < k; ++j) items.push_back(static_cast<label>(v));
         } else {
             expect_char('(', "opening a face's point list");
-            for (label j = 0; j < k; ++j) items.push_back(static_cast<label>(read_number_ascii()));
+            for (label j = 0; j < k; ++j) items.push_back(read_label_ascii());
             expect_char(')', "closing a face's point list (wrong point count?)");
         }
         offsets.push_back(static_cast<label>(items.size()));

@@ -52,9 +52,32 @@ private:
     std::filesystem::path expand_path(const Token& at, const std::string& raw, const std::string& including_file) const;
     const Entry& lookup_macro(const Dict& d, const Token& var) const;
 
+    /// Macro expansion copies tokens and dictionaries; a budget stops inputs whose copies grow
+    /// exponentially (a dictionary that includes itself by $macro at every level).
+    void charge(std::size_t n, const Token& at);
+    static std::size_t size_of(const Dict& d);
+
     const ParseOptions& opts_;
     int depth_;
+    std::size_t expanded_ = 0;
 };
+
+void Parser::charge(std::size_t n, const Token& at) {
+    constexpr std::size_t budget = 200'000;
+    expanded_ += n;
+    if (expanded_ > budget) {
+        fail_at(at, "macro expansion too large (over 200000 copied tokens and entries)", "macros that do not copy themselves recursively");
+    }
+}
+
+std::size_t Parser::size_of(const Dict& d) {
+    std::size_t n = d.size();
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        const Entry& e = d.entry(i);
+        n += e.is_dict() ? size_of(*const_cast<Entry&>(e).raw_dict()) : e.tokens().size();
+    }
+    return n;
+}
 
 const Entry& Parser::lookup_macro(const Dict& d, const Token& var) const {
     if (const Entry* e = d.find_scoped(var.text)) return *e;
@@ -94,8 +117,8 @@ void Parser::parse_into(Lexer& lex, Dict& d, bool top, int nesting, bool from_et
                 fail_at(*tok, "$" + tok->text + " names a value, not a dictionary, so it cannot stand as an entry",
                         "key $" + tok->text + ";", d.path());
             }
-            Dict copy = src.dict().clone();
-            d.merge(copy);
+            charge(size_of(src.dict()), *tok);
+            d.merge(src.dict());
             if (auto p = lex.peek(); p && p->is_punct(';')) lex.next();
             continue;
         }
@@ -167,6 +190,7 @@ void Parser::parse_value(Lexer& lex, Dict& d, const Token& key_tok, bool from_et
             if (src.is_dict()) {
                 dict_macro = &src;
             } else {
+                charge(src.tokens().size(), *tok);
                 for (const Token& t : src.tokens()) value.push_back(t);
             }
         } else if (tok->kind == TokenKind::Directive) {
@@ -182,6 +206,7 @@ void Parser::parse_value(Lexer& lex, Dict& d, const Token& key_tok, bool from_et
             fail_at(key_tok, "a $macro naming a dictionary must be the whole value of '" + key + "'",
                     "key $dict;", join_path(d, key));
         }
+        charge(size_of(dict_macro->dict()), key_tok);
         auto copy = std::make_unique<Dict>(dict_macro->dict().clone());
         Entry& e = d.add(std::make_unique<Entry>(key, pattern, pos_of(key_tok), std::move(copy)));
         e.set_exempt(from_etc);

@@ -1,5 +1,7 @@
 #include "froude/core/io/token_cursor.hpp"
 
+#include <cmath>
+
 namespace froude {
 
 namespace {
@@ -61,7 +63,7 @@ double TokenCursor::read_scalar() {
 
 label TokenCursor::read_label() {
     const Token& t = peek();
-    if (t.kind != TokenKind::Number || !t.is_integer) fail("an integer");
+    if (t.kind != TokenKind::Number || !t.is_integer || !(std::abs(t.number) <= 2147483647.0)) fail("an integer");
     ++i_;
     return static_cast<label>(t.number);
 }
@@ -127,7 +129,10 @@ std::vector<T> TokenCursor::read_list() {
             if (b.n_components != nc) fail("a list of " + std::string(foam_type_name<T>()));
             out.resize(b.n_items());
             for (std::size_t k = 0; k < out.size(); ++k) {
-                if constexpr (std::is_arithmetic_v<T>) {
+                if constexpr (std::is_integral_v<T>) {
+                    if (!(std::abs(b.values[k]) <= 2147483647.0) || b.values[k] != std::floor(b.values[k])) fail("a list of integers");
+                    out[k] = static_cast<T>(b.values[k]);
+                } else if constexpr (std::is_arithmetic_v<T>) {
                     out[k] = static_cast<T>(b.values[k]);
                 } else {
                     for (int c = 0; c < nc; ++c)
@@ -142,6 +147,7 @@ std::vector<T> TokenCursor::read_list() {
     if (n >= 0 && accept_punct('{')) {
         const T v = read_value<T>();
         expect_punct('}');
+        if (n > (label{1} << 28)) fail("a uniform list N{...} of at most 2^28 items");
         out.assign(static_cast<std::size_t>(n), v);
         return out;
     }

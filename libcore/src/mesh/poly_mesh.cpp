@@ -29,6 +29,13 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, std::vector<label> face_offsets, st
     FROUDE_REQUIRE(face_offsets_.size() == owner_.size() + 1,
                    "faces: " + std::to_string(face_offsets_.size() - 1) + ", owners: " + std::to_string(owner_.size()));
     FROUDE_REQUIRE(neighbour_.size() <= owner_.size(), "more neighbours than faces");
+    if (face_offsets_.front() != 0 || face_offsets_.back() != static_cast<label>(face_points_.size()) ||
+        !std::is_sorted(face_offsets_.begin(), face_offsets_.end())) {
+        throw NumericalError("mesh: face offsets are not increasing from 0 to the number of face point labels");
+    }
+    for (std::size_t f = 0; f + 1 < face_offsets_.size(); ++f) {
+        if (face_offsets_[f + 1] - face_offsets_[f] < 3) throw NumericalError("mesh: face " + std::to_string(f) + " has fewer than 3 points");
+    }
     const label n_pts = static_cast<label>(points_.size());
     for (label p : face_points_) {
         if (p < 0 || p >= n_pts) {
@@ -41,6 +48,12 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, std::vector<label> face_offsets, st
     for (label c : neighbour_) max_cell = std::max(max_cell, c);
     for (label c : owner_)
         if (c < 0) throw NumericalError("mesh: negative owner cell label");
+    for (label c : neighbour_)
+        if (c < 0) throw NumericalError("mesh: negative neighbour cell label");
+    // Every cell has at least four faces, so a label beyond the face count is corrupt data.
+    if (max_cell >= n_faces) {
+        throw NumericalError("mesh: cell label " + std::to_string(max_cell) + " but only " + std::to_string(n_faces) + " faces");
+    }
     n_cells_ = max_cell + 1;
     label expected_start = static_cast<label>(neighbour_.size());
     for (const Patch& p : patches_) {

@@ -1,5 +1,6 @@
 #include "froude/core/mesh/poly_mesh_io.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "froude/core/io/file_io.hpp"
@@ -30,15 +31,19 @@ OpenFile open_foam_file(const fs::path& p) {
     return f;
 }
 
-std::vector<label> to_labels(const NumericBlock& b) {
+std::vector<label> to_labels(const NumericBlock& b, const OpenFile& f) {
     std::vector<label> v(b.values.size());
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<label>(b.values[i]);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const double x = b.values[i];
+        if (!(std::abs(x) <= 2147483647.0) || x != std::floor(x)) f.lex->fail("label " + format_scalar(x, 17) + " is not an integer label");
+        v[i] = static_cast<label>(x);
+    }
     return v;
 }
 
 std::vector<label> read_label_file(const fs::path& p) {
     OpenFile f = open_foam_file(p);
-    return to_labels(*f.lex->read_numeric_list(1, true).block);
+    return to_labels(*f.lex->read_numeric_list(1, true).block, f);
 }
 
 std::vector<Vec3> read_points(const fs::path& p) {
@@ -53,8 +58,8 @@ void read_faces(const fs::path& p, std::vector<label>& offsets, std::vector<labe
     OpenFile f = open_foam_file(p);
     const std::string cls = f.header.get_or<std::string>("class", "faceList");
     if (cls == "faceCompactList") {
-        offsets = to_labels(*f.lex->read_numeric_list(1, true).block);
-        labels = to_labels(*f.lex->read_numeric_list(1, true).block);
+        offsets = to_labels(*f.lex->read_numeric_list(1, true).block, f);
+        labels = to_labels(*f.lex->read_numeric_list(1, true).block, f);
         if (offsets.empty() || offsets.back() != static_cast<label>(labels.size())) {
             f.lex->fail("faceCompactList offsets do not match the number of point labels");
         }
@@ -153,8 +158,25 @@ std::string write_header(const char* cls, const char* object, bool binary, const
 PolyMesh read_poly_mesh(const fs::path& dir) {
     std::vector<label> offsets, labels;
     read_faces(dir / "faces", offsets, labels);
-    PolyMesh mesh(read_points(dir / "points"), std::move(offsets), std::move(labels), read_label_file(dir / "owner"),
-                  read_label_file(dir / "neighbour"), read_boundary(dir / "boundary"));
+    std::vector<label> owner = read_label_file(dir / "owner");
+    std::vector<label> neighbour = read_label_file(dir / "neighbour");
+    auto size_error = [&](const char* file, const std::string& what) {
+        InputErrorInfo info;
+        info.pos.file = (dir / file).string();
+        info.message = what;
+        info.hint = "the polyMesh files do not belong together (regenerate the mesh)";
+        throw InputError(std::move(info));
+    };
+    if (owner.size() + 1 != offsets.size()) {
+        size_error("owner", "owner has " + std::to_string(owner.size()) + " entries but faces has " +
+                                std::to_string(offsets.size() - 1) + " faces");
+    }
+    if (neighbour.size() > owner.size()) {
+        size_error("neighbour", "neighbour has " + std::to_string(neighbour.size()) + " entries, more than the " +
+                                    std::to_string(owner.size()) + " faces");
+    }
+    PolyMesh mesh(read_points(dir / "points"), std::move(offsets), std::move(labels), std::move(owner),
+                  std::move(neighbour), read_boundary(dir / "boundary"));
     mesh.cell_zones() = read_zones(dir / "cellZones", "cellLabels");
     mesh.face_zones() = read_zones(dir / "faceZones", "faceLabels");
     mesh.point_zones() = read_zones(dir / "pointZones", "pointLabels");

@@ -36,7 +36,7 @@ std::string format_input_error(const InputErrorInfo& info) {
     return os.str();
 }
 
-InputError::InputError(InputErrorInfo info, std::source_location where)
+InputError::InputError(InputErrorInfo info, SourceLocation where)
     : std::runtime_error(format_input_error(info)), info_(std::move(info)), where_(where) {}
 
 static std::string join_errors(const std::vector<InputError>& errors) {
@@ -51,7 +51,7 @@ static std::string join_errors(const std::vector<InputError>& errors) {
 InputErrors::InputErrors(std::vector<InputError> errors)
     : std::runtime_error(join_errors(errors)), errors_(std::move(errors)) {}
 
-NumericalError::NumericalError(const std::string& what, std::source_location where)
+NumericalError::NumericalError(const std::string& what, SourceLocation where)
     : std::runtime_error(what), where_(where) {}
 
 int edit_distance(std::string_view a, std::string_view b) {
@@ -84,8 +84,8 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
 }
 
 void throw_contract_error(const char* condition, const std::string& detail,
-                          std::source_location where) {
-    std::string msg = std::string(where.file_name()) + ":" + std::to_string(where.line()) +
+                          SourceLocation where) {
+    std::string msg = std::string(where.file_name()) + ":" + std::to_string(where.line_number()) +
                       ": requirement failed: " + condition;
     if (!detail.empty()) msg += " (" + detail + ")";
     throw ContractError(msg);

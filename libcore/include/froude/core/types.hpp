@@ -74,11 +74,11 @@ constexpr scalar mag_sqr(const Vec3& a) { return dot(a, a); }
 
 /// Number of scalar components of a field value type.
 template <class T>
-constexpr int n_components_v = T::n_components;
+inline constexpr int n_components_v = T::n_components;
 template <>
-constexpr int n_components_v<scalar> = 1;
+inline constexpr int n_components_v<scalar> = 1;
 template <>
-constexpr int n_components_v<label> = 1;
+inline constexpr int n_components_v<label> = 1;
 
 /// Component access that also works for scalar.
 template <class T>

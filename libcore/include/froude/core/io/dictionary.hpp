@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "froude/core/io/token.hpp"
@@ -114,6 +115,8 @@ public:
     bool remove(std::string_view key);
     /// Copy every entry of `other` into this dictionary (the `$dict;` macro at key position).
     void merge(const Dict& other);
+    /// As merge(), taking the entries of `other` instead of copying them.
+    void absorb(Dict&& other);
 
     // ---- iteration ----
     std::size_t size() const { return entries_.size(); }
@@ -135,7 +138,10 @@ private:
     std::string name_;
     SourcePos pos_;
     const Dict* parent_ = nullptr;
+    void rebuild_index();
     std::vector<std::unique_ptr<Entry>> entries_;
+    std::unordered_map<std::string, std::size_t> index_;  ///< literal key -> position in entries_
+    std::size_t n_patterns_ = 0;
 };
 
 /// Dimension set [mass length time temperature moles current luminous intensity].

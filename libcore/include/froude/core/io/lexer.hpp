@@ -53,6 +53,7 @@ private:
     Token read_numeric_list_after_count(ListItemType type, label n);
     double read_number_ascii();
     label read_count();
+    label read_label_ascii();
     void expect_char(char c, const char* what);
     void read_binary(void* dst, std::size_t bytes);
 

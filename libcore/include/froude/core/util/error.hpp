@@ -2,12 +2,23 @@
 // Errors Froude raises: InputError for bad case data (names file:line, key path, what was found,
 // what was expected, the valid choices and a did-you-mean), NumericalError for divergence and
 // invalid geometry. Both are formatted once, by the run, never by the library that throws.
-#include <source_location>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace froude {
+
+/// Where in Froude's code an error was raised. (SourceLocation is not usable with every
+/// compiler Froude supports: clang 14 with libstdc++ 12 lacks it.)
+struct SourceLocation {
+    const char* file = "";
+    int line = 0;
+    static constexpr SourceLocation current(const char* file = __builtin_FILE(), int line = __builtin_LINE()) {
+        return {file, line};
+    }
+    const char* file_name() const { return file; }
+    int line_number() const { return line; }
+};
 
 /// A place in an input file. `file` empty means "not from a file".
 struct SourcePos {
@@ -30,13 +41,13 @@ struct InputErrorInfo {
 class InputError : public std::runtime_error {
 public:
     explicit InputError(InputErrorInfo info,
-                        std::source_location where = std::source_location::current());
+                        SourceLocation where = SourceLocation::current());
     const InputErrorInfo& info() const { return info_; }
-    const std::source_location& where() const { return where_; }
+    const SourceLocation& where() const { return where_; }
 
 private:
     InputErrorInfo info_;
-    std::source_location where_;
+    SourceLocation where_;
 };
 
 /// Several input errors found in one validation pass, reported together.
@@ -52,11 +63,11 @@ private:
 class NumericalError : public std::runtime_error {
 public:
     explicit NumericalError(const std::string& what,
-                            std::source_location where = std::source_location::current());
-    const std::source_location& where() const { return where_; }
+                            SourceLocation where = SourceLocation::current());
+    const SourceLocation& where() const { return where_; }
 
 private:
-    std::source_location where_;
+    SourceLocation where_;
 };
 
 /// Violated precondition at an API boundary (a programming error, not bad input).
@@ -74,7 +85,7 @@ int edit_distance(std::string_view a, std::string_view b);
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& choices);
 
 [[noreturn]] void throw_contract_error(const char* condition, const std::string& detail,
-                                       std::source_location where);
+                                       SourceLocation where);
 
 }  // namespace froude
 
@@ -82,7 +93,7 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
 #define FROUDE_REQUIRE(cond, detail)                                                     \
     do {                                                                                 \
         if (!(cond))                                                                     \
-            ::froude::throw_contract_error(#cond, (detail), std::source_location::current()); \
+            ::froude::throw_contract_error(#cond, (detail), ::froude::SourceLocation::current()); \
     } while (false)
 
 #ifdef NDEBUG
