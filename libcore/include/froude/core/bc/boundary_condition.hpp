@@ -1,0 +1,82 @@
+#pragma once
+// The boundary-condition contract (OpenFOAM's four coefficients). A BC holds its face values and,
+// for implicit assembly, gives per face
+//     face value  = value_internal * (owner cell value) + value_boundary
+//     face snGrad = gradient_internal * (owner cell value) + gradient_boundary
+// component by component. It gets time and fluxes through its update context, never from a
+// global registry. Coupled interfaces (processor, cyclic, overset) are a separate mechanism.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "froude/core/io/dictionary.hpp"
+#include "froude/core/mesh/poly_mesh.hpp"
+#include "froude/core/util/registry.hpp"
+
+namespace froude {
+
+/// What a boundary condition may look at when it updates.
+struct BcContext {
+    double time = 0;
+    double delta_t = 0;
+    std::span<const scalar> patch_flux;  ///< volumetric flux phi on this patch's faces (outward); empty if none
+};
+
+template <class T>
+struct BcCoeffs {
+    std::vector<T> internal;  ///< multiplies the owner cell value
+    std::vector<T> boundary;  ///< constant part
+};
+
+template <class T>
+class BoundaryCondition {
+public:
+    /// `params` is the patch's entry in boundaryField; it is kept to write the BC back.
+    BoundaryCondition(const PolyMesh& mesh, label patch, const Dict& params);
+    virtual ~BoundaryCondition() = default;
+    BoundaryCondition(const BoundaryCondition&) = delete;
+    BoundaryCondition& operator=(const BoundaryCondition&) = delete;
+
+    virtual std::string type() const = 0;
+    const Patch& patch() const { return mesh_.patches()[static_cast<std::size_t>(patch_)]; }
+    label patch_index() const { return patch_; }
+    std::size_t size() const { return values_.size(); }
+    std::span<const T> values() const { return values_; }
+
+    /// Sets the face values from the owner cells' values (and time, fluxes).
+    virtual void evaluate(std::span<const T> cells, const BcContext& ctx) = 0;
+    virtual BcCoeffs<T> value_coeffs() const = 0;
+    virtual BcCoeffs<T> gradient_coeffs() const = 0;
+
+    /// The boundaryField entries of this patch, values included, in OpenFOAM syntax.
+    virtual std::string write(int precision, bool binary) const;
+
+protected:
+    /// Owner-cell values of the patch faces.
+    std::vector<T> patch_internal(std::span<const T> cells) const;
+    /// 1 / (n . (Cf - C)): OpenFOAM's patch deltaCoeffs.
+    const std::vector<scalar>& delta_coeffs() const;
+    std::vector<Vec3> unit_normals() const;
+    /// `value` read from the dictionary if present, else the owner-cell values.
+    void init_values(const Dict& params, std::span<const T> cells, bool required);
+
+    const PolyMesh& mesh_;
+    label patch_;
+    std::vector<T> values_;
+    Dict params_;  ///< the input entries except `value`
+
+private:
+    mutable std::vector<scalar> delta_coeffs_;
+};
+
+/// Factory arguments: mesh, patch index, the patch's dictionary, the internal field values.
+template <class T>
+using BcRegistry = Registry<BoundaryCondition<T>, const PolyMesh&, label, const Dict&, std::span<const T>>;
+
+extern template class BoundaryCondition<scalar>;
+extern template class BoundaryCondition<Vec3>;
+extern template class BoundaryCondition<SymmTensor>;
+extern template class BoundaryCondition<Tensor>;
+
+}  // namespace froude

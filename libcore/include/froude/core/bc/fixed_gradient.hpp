@@ -1,0 +1,27 @@
+#pragma once
+// fixedGradient: the normal gradient is prescribed (`gradient`); face value = cell value + gradient / deltaCoeffs.
+#include "froude/core/bc/boundary_condition.hpp"
+
+namespace froude {
+
+template <class T>
+class FixedGradient : public BoundaryCondition<T> {
+public:
+    FixedGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells);
+    std::string type() const override { return type_; }
+    void evaluate(std::span<const T> cells, const BcContext& ctx) override;
+    BcCoeffs<T> value_coeffs() const override;
+    BcCoeffs<T> gradient_coeffs() const override;
+    std::string write(int precision, bool binary) const override;
+
+protected:
+    std::string type_;
+    std::vector<T> gradient_;
+};
+
+extern template class FixedGradient<scalar>;
+extern template class FixedGradient<Vec3>;
+extern template class FixedGradient<SymmTensor>;
+extern template class FixedGradient<Tensor>;
+
+}  // namespace froude

@@ -1,0 +1,32 @@
+#include "froude/core/bc/calculated.hpp"
+
+#include "froude/core/util/error.hpp"
+
+namespace froude {
+
+template <class T>
+Calculated<T>::Calculated(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
+    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    this->init_values(params, cells, false);
+}
+
+template <class T>
+void Calculated<T>::evaluate(std::span<const T>, const BcContext&) {}
+
+template <class T>
+BcCoeffs<T> Calculated<T>::value_coeffs() const {
+    throw ContractError("a 'calculated' boundary condition (patch " + this->patch().name +
+                        ") has no implicit coefficients: the field is not solved for");
+}
+
+template <class T>
+BcCoeffs<T> Calculated<T>::gradient_coeffs() const {
+    return value_coeffs();
+}
+
+template class Calculated<scalar>;
+template class Calculated<Vec3>;
+template class Calculated<SymmTensor>;
+template class Calculated<Tensor>;
+
+}  // namespace froude

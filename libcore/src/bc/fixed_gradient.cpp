@@ -1,0 +1,50 @@
+#include "froude/core/bc/fixed_gradient.hpp"
+
+#include "bc_common.hpp"
+#include "froude/core/field/field_values.hpp"
+
+namespace froude {
+
+template <class T>
+FixedGradient<T>::FixedGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
+    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    gradient_ = read_field_values<T>(params.at("gradient"), this->size());
+    this->params_.remove("gradient");
+    evaluate(cells, {});
+}
+
+template <class T>
+void FixedGradient<T>::evaluate(std::span<const T> cells, const BcContext&) {
+    // value = cell + gradient / deltaCoeffs
+    const auto inside = this->patch_internal(cells);
+    const auto& dc = this->delta_coeffs();
+    for (std::size_t i = 0; i < this->size(); ++i) this->values_[i] = inside[i] + gradient_[i] / dc[i];
+}
+
+template <class T>
+BcCoeffs<T> FixedGradient<T>::value_coeffs() const {
+    const auto& dc = this->delta_coeffs();
+    BcCoeffs<T> c{detail::uniform<T>(this->size(), 1.0), std::vector<T>(this->size())};
+    for (std::size_t i = 0; i < this->size(); ++i) c.boundary[i] = gradient_[i] / dc[i];
+    return c;
+}
+
+template <class T>
+BcCoeffs<T> FixedGradient<T>::gradient_coeffs() const {
+    return {detail::uniform<T>(this->size(), 0.0), gradient_};
+}
+
+template <class T>
+std::string FixedGradient<T>::write(int precision, bool binary) const {
+    std::string key = "gradient";
+    key.resize(16, ' ');
+    return BoundaryCondition<T>::write(precision, binary) + "        " + key +
+           write_field_values<T>(gradient_, precision, binary) + ";\n";
+}
+
+template class FixedGradient<scalar>;
+template class FixedGradient<Vec3>;
+template class FixedGradient<SymmTensor>;
+template class FixedGradient<Tensor>;
+
+}  // namespace froude

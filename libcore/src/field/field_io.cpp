@@ -1,0 +1,170 @@
+#include "froude/core/field/field_io.hpp"
+
+#include <cstring>
+
+#include "froude/core/bc/generic.hpp"
+#include "froude/core/field/field_values.hpp"
+#include "froude/core/io/file_io.hpp"
+#include "froude/core/io/writer.hpp"
+
+namespace froude {
+
+template <class T>
+std::string vol_field_class() {
+    if constexpr (std::is_same_v<T, scalar>) return "volScalarField";
+    else if constexpr (std::is_same_v<T, Vec3>) return "volVectorField";
+    else if constexpr (std::is_same_v<T, SymmTensor>) return "volSymmTensorField";
+    else return "volTensorField";
+}
+
+namespace {
+
+std::string dimensions_text(const DimensionSet& d) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < d.exponents.size(); ++i) s += (i ? " " : "") + format_scalar(d.exponents[i], 6);
+    return s + "]";
+}
+
+/// The boundaryField entry for a patch: by name (exact, then pattern), then by its groups.
+const Entry* find_patch_entry(const Dict& bf, const Patch& p) {
+    if (const Entry* e = bf.find(p.name)) return e;
+    for (const auto& g : p.in_groups)
+        if (const Entry* e = bf.find(g)) return e;
+    return nullptr;
+}
+
+std::string pad_key(const std::string& k) {
+    std::string s = k;
+    s.resize(std::max<std::size_t>(16, k.size() + 1), ' ');
+    return s;
+}
+
+}  // namespace
+
+template <class T>
+VolField<T> vol_field_from_dict(const std::string& name, const Dict& file, const PolyMesh& mesh, const BcRegistries& bcs,
+                                const FieldReadOptions& opts) {
+    const DimensionSet dims = file.get<DimensionSet>("dimensions");
+    std::vector<T> cells = read_field_values<T>(file.at("internalField"), static_cast<std::size_t>(mesh.n_cells()));
+    const Dict& bf = file.sub("boundaryField");
+    const BcRegistry<T>& registry = bcs.get<T>();
+    typename VolField<T>::Boundary boundary;
+    std::vector<InputError> errors;
+    for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
+        const Patch& patch = mesh.patches()[p];
+        const Entry* e = find_patch_entry(bf, patch);
+        try {
+            if (!e) {
+                InputErrorInfo info;
+                info.pos = bf.pos();
+                info.message = "no boundary condition for patch '" + patch.name + "' (type " + patch.type + ") in field " + name;
+                info.key_path = bf.path();
+                info.expected = "an entry '" + patch.name + "' (or a pattern or group matching it) in boundaryField";
+                throw InputError(std::move(info));
+            }
+            const Dict& pd = e->dict();
+            const std::string type = pd.get<std::string>("type");
+            if (patch.type == "empty" && type != "empty") {
+                pd.at("type").fail("patch '" + patch.name + "' is of type empty, so its condition must be 'empty', not '" + type + "'",
+                                   "type empty;");
+            }
+            if (opts.keep_unknown_bcs && !registry.contains(type)) {
+                boundary.push_back(std::make_unique<Generic<T>>(mesh, static_cast<label>(p), pd, cells));
+            } else {
+                boundary.push_back(registry.create(type, pd.at("type"), mesh, static_cast<label>(p), pd, cells));
+            }
+        } catch (const InputError& err) {
+            errors.push_back(err);
+        }
+    }
+    if (errors.size() == 1) throw errors.front();
+    if (!errors.empty()) throw InputErrors(std::move(errors));
+    return VolField<T>(name, mesh, dims, std::move(cells), std::move(boundary));
+}
+
+template <class T>
+VolField<T> read_vol_field(const std::filesystem::path& file, const PolyMesh& mesh, const BcRegistries& bcs,
+                           const ParseOptions& parse, const FieldReadOptions& opts) {
+    const Dict d = read_dictionary(file, parse);
+    const Dict* header = d.sub_or_null("FoamFile");
+    const std::string cls = header ? header->get_or<std::string>("class", "") : "";
+    if (cls != vol_field_class<T>()) {
+        InputErrorInfo info;
+        info.pos = header ? header->pos() : SourcePos{file.string()};
+        info.message = "field file is a '" + cls + "', not a " + vol_field_class<T>();
+        info.expected = "FoamFile { class " + vol_field_class<T>() + "; }";
+        throw InputError(std::move(info));
+    }
+    const std::string name = header->get_or<std::string>("object", file.filename().string());
+    return vol_field_from_dict<T>(name, d, mesh, bcs, opts);
+}
+
+template <class T>
+std::string write_vol_field(const VolField<T>& f, const std::string& time_name, int precision, bool binary) {
+    std::string s = foam_header({vol_field_class<T>(), f.name(), time_name, binary, ""});
+    s += pad_key("dimensions") + dimensions_text(f.dimensions()) + ";\n\n";
+    s += pad_key("internalField") + write_field_values<T>(f.cells(), precision, binary) + ";\n\n";
+    s += "boundaryField\n{\n";
+    for (std::size_t p = 0; p < f.n_patches(); ++p) {
+        s += "    " + f.boundary(p).patch().name + "\n    {\n" + f.boundary(p).write(precision, binary) + "    }\n";
+    }
+    s += "}\n";
+    return s + foam_footer();
+}
+
+template <class T>
+FieldData to_field_data(const VolField<T>& f, int precision) {
+    FieldData d;
+    d.name = f.name();
+    d.class_name = vol_field_class<T>();
+    d.n_components = n_components_v<T>;
+    d.dimensions = dimensions_text(f.dimensions());
+    auto flatten = [](std::span<const T> v) {
+        std::vector<double> out(v.size() * static_cast<std::size_t>(n_components_v<T>));
+        std::memcpy(out.data(), v.data(), out.size() * sizeof(double));
+        return out;
+    };
+    d.values = flatten(f.cells());
+    for (std::size_t p = 0; p < f.n_patches(); ++p) {
+        d.patches.push_back({f.boundary(p).patch().name, flatten(f.boundary(p).values())});
+        d.boundary_text += "    " + f.boundary(p).patch().name + "\n    {\n" + f.boundary(p).write(precision, false) + "    }\n";
+    }
+    return d;
+}
+
+std::string field_file_class(const std::filesystem::path& file) {
+    const std::string text = read_file(file);
+    Lexer lex(text, file.string());
+    const Dict h = read_foam_header(lex);
+    return h.get_or<std::string>("class", "");
+}
+
+std::string write_field_data(const FieldData& d, const std::string& time_name, int precision, bool binary) {
+    std::string s = foam_header({d.class_name, d.name, time_name, binary, ""});
+    s += pad_key("dimensions") + d.dimensions + ";\n\n";
+    std::string internal;
+    switch (d.n_components) {
+        case 1: internal = write_field_values<scalar>(std::span<const scalar>(d.values), precision, binary); break;
+        case 3: internal = write_field_values<Vec3>(std::span<const Vec3>(reinterpret_cast<const Vec3*>(d.values.data()), d.values.size() / 3), precision, binary); break;
+        case 6: internal = write_field_values<SymmTensor>(std::span<const SymmTensor>(reinterpret_cast<const SymmTensor*>(d.values.data()), d.values.size() / 6), precision, binary); break;
+        default: internal = write_field_values<Tensor>(std::span<const Tensor>(reinterpret_cast<const Tensor*>(d.values.data()), d.values.size() / 9), precision, binary); break;
+    }
+    s += pad_key("internalField") + internal + ";\n\nboundaryField\n{\n" + d.boundary_text + "}\n";
+    return s + foam_footer();
+}
+
+#define FROUDE_INSTANTIATE(T)                                                                                     \
+    template std::string vol_field_class<T>();                                                                    \
+    template VolField<T> vol_field_from_dict<T>(const std::string&, const Dict&, const PolyMesh&, const BcRegistries&, \
+                                                const FieldReadOptions&);                                         \
+    template VolField<T> read_vol_field<T>(const std::filesystem::path&, const PolyMesh&, const BcRegistries&,     \
+                                           const ParseOptions&, const FieldReadOptions&);                         \
+    template std::string write_vol_field<T>(const VolField<T>&, const std::string&, int, bool);                   \
+    template FieldData to_field_data<T>(const VolField<T>&, int);
+FROUDE_INSTANTIATE(scalar)
+FROUDE_INSTANTIATE(Vec3)
+FROUDE_INSTANTIATE(SymmTensor)
+FROUDE_INSTANTIATE(Tensor)
+#undef FROUDE_INSTANTIATE
+
+}  // namespace froude

@@ -1,0 +1,54 @@
+#include "froude/core/field/vol_field.hpp"
+
+#include "froude/core/util/error.hpp"
+
+namespace froude {
+
+template <class T>
+VolField<T>::VolField(std::string name, const PolyMesh& mesh, DimensionSet dims, std::vector<T> cells, Boundary boundary)
+    : name_(std::move(name)), mesh_(&mesh), dims_(dims), cells_(std::move(cells)), boundary_(std::move(boundary)) {
+    FROUDE_REQUIRE(cells_.size() == static_cast<std::size_t>(mesh.n_cells()),
+                   name_ + ": " + std::to_string(cells_.size()) + " values for " + std::to_string(mesh.n_cells()) + " cells");
+    FROUDE_REQUIRE(boundary_.size() == mesh.patches().size(), name_ + ": one boundary condition per patch");
+}
+
+template <class T>
+void VolField<T>::correct_boundary(const BcContext& ctx) {
+    for (auto& bc : boundary_) bc->evaluate(cells_, ctx);
+}
+
+template <class T>
+void VolField<T>::store_old_time(int levels) {
+    FROUDE_REQUIRE(levels >= 1, "at least one old-time level");
+    if (static_cast<int>(old_.size()) < levels) old_.resize(static_cast<std::size_t>(levels));
+    for (std::size_t k = old_.size() - 1; k > 0; --k) old_[k] = old_[k - 1];
+    old_[0] = cells_;
+}
+
+template <class T>
+std::span<const T> VolField<T>::old_time(int level) const {
+    FROUDE_REQUIRE(level >= 1 && level <= static_cast<int>(old_.size()),
+                   name_ + ": old-time level " + std::to_string(level) + " not stored");
+    return old_[static_cast<std::size_t>(level - 1)];
+}
+
+template <class T>
+SurfaceField<T>::SurfaceField(std::string name, const PolyMesh& mesh, DimensionSet dims, std::vector<T> faces)
+    : name_(std::move(name)), mesh_(&mesh), dims_(dims), faces_(std::move(faces)) {
+    FROUDE_REQUIRE(faces_.size() == static_cast<std::size_t>(mesh.n_faces()), name_ + ": one value per face");
+}
+
+template <class T>
+std::span<const T> SurfaceField<T>::patch(std::size_t p) const {
+    const Patch& pp = mesh_->patches()[p];
+    return std::span<const T>(faces_).subspan(static_cast<std::size_t>(pp.start), static_cast<std::size_t>(pp.size));
+}
+
+template class VolField<scalar>;
+template class VolField<Vec3>;
+template class VolField<SymmTensor>;
+template class VolField<Tensor>;
+template class SurfaceField<scalar>;
+template class SurfaceField<Vec3>;
+
+}  // namespace froude
