@@ -43,6 +43,11 @@ Dict& Entry::dict() {
     return *dict_;
 }
 
+SourcePos Entry::value_pos() const {
+    if (tokens_.empty() || !tokens_.front().file) return pos_;
+    return {*tokens_.front().file, tokens_.front().line, tokens_.front().column};
+}
+
 std::string Entry::key_path() const {
     std::string p = parent_ ? parent_->path() : std::string();
     return p.empty() ? key_ : p + " / " + key_;
@@ -218,7 +223,7 @@ std::string Dict::get_choice(std::string_view key, const std::vector<std::string
     if (std::find(choices.begin(), choices.end(), w) != choices.end()) return w;
     const std::string guess = did_you_mean(w, choices);
     InputErrorInfo info;
-    info.pos = e.pos();
+    info.pos = e.value_pos();
     info.message = "unknown " + std::string(key) + " '" + w + "'";
     info.key_path = e.key_path();
     info.found = w;

@@ -186,7 +186,7 @@ TEST(Parser, ChoiceErrorListsChoicesAndSuggests) {
         FAIL();
     } catch (const InputError& e) {
         const std::string m = e.what();
-        EXPECT_NE(m.find("test.dict:1:15: unknown scheme 'lnear'"), std::string::npos) << m;
+        EXPECT_NE(m.find("test.dict:1:22: unknown scheme 'lnear'"), std::string::npos) << m;
         EXPECT_NE(m.find("gradSchemes / scheme"), std::string::npos) << m;
         EXPECT_NE(m.find("valid choices: linear, upwind, vanLeer"), std::string::npos) << m;
         EXPECT_NE(m.find("did you mean 'linear'?"), std::string::npos) << m;

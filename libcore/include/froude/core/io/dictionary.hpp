@@ -34,6 +34,8 @@ public:
     const Tokens& tokens() const { return tokens_; }
     Tokens& tokens() { return tokens_; }
     const SourcePos& pos() const { return pos_; }
+    /// Where the value starts (the key's position for a dictionary or an empty value).
+    SourcePos value_pos() const;
     const Dict* parent() const { return parent_; }
     std::string key_path() const;  ///< "boundaryField / inlet / value"
 
@@ -80,6 +82,8 @@ public:
 
     const std::string& name() const { return name_; }
     const SourcePos& pos() const { return pos_; }
+    /// Where the value starts (the key's position for a dictionary or an empty value).
+    SourcePos value_pos() const;
     const Dict* parent() const { return parent_; }
     const Dict& top() const;
     std::string path() const;  ///< key path from the top: "a / b"

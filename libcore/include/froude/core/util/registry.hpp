@@ -37,7 +37,7 @@ public:
         if (it == entries_.end()) {
             const std::string guess = did_you_mean(name, names());
             InputErrorInfo info;
-            info.pos = where.pos();
+            info.pos = where.value_pos();
             info.message = "unknown " + what_ + " '" + name + "'";
             info.key_path = where.key_path();
             info.found = name;
