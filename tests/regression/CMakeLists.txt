@@ -1,1 +1,29 @@
-# Tutorial regression checks (see tests/regression/README.md).
+# Every tutorial runs (Allrun in a scratch copy) and is compared with its gold files. A tutorial
+# without gold files is a configuration error: every tutorial must be covered.
+file(GLOB tutorial_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tutorials/*)
+foreach(dir IN LISTS tutorial_dirs)
+    if(NOT IS_DIRECTORY ${dir})
+        continue()
+    endif()
+    get_filename_component(name ${dir} NAME)
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gold/${name})
+        message(FATAL_ERROR "tutorial '${name}' has no gold files in tests/regression/gold/${name}: "
+                            "run tests/regression/regenerate-gold.sh and commit them")
+    endif()
+    add_test(NAME tutorial_${name}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_tutorial.sh ${dir} ${CMAKE_CURRENT_BINARY_DIR}/${name} $<TARGET_FILE:froude>)
+    set_tests_properties(tutorial_${name} PROPERTIES LABELS "regression" TIMEOUT 600)
+endforeach()
+
+# With ParaView installed (scripts/install-deps --paraview), open each tutorial's XDMF in
+# ParaView's own reader and check what it sees.
+find_program(PVPYTHON pvpython)
+if(PVPYTHON)
+    foreach(name cavity damBreak)
+        add_test(NAME paraview_opens_${name}
+            COMMAND ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_open.py
+                    ${CMAKE_CURRENT_BINARY_DIR}/${name}/tutorials/${name}/${name}.xdmf)
+        set_tests_properties(paraview_opens_${name} PROPERTIES LABELS "regression;paraview"
+                             DEPENDS tutorial_${name} TIMEOUT 300)
+    endforeach()
+endif()

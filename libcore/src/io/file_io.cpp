@@ -4,8 +4,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "froude/core/util/error.hpp"
 
@@ -53,11 +51,15 @@ std::string read_file(const fs::path& path) {
         if (bad) io_fail(*found, "corrupt gzip data");
         return out;
     }
-    std::ifstream in(*found, std::ios::binary);
-    if (!in) io_fail(*found, "cannot open file for reading");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    std::FILE* f = std::fopen(found->c_str(), "rb");
+    if (!f) io_fail(*found, "cannot open file for reading");
+    std::error_code ec;
+    const auto size = fs::file_size(*found, ec);
+    std::string out(ec ? 0 : size, '\0');
+    const std::size_t got = std::fread(out.data(), 1, out.size(), f);
+    std::fclose(f);
+    if (got != out.size()) io_fail(*found, "read failed");
+    return out;
 }
 
 void set_atomic_write_hook(std::function<void(const fs::path&)> hook) { atomic_hook() = std::move(hook); }

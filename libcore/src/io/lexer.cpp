@@ -402,6 +402,57 @@ Token Lexer::read_numeric_list_after_count(ListItemType type, label n) {
     return t;
 }
 
+void Lexer::read_labels(std::vector<label>& out) {
+    peeked_.reset();
+    const label n = read_count();
+    skip_space_and_comments();
+    out.clear();
+    if (cur() == '{') {
+        advance();
+        const label v = read_label_ascii();
+        expect_char('}', "closing a uniform list N{...}");
+        if (static_cast<std::size_t>(n) > text_.size() * 64 + 1024) fail("uniform list N{...} too large");
+        out.assign(static_cast<std::size_t>(n), v);
+        return;
+    }
+    expect_char('(', "opening a list");
+    if (format_.binary && n > 0) {
+        const auto count = static_cast<std::size_t>(n);
+        const auto bytes = static_cast<std::size_t>(format_.label_bytes);
+        if (count > (text_.size() - i_) / bytes) fail("binary list of " + std::to_string(n) + " labels runs past the end of the file");
+        out.resize(count);
+        if (format_.label_bytes == static_cast<int>(sizeof(label))) {
+            read_binary(out.data(), count * bytes);
+        } else if (format_.label_bytes == 8) {
+            std::vector<std::int64_t> raw(count);
+            read_binary(raw.data(), count * 8);
+            for (std::size_t k = 0; k < count; ++k) {
+                if (raw[k] < std::numeric_limits<label>::min() || raw[k] > std::numeric_limits<label>::max()) fail("64-bit label does not fit a 32-bit build");
+                out[k] = static_cast<label>(raw[k]);
+            }
+        } else {
+            std::vector<std::int32_t> raw(count);
+            read_binary(raw.data(), count * 4);
+            out.assign(raw.begin(), raw.end());
+        }
+        expect_char(')', "closing a binary list");
+        return;
+    }
+    out.reserve(std::min(static_cast<std::size_t>(n), (text_.size() - i_) / 2 + 1));
+    while (true) {
+        skip_space_and_comments();
+        if (cur() == ')') {
+            advance();
+            break;
+        }
+        if (i_ >= text_.size()) fail("list not closed before the end of the file", "')'");
+        out.push_back(read_label_ascii());
+    }
+    if (static_cast<label>(out.size()) != n) {
+        fail("list has " + std::to_string(out.size()) + " items but its size says " + std::to_string(n), std::to_string(n) + " items");
+    }
+}
+
 void Lexer::read_label_list_list(std::vector<label>& offsets, std::vector<label>& items) {
     peeked_.reset();
     const label n = read_count();

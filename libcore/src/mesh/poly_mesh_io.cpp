@@ -31,19 +31,12 @@ OpenFile open_foam_file(const fs::path& p) {
     return f;
 }
 
-std::vector<label> to_labels(const NumericBlock& b, const OpenFile& f) {
-    std::vector<label> v(b.values.size());
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        const double x = b.values[i];
-        if (!(std::abs(x) <= 2147483647.0) || x != std::floor(x)) f.lex->fail("label " + format_scalar(x, 17) + " is not an integer label");
-        v[i] = static_cast<label>(x);
-    }
-    return v;
-}
 
 std::vector<label> read_label_file(const fs::path& p) {
     OpenFile f = open_foam_file(p);
-    return to_labels(*f.lex->read_numeric_list(1, true).block, f);
+    std::vector<label> v;
+    f.lex->read_labels(v);
+    return v;
 }
 
 std::vector<Vec3> read_points(const fs::path& p) {
@@ -58,8 +51,8 @@ void read_faces(const fs::path& p, std::vector<label>& offsets, std::vector<labe
     OpenFile f = open_foam_file(p);
     const std::string cls = f.header.get_or<std::string>("class", "faceList");
     if (cls == "faceCompactList") {
-        offsets = to_labels(*f.lex->read_numeric_list(1, true).block, f);
-        labels = to_labels(*f.lex->read_numeric_list(1, true).block, f);
+        f.lex->read_labels(offsets);
+        f.lex->read_labels(labels);
         if (offsets.empty() || offsets.back() != static_cast<label>(labels.size())) {
             f.lex->fail("faceCompactList offsets do not match the number of point labels");
         }

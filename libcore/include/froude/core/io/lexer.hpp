@@ -33,6 +33,8 @@ public:
     /// parenthesised when more than one) into a Block token. Used after `List<T>` and by readers
     /// that know the item type (polyMesh points, owner).
     Token read_numeric_list(int n_components, bool is_label);
+    /// Read a label list `N(...)`, `N{v}` or binary into `out` without an intermediate Block.
+    void read_labels(std::vector<label>& out);
     /// Read a faceList/labelListList: `N( k(a b c) ...)` -> offsets + flat labels.
     void read_label_list_list(std::vector<label>& offsets, std::vector<label>& items);
 

@@ -1,0 +1,38 @@
+"""Opens a Froude XDMF file in ParaView's XDMF3 reader (run with pvpython) and checks what ParaView
+sees: the cell count of the XDMF index, the field arrays of the first time, and the total cell
+volume computed by ParaView from the polyhedra against the volume checkMesh reported (relative
+tolerance 1e-9). Exits non-zero on any mismatch."""
+import pathlib
+import re
+import sys
+import xml.etree.ElementTree as ET
+
+from paraview import servermanager
+from paraview.simple import CellSize, IntegrateVariables, Xdmf3ReaderS
+
+xdmf = pathlib.Path(sys.argv[1])
+tree = ET.parse(xdmf)
+n_cells = int(tree.find(".//Topology").get("NumberOfElements"))
+fields = sorted({a.get("Name") for a in tree.iter("Attribute")})
+log = (xdmf.parent / "log.checkMesh").read_text()
+volume = float(re.search(r"Total volume = ([-\d.e+]+)", log).group(1))
+
+reader = Xdmf3ReaderS(FileName=[str(xdmf)])
+reader.UpdatePipeline()
+data = servermanager.Fetch(reader)
+block = data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data
+failures = []
+if block.GetNumberOfCells() != n_cells:
+    failures.append(f"ParaView reads {block.GetNumberOfCells()} cells, the XDMF has {n_cells}")
+arrays = sorted(block.GetCellData().GetArrayName(i) for i in range(block.GetCellData().GetNumberOfArrays()))
+if arrays != fields:
+    failures.append(f"ParaView reads cell arrays {arrays}, the XDMF has {fields}")
+sizes = IntegrateVariables(Input=CellSize(Input=reader, ComputeVolume=1))
+integrated = servermanager.Fetch(sizes)
+paraview_volume = integrated.GetCellData().GetArray("Volume").GetValue(0)
+if abs(paraview_volume - volume) > 1e-9 * abs(volume):
+    failures.append(f"ParaView's total cell volume {paraview_volume!r} differs from checkMesh's {volume!r}")
+print(f"{xdmf.name}: {block.GetNumberOfCells()} cells, arrays {arrays}, volume {paraview_volume!r} (checkMesh {volume!r})")
+for f in failures:
+    print("FAILED:", f)
+sys.exit(1 if failures else 0)
