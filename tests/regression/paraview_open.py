@@ -1,7 +1,7 @@
 """Opens a Froude XDMF file in ParaView's XDMF3 reader (run with pvpython) and checks what ParaView
 sees: the cell count of the XDMF index, the field arrays of the first time, and the total cell
 volume computed by ParaView from the polyhedra against the volume checkMesh reported (relative
-tolerance 1e-9). Exits non-zero on any mismatch."""
+tolerance 1e-5: checkMesh prints six significant digits). Exits non-zero on any mismatch."""
 import pathlib
 import re
 import sys
@@ -15,7 +15,7 @@ tree = ET.parse(xdmf)
 n_cells = int(tree.find(".//Topology").get("NumberOfElements"))
 fields = sorted({a.get("Name") for a in tree.iter("Attribute")})
 log = (xdmf.parent / "log.checkMesh").read_text()
-volume = float(re.search(r"Total volume = ([-\d.e+]+)", log).group(1))
+volume = float(re.search(r"Total volume = (\d+(?:\.\d+)?(?:e[-+]?\d+)?)", log).group(1))
 
 reader = Xdmf3ReaderS(FileName=[str(xdmf)])
 reader.UpdatePipeline()
@@ -30,7 +30,7 @@ if arrays != fields:
 sizes = IntegrateVariables(Input=CellSize(Input=reader, ComputeVolume=1))
 integrated = servermanager.Fetch(sizes)
 paraview_volume = integrated.GetCellData().GetArray("Volume").GetValue(0)
-if abs(paraview_volume - volume) > 1e-9 * abs(volume):
+if abs(paraview_volume - volume) > 1e-5 * abs(volume):  # checkMesh prints 6 digits
     failures.append(f"ParaView's total cell volume {paraview_volume!r} differs from checkMesh's {volume!r}")
 print(f"{xdmf.name}: {block.GetNumberOfCells()} cells, arrays {arrays}, volume {paraview_volume!r} (checkMesh {volume!r})")
 for f in failures:

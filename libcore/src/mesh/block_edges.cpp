@@ -63,17 +63,21 @@ private:
     std::vector<scalar> s_;
 };
 
-/// Catmull-Rom spline through the points, with uniform parameter per segment.
+/// Catmull-Rom spline through the points; each segment's share of the parameter is its share of
+/// the control polygon's length (as OpenFOAM's spline edge), end tangents by reflection.
 class SplineEdge final : public BlockEdge {
 public:
-    explicit SplineEdge(std::vector<Vec3> pts) : pts_(std::move(pts)) {}
+    explicit SplineEdge(std::vector<Vec3> pts) : pts_(std::move(pts)) {
+        s_.assign(pts_.size(), 0.0);
+        for (std::size_t i = 1; i < pts_.size(); ++i) s_[i] = s_[i - 1] + mag(pts_[i] - pts_[i - 1]);
+        for (auto& v : s_) v /= s_.back();
+    }
     Vec3 position(scalar lambda) const override {
         if (lambda <= 0) return pts_.front();
         if (lambda >= 1) return pts_.back();
-        const std::size_t n_seg = pts_.size() - 1;
-        const scalar x = lambda * static_cast<scalar>(n_seg);
-        const std::size_t seg = std::min(n_seg - 1, static_cast<std::size_t>(x));
-        const scalar t = x - static_cast<scalar>(seg);
+        std::size_t seg = 0;
+        while (seg + 2 < s_.size() && s_[seg + 1] < lambda) ++seg;
+        const scalar t = (lambda - s_[seg]) / (s_[seg + 1] - s_[seg]);
         const Vec3& p1 = pts_[seg];
         const Vec3& p2 = pts_[seg + 1];
         const Vec3 p0 = seg == 0 ? 2.0 * p1 - p2 : pts_[seg - 1];
@@ -85,6 +89,7 @@ public:
 
 private:
     std::vector<Vec3> pts_;
+    std::vector<scalar> s_;
 };
 
 }  // namespace

@@ -138,7 +138,7 @@ std::vector<CurvedEdgeSpec> read_edges(const Dict& dict, const std::vector<Vec3>
                 } else {
                     s.curve = make_arc_edge(a, cur.read_value<Vec3>(), b);
                 }
-            } else if (type == "polyLine" || type == "spline" || type == "simpleSpline" || type == "BSpline") {
+            } else if (type == "polyLine" || type == "spline") {
                 std::vector<Vec3> pts{a};
                 for (const Vec3& p : cur.read_list<Vec3>()) pts.push_back(p);
                 pts.push_back(b);
@@ -146,7 +146,7 @@ std::vector<CurvedEdgeSpec> read_edges(const Dict& dict, const std::vector<Vec3>
             } else if (type == "line") {
                 s.curve = make_polyline_edge({a, b});
             } else {
-                e->fail("unknown edge type '" + type + "'", {}, {"arc", "polyLine", "spline", "simpleSpline", "BSpline", "line"});
+                e->fail("unknown edge type '" + type + "'", {}, {"arc", "line", "polyLine", "spline"});
             }
         } catch (const NumericalError& err) {
             e->fail(std::string("bad ") + type + " edge " + std::to_string(s.v0) + "-" + std::to_string(s.v1) + ": " + err.what());

@@ -55,7 +55,8 @@ TEST(BlockMesh, CavityMatchesOpenFoam) { EXPECT_LT(compare_with_openfoam("cavity
 TEST(BlockMesh, DamBreakMatchesOpenFoam) { EXPECT_LT(compare_with_openfoam("damBreak"), 1e-14); }
 TEST(BlockMesh, MultiSectionGradingMatchesOpenFoam) { EXPECT_LT(compare_with_openfoam("graded"), 1e-12); }
 TEST(BlockMesh, TwoBlocksOldPatchesMatchOpenFoam) { EXPECT_LT(compare_with_openfoam("twoBlocks"), 1e-12); }
-TEST(BlockMesh, CurvedEdgesMatchOpenFoam) { EXPECT_LT(compare_with_openfoam("arcs"), 1e-6); }
+TEST(BlockMesh, CurvedEdgesMatchOpenFoam) { EXPECT_LT(compare_with_openfoam("arcs"), 1e-12); }
+TEST(BlockMesh, SplineEdgesMatchOpenFoam) { EXPECT_LT(compare_with_openfoam("splines"), 1e-12); }
 
 TEST(BlockMesh, GradingDivisions) {
     // Single section, expansion 4 over 3 cells: cell sizes 1 : 2 : 4.

@@ -1,5 +1,6 @@
 #pragma once
-// Curved block edges of blockMeshDict (`arc`, `polyLine`, `spline`/`simpleSpline`, `line`), each
+// Curved block edges of blockMeshDict (`arc`, `polyLine`, `spline`, `line`; OpenFOAM's BSpline,
+// bezier and projected edges are not implemented), each
 // a curve p(lambda), lambda in [0,1], from its start vertex to its end vertex; and the division of
 // an edge by OpenFOAM's grading descriptors (multi-section, geometric expansion per section).
 #include <memory>
