@@ -27,3 +27,6 @@ if(PVPYTHON)
                              DEPENDS tutorial_${name} TIMEOUT 300)
     endforeach()
 endif()
+
+add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
+set_tests_properties(install_tree PROPERTIES LABELS "regression" TIMEOUT 300)

@@ -1,5 +1,7 @@
 #include "froude/core/io/run_control.hpp"
 
+#include "froude/core/io/writer.hpp"
+
 namespace froude {
 
 namespace {
@@ -65,7 +67,28 @@ RunControl RunControl::from_dict(const Dict& d) {
     // Read by OpenFOAM for run-time re-reading; Froude reads dictionaries once.
     if (const Entry* e = d.find("runTimeModifiable")) e->get<bool>();
     if (const Entry* e = d.find("application")) e->get<std::string>();
+    // No function objects exist yet: every one asked for is listed, none is an error.
+    if (const Dict* functions = d.sub_or_null("functions")) {
+        for (std::size_t i = 0; i < functions->size(); ++i) {
+            const Entry& f = functions->entry(i);
+            std::string type = "?";
+            if (f.is_dict()) {
+                if (const Entry* t = f.dict().find("type")) type = write_tokens(t->tokens());
+                f.dict().mark_all_read();
+            }
+            f.mark_read();
+            c.unsupported_functions.push_back(f.key() + " (" + type + ")");
+        }
+    }
+    if (const Entry* libs = d.find("libs")) libs->mark_read();  // OpenFOAM shared libraries: not loadable here
     return c;
+}
+
+std::string RunControl::function_objects_warning() const {
+    if (unsupported_functions.empty()) return {};
+    std::string s = "warning: function objects not available in Froude yet, ignored:";
+    for (const auto& f : unsupported_functions) s += " " + f;
+    return s;
 }
 
 }  // namespace froude

@@ -87,3 +87,17 @@ TEST(Case, ListsTimeDirectoriesInOrder) {
     EXPECT_EQ(names, (std::vector<std::string>{"0", "1e-05", "0.5", "10"}));
     EXPECT_EQ(c.latest_time(), "10");
 }
+
+TEST(RunControl, UnsupportedFunctionObjectsAreOneWarning) {
+    const RunControl c = control(R"D(
+endTime 1; deltaT 0.1; writeInterval 1;
+libs ("libmyBCs.so");
+functions
+{
+    #includeFunc residuals(p, U)
+    forces1 { type forces; libs ("libforces.so"); patches (hull); }
+}
+)D");
+    EXPECT_EQ(c.function_objects_warning(),
+              "warning: function objects not available in Froude yet, ignored: residuals (residuals) forces1 (forces)");
+}

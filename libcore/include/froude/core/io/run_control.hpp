@@ -2,6 +2,7 @@
 // The run controls of system/controlDict (start/end, time step, write control, output format),
 // validated once with OpenFOAM's keys and choices.
 #include <string>
+#include <vector>
 
 #include "froude/core/io/dictionary.hpp"
 #include "froude/core/io/time_name.hpp"
@@ -30,7 +31,13 @@ struct RunControl {
     double max_co = 1;
     double max_delta_t = 1e300;
 
+    /// Function objects the controlDict asks for (functions { ... }, #includeFunc) that Froude
+    /// does not provide, as "name (type)"; the run warns about them once and goes on.
+    std::vector<std::string> unsupported_functions;
+
     static RunControl from_dict(const Dict& control_dict);
+    /// One warning line naming every unsupported function object, or "" if there is none.
+    std::string function_objects_warning() const;
     std::string time_name(double t) const { return froude::time_name(t, time_format, time_precision); }
 };
 

@@ -1,0 +1,50 @@
+#pragma once
+// The run log: OpenFOAM-like lines ("Time = 0.005", "DICPCG:  Solving for p, Initial residual =
+// ..."), and on a terminal a one-line progress display (simulated time, % of endTime, wall time,
+// ETA) redrawn in place; when the output is not a terminal only the plain lines are written.
+// Libraries return data; the run owns the Log and decides what is printed.
+#include <iosfwd>
+#include <string>
+
+namespace froude {
+
+/// One linear solve, as OpenFOAM reports it.
+struct SolveReport {
+    std::string solver;   ///< DICPCG, smoothSolver, GAMG, ...
+    std::string field;    ///< p, Ux, ...
+    double initial_residual = 0;
+    double final_residual = 0;
+    int iterations = 0;
+    bool converged = false;
+};
+
+/// "DICPCG:  Solving for p, Initial residual = 1, Final residual = 7.1e-07, No Iterations 35"
+std::string format_solve_line(const SolveReport& r);
+/// "12 s", "3 min 05 s", "2 h 07 min"
+std::string format_duration(double seconds);
+/// "t = 0.25 / 0.5 (50%)  wall 12 s  ETA 12 s": ETA from the wall time per simulated second so far.
+std::string format_progress(double time, double start_time, double end_time, double wall_seconds);
+
+class Log {
+public:
+    /// `terminal`: whether `out` is an interactive terminal (progress line shown).
+    Log(std::ostream& out, bool terminal);
+    /// Standard output, with the progress line when it is a terminal.
+    static Log standard();
+
+    /// A plain line (the progress line, if shown, is cleared first and redrawn by the next update).
+    void line(const std::string& text);
+    void solve(const SolveReport& r) { line(format_solve_line(r)); }
+    /// Redraws the progress line (terminal only).
+    void progress(double time, double start_time, double end_time, double wall_seconds);
+    /// Ends the progress line so that later output starts on a fresh line.
+    void finish_progress();
+    bool is_terminal() const { return terminal_; }
+
+private:
+    std::ostream& out_;
+    bool terminal_;
+    bool progress_shown_ = false;
+};
+
+}  // namespace froude
