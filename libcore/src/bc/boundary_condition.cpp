@@ -55,6 +55,13 @@ void BoundaryCondition<T>::init_values(const Dict& params, std::span<const T> ce
 }
 
 template <class T>
+void BoundaryCondition<T>::restore_values(std::span<const T> values) {
+    FROUDE_REQUIRE(values.size() == values_.size(), patch().name + ": " + std::to_string(values.size()) + " values for " +
+                                                        std::to_string(values_.size()) + " faces");
+    values_.assign(values.begin(), values.end());
+}
+
+template <class T>
 std::string BoundaryCondition<T>::write(int precision, bool binary) const {
     std::string s = write_dict_entries(params_, 2);
     std::string key = "value";

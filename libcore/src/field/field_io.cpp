@@ -6,6 +6,7 @@
 #include "froude/core/field/field_values.hpp"
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/writer.hpp"
+#include "froude/core/util/error.hpp"
 
 namespace froude {
 
@@ -41,12 +42,10 @@ std::string pad_key(const std::string& k) {
 
 }  // namespace
 
+/// A field from its cell values and a boundaryField dictionary.
 template <class T>
-VolField<T> vol_field_from_dict(const std::string& name, const Dict& file, const PolyMesh& mesh, const BcRegistries& bcs,
-                                const FieldReadOptions& opts) {
-    const DimensionSet dims = file.get<DimensionSet>("dimensions");
-    std::vector<T> cells = read_field_values<T>(file.at("internalField"), static_cast<std::size_t>(mesh.n_cells()));
-    const Dict& bf = file.sub("boundaryField");
+VolField<T> build_vol_field(const std::string& name, DimensionSet dims, std::vector<T> cells, const Dict& bf,
+                            const PolyMesh& mesh, const BcRegistries& bcs, const FieldReadOptions& opts) {
     const BcRegistry<T>& registry = bcs.get<T>();
     typename VolField<T>::Boundary boundary;
     std::vector<InputError> errors;
@@ -80,6 +79,36 @@ VolField<T> vol_field_from_dict(const std::string& name, const Dict& file, const
     if (errors.size() == 1) throw errors.front();
     if (!errors.empty()) throw InputErrors(std::move(errors));
     return VolField<T>(name, mesh, dims, std::move(cells), std::move(boundary));
+}
+
+template <class T>
+VolField<T> vol_field_from_dict(const std::string& name, const Dict& file, const PolyMesh& mesh, const BcRegistries& bcs,
+                                const FieldReadOptions& opts) {
+    const DimensionSet dims = file.get<DimensionSet>("dimensions");
+    std::vector<T> cells = read_field_values<T>(file.at("internalField"), static_cast<std::size_t>(mesh.n_cells()));
+    return build_vol_field<T>(name, dims, std::move(cells), file.sub("boundaryField"), mesh, bcs, opts);
+}
+
+template <class T>
+VolField<T> restore_vol_field(const FieldData& data, const PolyMesh& mesh, const BcRegistries& bcs, const FieldReadOptions& opts) {
+    constexpr int nc = n_components_v<T>;
+    FROUDE_REQUIRE(data.n_components == nc && data.values.size() == static_cast<std::size_t>(mesh.n_cells()) * nc,
+                   data.name + ": stored values do not fit a " + vol_field_class<T>() + " on this mesh");
+    auto unflatten = [](const std::vector<double>& v) {
+        std::vector<T> out(v.size() / nc);
+        std::memcpy(static_cast<void*>(out.data()), v.data(), v.size() * sizeof(double));
+        return out;
+    };
+    const Dict text = parse_dictionary("dimensions " + data.dimensions + ";\nboundaryField\n{\n" + data.boundary_text + "}\n",
+                                       "<" + data.name + " boundary conditions>");
+    VolField<T> f = build_vol_field<T>(data.name, text.get<DimensionSet>("dimensions"), unflatten(data.values),
+                                       text.sub("boundaryField"), mesh, bcs, opts);
+    for (const PatchData& p : data.patches) {
+        const label i = mesh.find_patch(p.name);
+        FROUDE_REQUIRE(i >= 0, "stored patch " + p.name + " is not in the mesh");
+        f.boundary(static_cast<std::size_t>(i)).restore_values(unflatten(p.values));
+    }
+    return f;
 }
 
 template <class T>
@@ -160,7 +189,8 @@ std::string write_field_data(const FieldData& d, const std::string& time_name, i
     template VolField<T> read_vol_field<T>(const std::filesystem::path&, const PolyMesh&, const BcRegistries&,     \
                                            const ParseOptions&, const FieldReadOptions&);                         \
     template std::string write_vol_field<T>(const VolField<T>&, const std::string&, int, bool);                   \
-    template FieldData to_field_data<T>(const VolField<T>&, int);
+    template FieldData to_field_data<T>(const VolField<T>&, int);                                                  \
+    template VolField<T> restore_vol_field<T>(const FieldData&, const PolyMesh&, const BcRegistries&, const FieldReadOptions&);
 FROUDE_INSTANTIATE(scalar)
 FROUDE_INSTANTIATE(Vec3)
 FROUDE_INSTANTIATE(SymmTensor)

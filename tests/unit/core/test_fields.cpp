@@ -326,3 +326,30 @@ TEST(FieldIO, Hdf5WriteKilledBeforeRenameKeepsPreviousTime) {
     for (const auto& e : std::filesystem::directory_iterator(dir / "froude"))
         EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }
+
+TEST(FieldIO, RestartRestoresFieldsBitForBit) {
+    const PolyMesh mesh = channel();
+    auto U = field_from<Vec3>(R"D(
+dimensions [0 1 -1 0 0 0 0];
+internalField nonuniform List<vector> 8((0.1 0.2 0.3) (1e-7 2 3) (0.333333333333333 1 2) (3 -1 2) (1 1 1) (2 2 2) (-1 0 4) (0 3 1));
+boundaryField {
+    inlet { type uniformFixedValue; uniformValue table ((0 (0 0 0)) (1 (0.3 0 0))); }
+    outlet { type inletOutlet; inletValue uniform (0 0 0); }
+    walls { type slip; }
+    frontAndBack { type empty; }
+}
+)D", mesh, "U");
+    U.correct_boundary({0.7, 0.1, {}});
+    const auto dir = std::filesystem::temp_directory_path() / "froude_restart";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    write_time_h5(mesh, dir, TimeData{0.7, "0.7", {to_field_data(U, 17)}});
+    const TimeData back = read_time_h5(dir / "froude" / "0.7.h5");
+    const auto R = restore_vol_field<Vec3>(back.fields[0], mesh, registries());
+    for (std::size_t c = 0; c < U.cells().size(); ++c) EXPECT_EQ(R.cells()[c], U.cells()[c]);
+    for (std::size_t p = 0; p < U.n_patches(); ++p) {
+        EXPECT_EQ(R.boundary(p).type(), U.boundary(p).type());
+        for (std::size_t i = 0; i < U.boundary(p).size(); ++i) EXPECT_EQ(R.boundary(p).values()[i], U.boundary(p).values()[i]);
+    }
+    EXPECT_EQ(R.boundary(0).values()[0], Vec3(0.21, 0, 0));
+}

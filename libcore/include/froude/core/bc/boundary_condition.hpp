@@ -49,6 +49,9 @@ public:
     virtual BcCoeffs<T> value_coeffs() const = 0;
     virtual BcCoeffs<T> gradient_coeffs() const = 0;
 
+    /// Sets the face values saved by an earlier run (restart); sizes must match.
+    void restore_values(std::span<const T> values);
+
     /// The boundaryField entries of this patch, values included, in OpenFOAM syntax.
     virtual std::string write(int precision, bool binary) const;
 

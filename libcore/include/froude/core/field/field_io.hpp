@@ -39,6 +39,12 @@ std::string write_vol_field(const VolField<T>& field, const std::string& time_na
 template <class T>
 FieldData to_field_data(const VolField<T>& field, int precision);
 
+/// Rebuilds a field saved with to_field_data (read back with read_time_h5) exactly: cell and
+/// patch values bit for bit, boundary conditions from their stored text. Used for restart.
+template <class T>
+VolField<T> restore_vol_field(const FieldData& data, const PolyMesh& mesh, const BcRegistries& bcs,
+                              const FieldReadOptions& opts = {});
+
 /// The field class named in a field file's header ("" if the file has none).
 std::string field_file_class(const std::filesystem::path& file);
 
