@@ -74,23 +74,47 @@ MeshCheckReport check_mesh(const PolyMesh& mesh, const MeshCheckLimits& lim) {
             r.bb_max[d] = std::max(r.bb_max[d], pts[p][d]);
         }
     }
-    // Solution directions: those not normal to empty patches.
+    // Solution directions: those with no component of the empty patches' area vectors
+    // (OpenFOAM: sum of |Sf| components over empty faces, normalised, above 1e-6 removes it).
     Vec3 empty_dirs{};
     for (const Patch& p : mesh.patches()) {
         if (p.type != "empty") continue;
         for (label f = p.start; f < p.start + p.size; ++f) {
-            const Vec3 n = sf[static_cast<std::size_t>(f)] / (mag(sf[static_cast<std::size_t>(f)]) + root_vsmall);
-            for (int d = 0; d < 3; ++d) empty_dirs[d] += std::abs(n[d]);
+            for (int d = 0; d < 3; ++d) empty_dirs[d] += std::abs(sf[static_cast<std::size_t>(f)][d]);
         }
     }
-    const double sum_empty = empty_dirs.x() + empty_dirs.y() + empty_dirs.z();
+    const double mag_empty = mag(empty_dirs);
     r.n_solution_dirs = 0;
     for (int d = 0; d < 3; ++d) {
-        r.solution_dirs[static_cast<std::size_t>(d)] = !(sum_empty > 0 && empty_dirs[d] / sum_empty > 1e-3);
+        r.solution_dirs[static_cast<std::size_t>(d)] = !(mag_empty > 0 && empty_dirs[d] / mag_empty > 1e-6);
         r.n_solution_dirs += r.solution_dirs[static_cast<std::size_t>(d)];
+    }
+    // In a 1-D or 2-D mesh every edge must lie along solution directions only or along the empty
+    // direction only.
+    if (r.n_solution_dirs < 3) {
+        std::vector<std::pair<label, label>> bad;
+        for (label f = 0; f < mesh.n_faces(); ++f) {
+            const auto fp = mesh.face(f);
+            for (std::size_t i = 0; i < fp.size(); ++i) {
+                const label p0 = fp[i], p1 = fp[(i + 1) % fp.size()];
+                if (p0 >= p1) continue;
+                Vec3 d = pts[static_cast<std::size_t>(p1)] - pts[static_cast<std::size_t>(p0)];
+                const double md = mag(d);
+                if (md <= root_vsmall) continue;
+                d /= md;
+                int n_empty = 0, n_solved = 0;
+                for (int c = 0; c < 3; ++c) {
+                    if (std::abs(d[c]) > 1e-6) (r.solution_dirs[static_cast<std::size_t>(c)] ? n_solved : n_empty)++;
+                }
+                if (n_empty > 1 || (n_empty == 1 && n_solved > 0)) bad.emplace_back(p0, p1);
+            }
+        }
+        std::sort(bad.begin(), bad.end());
+        r.n_misaligned_edges = static_cast<label>(std::unique(bad.begin(), bad.end()) - bad.begin());
     }
 
     // Closedness: boundary openness; per-cell openness and aspect ratio.
+    r.aspect_ratio = {-1e300, -1};  // as OpenFOAM: -1 is reported for a mesh with no solution direction
     Vec3 sum_b{}, sum_mag_b{};
     for (std::size_t f = ni; f < nf; ++f) {
         sum_b += sf[f];
@@ -190,6 +214,7 @@ MeshCheckReport check_mesh(const PolyMesh& mesh, const MeshCheckLimits& lim) {
     if (r.n_wrong_non_orthogonal) fail(std::to_string(r.n_wrong_non_orthogonal) + " faces over 90 degrees non-orthogonal (inverted), worst face " + std::to_string(r.non_orthogonality.where));
     if (r.n_wrong_pyramids) fail(std::to_string(r.n_wrong_pyramids) + " incorrectly oriented face pyramids");
     if (r.n_skew_faces) fail(std::to_string(r.n_skew_faces) + " faces with skewness over " + format_scalar(lim.skewness, 6) + ", worst face " + std::to_string(r.skewness.where) + " (" + format_scalar(r.skewness.value, 6) + ")");
+    if (r.n_misaligned_edges) fail(std::to_string(r.n_misaligned_edges) + " edges not aligned with or perpendicular to the solution directions (a 2-D mesh must be one cell thick and extruded straight)");
     if (r.n_not_upper_triangular) fail(std::to_string(r.n_not_upper_triangular) + " internal faces with owner >= neighbour (not upper-triangular)");
     return r;
 }
@@ -228,7 +253,15 @@ std::string format_check_report(const PolyMesh& mesh, const MeshCheckReport& r) 
     os << "\nChecking geometry...\n"
        << "    Overall domain bounding box " << vec_str(r.bb_min) << " " << vec_str(r.bb_max) << "\n"
        << "    Mesh has " << r.n_solution_dirs << " solution (non-empty) directions (" << r.solution_dirs[0] << " "
-       << r.solution_dirs[1] << " " << r.solution_dirs[2] << ")\n"
+       << r.solution_dirs[1] << " " << r.solution_dirs[2] << ")\n";
+    if (r.n_solution_dirs < 3) {
+        if (r.n_misaligned_edges) {
+            os << " ***Number of edges not aligned with or perpendicular to non-empty directions: " << r.n_misaligned_edges << "\n";
+        } else {
+            os << "    All edges aligned with or perpendicular to non-empty directions.\n";
+        }
+    }
+    os
        << "    Boundary openness " << vec_str(r.boundary_openness) << " OK.\n"
        << "    Max cell openness = " << format_scalar(r.cell_openness.value, 6) << (r.n_open_cells ? " ***open cells" : " OK") << ".\n"
        << "    Max aspect ratio = " << format_scalar(r.aspect_ratio.value, 6) << (r.n_high_aspect ? " ***high aspect ratio cells" : " OK") << ".\n"

@@ -130,6 +130,9 @@ void expect_checkmesh_figures(const std::string& name) {
     near(r.total_volume, figure(log, R"(Total volume = ([-\d.e+]+))"), 1e-12);
     near(r.min_face_area.value, figure(log, R"(Minimum face area = ([-\d.e+]+))"), 1e-12);
     EXPECT_EQ(r.ok(), log.find("Mesh OK.") != std::string::npos);
+    std::smatch m;
+    const bool misaligned = std::regex_search(log, m, std::regex(R"(not aligned with or perpendicular to non-empty directions: (\d+))"));
+    EXPECT_EQ(r.n_misaligned_edges, misaligned ? std::stoi(m[1].str()) : 0);
 }
 
 }  // namespace
@@ -138,3 +141,5 @@ TEST(CheckMesh, SkewedGradedBlockMatchesOpenFoamFigures) { expect_checkmesh_figu
 TEST(CheckMesh, CurvedBlockMatchesOpenFoamFigures) { expect_checkmesh_figures("arcs"); }
 TEST(CheckMesh, DamBreakMatchesOpenFoamFigures) { expect_checkmesh_figures("damBreak"); }
 TEST(CheckMesh, TwoBlocksMatchOpenFoamFigures) { expect_checkmesh_figures("twoBlocks"); }
+TEST(CheckMesh, CavityMatchesOpenFoamFigures) { expect_checkmesh_figures("cavity"); }
+TEST(CheckMesh, Misaligned2dMeshFailsAsInOpenFoam) { expect_checkmesh_figures("arcs2d"); }

@@ -2,7 +2,8 @@
 // Mesh statistics and quality, with OpenFOAM's checkMesh definitions and thresholds: boundary and
 // cell openness (closedness), aspect ratio, face areas, cell volumes, non-orthogonality (angle
 // between the owner-neighbour vector and the face normal), face pyramids, skewness (distance of
-// the face centre from the owner-neighbour line, normalised), upper-triangular face order.
+// the face centre from the owner-neighbour line, normalised), edge alignment of 1-D/2-D meshes,
+// upper-triangular face order.
 #include <array>
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@ struct MeshCheckReport {
     double max_face_area = 0, max_volume = 0, total_volume = 0;
     label n_negative_volumes = 0, n_wrong_pyramids = 0, n_skew_faces = 0, n_open_cells = 0, n_high_aspect = 0;
     label n_not_upper_triangular = 0, n_unused_points = 0;
+    label n_misaligned_edges = 0;  ///< 1-D/2-D meshes: edges mixing solved and empty directions
     std::vector<std::string> failures;  ///< one line per failed check, naming the worst cells
     bool ok() const { return failures.empty(); }
 };
