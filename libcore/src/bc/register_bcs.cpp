@@ -9,32 +9,42 @@
 #include "froude/core/bc/symmetry.hpp"
 #include "froude/core/bc/uniform_fixed_value.hpp"
 #include "froude/core/bc/zero_gradient.hpp"
+#include "froude/core/util/param_schema.hpp"
 
 namespace froude {
 
 namespace {
 
 template <template <class> class Bc, class T>
-void add(BcRegistry<T>& r, const std::string& name, std::string summary) {
+void add(BcRegistry<T>& r, const std::string& name, ParamSchema schema) {
     r.add(name,
           [](const PolyMesh& m, label p, const Dict& d, std::span<const T> cells) -> std::unique_ptr<BoundaryCondition<T>> {
               return std::make_unique<Bc<T>>(m, p, d, cells);
           },
-          std::move(summary));
+          std::move(schema));
+}
+
+/// `value`, which most conditions accept as the initial face values.
+ParamSchema with_value(ParamSchema s, const char* help = "initial face values (default: the cells' values)") {
+    return s.optional("value", ParamKind::field, "cell values", help);
 }
 
 template <class T>
 void register_for(BcRegistry<T>& r) {
-    add<FixedValue, T>(r, "fixedValue", "prescribed face value `value`");
-    add<ZeroGradient, T>(r, "zeroGradient", "zero normal gradient");
-    add<FixedGradient, T>(r, "fixedGradient", "prescribed normal gradient `gradient`");
-    add<Calculated, T>(r, "calculated", "value set by the code (derived fields)");
-    add<Empty, T>(r, "empty", "not solved in the patch-normal direction (2-D)");
-    add<Symmetry, T>(r, "symmetry", "mirror condition: normal component removed");
-    add<Symmetry, T>(r, "symmetryPlane", "mirror condition on a plane patch");
-    add<Symmetry, T>(r, "slip", "tangential slip: normal component removed");
-    add<InletOutlet, T>(r, "inletOutlet", "inletValue where phi < 0, zero gradient otherwise");
-    add<UniformFixedValue, T>(r, "uniformFixedValue", "fixed value from a function of time `uniformValue`");
+    add<FixedValue, T>(r, "fixedValue", ParamSchema("fixedValue", "prescribed face value").required("value", ParamKind::field, "the face values"));
+    add<ZeroGradient, T>(r, "zeroGradient", with_value(ParamSchema("zeroGradient", "zero normal gradient: face value = cell value")));
+    add<FixedGradient, T>(r, "fixedGradient", with_value(ParamSchema("fixedGradient", "prescribed normal gradient")
+                                                              .required("gradient", ParamKind::field, "normal gradient, per unit length")));
+    add<Calculated, T>(r, "calculated", with_value(ParamSchema("calculated", "face values set by the code (derived fields)")));
+    add<Empty, T>(r, "empty", with_value(ParamSchema("empty", "not solved in the patch-normal direction (2-D, 1-D)")));
+    add<Symmetry, T>(r, "symmetry", with_value(ParamSchema("symmetry", "mirror condition: normal component removed")));
+    add<Symmetry, T>(r, "symmetryPlane", with_value(ParamSchema("symmetryPlane", "mirror condition on a plane patch")));
+    add<Symmetry, T>(r, "slip", with_value(ParamSchema("slip", "tangential slip: normal component removed")));
+    add<InletOutlet, T>(r, "inletOutlet", with_value(ParamSchema("inletOutlet", "inletValue where the flux enters, zero gradient where it leaves")
+                                                          .required("inletValue", ParamKind::field, "value on inflow faces")
+                                                          .optional("phi", ParamKind::word, "phi", "name of the flux field")));
+    add<UniformFixedValue, T>(r, "uniformFixedValue", with_value(ParamSchema("uniformFixedValue", "uniform fixed value, a function of time")
+                                                                      .required("uniformValue", ParamKind::function1, "the value at time t")));
 }
 
 }  // namespace
@@ -48,7 +58,7 @@ void register_bcs(BcRegistries& r) {
                      [](const PolyMesh& m, label p, const Dict& d, std::span<const Vec3> cells) -> std::unique_ptr<BoundaryCondition<Vec3>> {
                          return std::make_unique<NoSlip>(m, p, d, cells);
                      },
-                     "zero velocity on a wall");
+                     with_value(ParamSchema("noSlip", "zero velocity on a wall")));
 }
 
 }  // namespace froude

@@ -70,7 +70,7 @@ VolField<T> build_vol_field(const std::string& name, DimensionSet dims, std::vec
             if (opts.keep_unknown_bcs && !registry.contains(type)) {
                 boundary.push_back(std::make_unique<Generic<T>>(mesh, static_cast<label>(p), pd, cells));
             } else {
-                boundary.push_back(registry.create(type, pd.at("type"), mesh, static_cast<label>(p), pd, cells));
+                boundary.push_back(registry.create_checked(type, pd.at("type"), pd, mesh, static_cast<label>(p), pd, cells));
             }
         } catch (const InputError& err) {
             errors.push_back(err);

@@ -353,3 +353,27 @@ boundaryField {
     }
     EXPECT_EQ(R.boundary(0).values()[0], Vec3(0.21, 0, 0));
 }
+
+TEST(BoundaryConditions, SchemaReportsMissingAndMistypedParameters) {
+    const PolyMesh mesh = channel();
+    const std::string m = error_of([&] {
+        field_from<scalar>("dimensions [0 0 0 0 0 0 0];\ninternalField uniform 0;\nboundaryField {\n"
+                           "  inlet { type fixedValue; }\n  outlet { type fixedGradient; gradient abc; }\n"
+                           "  walls { type inletOutlet; }\n  frontAndBack { type empty; } }",
+                           mesh, "p");
+    });
+    EXPECT_NE(m.find("0/p:4:3: fixedValue needs 'value' (field: the face values)"), std::string::npos) << m;
+    EXPECT_NE(m.find("0/p:5:41: bad value for 'gradient'"), std::string::npos) << m;
+    EXPECT_NE(m.find("expected 'uniform value' or 'nonuniform List<...> N(...)', found 'abc'"), std::string::npos) << m;
+    EXPECT_NE(m.find("inletOutlet needs 'inletValue'"), std::string::npos) << m;
+}
+
+TEST(BoundaryConditions, EveryConditionDeclaresItsParameters) {
+    BcRegistries r;
+    register_bcs(r);
+    for (const auto& name : r.vector_bcs.names()) {
+        EXPECT_EQ(r.vector_bcs.schema(name).model(), name);
+        EXPECT_FALSE(r.vector_bcs.schema(name).summary().empty()) << name;
+    }
+    EXPECT_EQ(r.scalar_bcs.schema("fixedValue").help_text(), "fixedValue: prescribed face value\n  value           (field, required) the face values\n");
+}

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "froude/core/io/dictionary.hpp"
+#include "froude/core/util/param_schema.hpp"
 
 namespace froude {
 
@@ -19,9 +20,9 @@ public:
 
     explicit Registry(std::string what) : what_(std::move(what)) {}
 
-    void add(const std::string& name, Factory factory, std::string summary) {
+    void add(const std::string& name, Factory factory, ParamSchema schema) {
         FROUDE_REQUIRE(!entries_.count(name), what_ + " '" + name + "' registered twice");
-        entries_.emplace(name, Item{std::move(factory), std::move(summary)});
+        entries_.emplace(name, Item{std::move(factory), std::move(schema)});
     }
     bool contains(const std::string& name) const { return entries_.count(name) > 0; }
     std::vector<std::string> names() const {
@@ -29,10 +30,28 @@ public:
         for (const auto& [k, v] : entries_) n.push_back(k);
         return n;
     }
-    const std::string& summary(const std::string& name) const { return entries_.at(name).summary; }
+    const std::string& what() const { return what_; }
+    /// The parameters the named model declares (precondition: contains(name)).
+    const ParamSchema& schema(const std::string& name) const { return entries_.at(name).schema; }
 
     /// Builds the named model; `where` (the entry that named it) locates the error otherwise.
     std::unique_ptr<Base> create(const std::string& name, const Entry& where, Args... args) const {
+        return find(name, where).factory(std::forward<Args>(args)...);
+    }
+    /// As create(), first checking `params` against the model's schema.
+    std::unique_ptr<Base> create_checked(const std::string& name, const Entry& where, const Dict& params, Args... args) const {
+        const Item& item = find(name, where);
+        item.schema.validate(params);
+        return item.factory(std::forward<Args>(args)...);
+    }
+
+private:
+    struct Item {
+        Factory factory;
+        ParamSchema schema;
+    };
+
+    const Item& find(const std::string& name, const Entry& where) const {
         auto it = entries_.find(name);
         if (it == entries_.end()) {
             const std::string guess = did_you_mean(name, names());
@@ -45,14 +64,9 @@ public:
             if (!guess.empty()) info.hint = "did you mean '" + guess + "'?";
             throw InputError(std::move(info));
         }
-        return it->second.factory(std::forward<Args>(args)...);
+        return it->second;
     }
 
-private:
-    struct Item {
-        Factory factory;
-        std::string summary;
-    };
     std::string what_;
     std::map<std::string, Item> entries_;
 };
