@@ -7,10 +7,12 @@ namespace froude {
 
 template <class T>
 BoundaryCondition<T>::BoundaryCondition(const PolyMesh& mesh, label patch, const Dict& params)
-    : mesh_(mesh), patch_(patch), values_(static_cast<std::size_t>(mesh.patches()[static_cast<std::size_t>(patch)].size)),
+    : mesh_(mesh),
+      patch_(patch),
+      type_(params.get<std::string>("type")),
+      values_(static_cast<std::size_t>(mesh.patches()[static_cast<std::size_t>(patch)].size)),
       params_(params.clone()) {
     params_.remove("value");
-    params.find("type");  // read by the factory
 }
 
 template <class T>

@@ -6,7 +6,7 @@ namespace froude {
 
 template <class T>
 Calculated<T>::Calculated(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    : BoundaryCondition<T>(mesh, patch, params) {
     this->init_values(params, cells, false);
 }
 

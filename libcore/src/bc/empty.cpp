@@ -7,7 +7,7 @@ namespace froude {
 
 template <class T>
 Empty<T>::Empty(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    : BoundaryCondition<T>(mesh, patch, params) {
     if (this->patch().type != "empty") {
         params.at("type").fail("boundary condition 'empty' on patch '" + this->patch().name + "' of type '" +
                                    this->patch().type + "'",

@@ -7,7 +7,7 @@ namespace froude {
 
 template <class T>
 FixedGradient<T>::FixedGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    : BoundaryCondition<T>(mesh, patch, params) {
     gradient_ = read_field_values<T>(params.at("gradient"), this->size());
     this->params_.remove("gradient");
     evaluate(cells, {});

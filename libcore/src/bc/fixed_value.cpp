@@ -6,9 +6,9 @@ namespace froude {
 
 template <class T>
 FixedValue<T>::FixedValue(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    : BoundaryCondition<T>(mesh, patch, params) {
     // Derived conditions compute their value; fixedValue itself needs it from the file.
-    this->init_values(params, cells, type_ == "fixedValue");
+    this->init_values(params, cells, this->type_ == "fixedValue");
 }
 
 template <class T>

@@ -6,7 +6,7 @@ namespace froude {
 
 template <class T>
 Generic<T>::Generic(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    : BoundaryCondition<T>(mesh, patch, params) {
     this->params_.mark_all_read();
     params.mark_all_read();
     this->init_values(params, cells, false);
@@ -14,7 +14,7 @@ Generic<T>::Generic(const PolyMesh& mesh, label patch, const Dict& params, std::
 
 template <class T>
 BcCoeffs<T> Generic<T>::value_coeffs() const {
-    throw ContractError("boundary condition '" + type_ + "' on patch " + this->patch().name +
+    throw ContractError("boundary condition '" + this->type_ + "' on patch " + this->patch().name +
                         " is not implemented by Froude (kept only for conversion)");
 }
 

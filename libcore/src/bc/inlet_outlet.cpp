@@ -7,7 +7,7 @@ namespace froude {
 
 template <class T>
 InletOutlet<T>::InletOutlet(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    : BoundaryCondition<T>(mesh, patch, params) {
     inlet_value_ = read_field_values<T>(params.at("inletValue"), this->size());
     if (const Entry* phi = params.find("phi")) phi->get<std::string>();  // flux name; the context supplies it
     fraction_.assign(this->size(), 0.0);  // as OpenFOAM: zero gradient until a flux is known

@@ -70,7 +70,7 @@ T transform_diag(const Vec3& n) {
 
 template <class T>
 Symmetry<T>::Symmetry(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    : BoundaryCondition<T>(mesh, patch, params) {
     evaluate(cells, {});
 }
 

@@ -7,7 +7,7 @@ namespace froude {
 
 template <class T>
 ZeroGradient<T>::ZeroGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params), type_(params.get<std::string>("type")) {
+    : BoundaryCondition<T>(mesh, patch, params) {
     this->values_ = this->patch_internal(cells);
 }
 

@@ -315,6 +315,16 @@ void Lexer::read_binary(void* dst, std::size_t bytes) {
     i_ += bytes;
 }
 
+bool Lexer::next_list_item() {
+    skip_space_and_comments();
+    if (cur() == ')') {
+        advance();
+        return false;
+    }
+    if (i_ >= text_.size()) fail("list not closed before the end of the file", "')'");
+    return true;
+}
+
 Token Lexer::read_numeric_list(int n_components, bool is_label) {
     peeked_.reset();
     skip_space_and_comments();
@@ -378,13 +388,7 @@ Token Lexer::read_numeric_list_after_count(ListItemType type, label n) {
     // Each ASCII item takes at least two characters: never reserve more than the text can hold.
     if (n >= 0) block->values.reserve(std::min(static_cast<std::size_t>(n) * nc, (text_.size() - i_) / 2 + 1));
     label count = 0;
-    while (true) {
-        skip_space_and_comments();
-        if (cur() == ')') {
-            advance();
-            break;
-        }
-        if (i_ >= text_.size()) fail("list not closed before the end of the file", "')'");
+    while (next_list_item()) {
         if (nc > 1) {
             expect_char('(', "opening a list item");
             for (std::size_t k = 0; k < nc; ++k) block->values.push_back(read_number_ascii());
@@ -439,13 +443,7 @@ void Lexer::read_labels(std::vector<label>& out) {
         return;
     }
     out.reserve(std::min(static_cast<std::size_t>(n), (text_.size() - i_) / 2 + 1));
-    while (true) {
-        skip_space_and_comments();
-        if (cur() == ')') {
-            advance();
-            break;
-        }
-        if (i_ >= text_.size()) fail("list not closed before the end of the file", "')'");
+    while (next_list_item()) {
         out.push_back(read_label_ascii());
     }
     if (static_cast<label>(out.size()) != n) {

@@ -41,14 +41,18 @@ private:
     scalar radius_ = 0, angle_ = 0;
 };
 
+/// Cumulative length of the polygon through `pts`, as fractions of its total (0 ... 1).
+std::vector<scalar> chord_fractions(const std::vector<Vec3>& pts) {
+    std::vector<scalar> s(pts.size(), 0.0);
+    for (std::size_t i = 1; i < pts.size(); ++i) s[i] = s[i - 1] + mag(pts[i] - pts[i - 1]);
+    for (auto& v : s) v /= s.back();
+    return s;
+}
+
 /// Piecewise-linear curve parametrised by arc length.
 class PolyLineEdge final : public BlockEdge {
 public:
-    explicit PolyLineEdge(std::vector<Vec3> pts) : pts_(std::move(pts)) {
-        s_.assign(pts_.size(), 0.0);
-        for (std::size_t i = 1; i < pts_.size(); ++i) s_[i] = s_[i - 1] + mag(pts_[i] - pts_[i - 1]);
-        for (auto& v : s_) v /= s_.back();
-    }
+    explicit PolyLineEdge(std::vector<Vec3> pts) : pts_(std::move(pts)), s_(chord_fractions(pts_)) {}
     Vec3 position(scalar lambda) const override {
         if (lambda <= 0) return pts_.front();
         if (lambda >= 1) return pts_.back();
@@ -67,11 +71,7 @@ private:
 /// the control polygon's length (as OpenFOAM's spline edge), end tangents by reflection.
 class SplineEdge final : public BlockEdge {
 public:
-    explicit SplineEdge(std::vector<Vec3> pts) : pts_(std::move(pts)) {
-        s_.assign(pts_.size(), 0.0);
-        for (std::size_t i = 1; i < pts_.size(); ++i) s_[i] = s_[i - 1] + mag(pts_[i] - pts_[i - 1]);
-        for (auto& v : s_) v /= s_.back();
-    }
+    explicit SplineEdge(std::vector<Vec3> pts) : pts_(std::move(pts)), s_(chord_fractions(pts_)) {}
     Vec3 position(scalar lambda) const override {
         if (lambda <= 0) return pts_.front();
         if (lambda >= 1) return pts_.back();

@@ -38,7 +38,8 @@ public:
     BoundaryCondition(const BoundaryCondition&) = delete;
     BoundaryCondition& operator=(const BoundaryCondition&) = delete;
 
-    virtual std::string type() const = 0;
+    /// The type named in the dictionary (one class may serve several names: symmetry, slip).
+    const std::string& type() const { return type_; }
     const Patch& patch() const { return mesh_.patches()[static_cast<std::size_t>(patch_)]; }
     label patch_index() const { return patch_; }
     std::size_t size() const { return values_.size(); }
@@ -66,6 +67,7 @@ protected:
 
     const PolyMesh& mesh_;
     label patch_;
+    std::string type_;
     std::vector<T> values_;
     Dict params_;  ///< the input entries except `value`
 

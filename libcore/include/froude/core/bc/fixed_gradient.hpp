@@ -8,14 +8,12 @@ template <class T>
 class FixedGradient : public BoundaryCondition<T> {
 public:
     FixedGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells);
-    std::string type() const override { return type_; }
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
     std::string write(int precision, bool binary) const override;
 
 protected:
-    std::string type_;
     std::vector<T> gradient_;
 };
 

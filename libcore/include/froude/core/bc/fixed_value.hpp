@@ -8,13 +8,10 @@ template <class T>
 class FixedValue : public BoundaryCondition<T> {
 public:
     FixedValue(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells);
-    std::string type() const override { return type_; }
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
 
-protected:
-    std::string type_;
 };
 
 extern template class FixedValue<scalar>;

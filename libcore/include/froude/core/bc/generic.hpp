@@ -10,13 +10,10 @@ template <class T>
 class Generic : public BoundaryCondition<T> {
 public:
     Generic(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells);
-    std::string type() const override { return type_; }
     void evaluate(std::span<const T>, const BcContext&) override {}
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
 
-private:
-    std::string type_;
 };
 
 extern template class Generic<scalar>;

@@ -9,13 +9,11 @@ template <class T>
 class InletOutlet : public BoundaryCondition<T> {
 public:
     InletOutlet(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells);
-    std::string type() const override { return type_; }
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
 
 protected:
-    std::string type_;
     std::vector<T> inlet_value_;
     std::vector<scalar> fraction_;  ///< 1 where inflow, 0 where outflow
 };

@@ -10,13 +10,11 @@ template <class T>
 class Symmetry : public BoundaryCondition<T> {
 public:
     Symmetry(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells);
-    std::string type() const override { return type_; }
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
 
 protected:
-    std::string type_;
     std::vector<T> internal_;  ///< owner values at the last evaluate
 };
 

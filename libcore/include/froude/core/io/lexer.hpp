@@ -54,6 +54,8 @@ private:
     std::optional<Token> try_block_after(const Token& tok);
     Token read_numeric_list_after_count(ListItemType type, label n);
     double read_number_ascii();
+    /// Inside a list: false (and the ')' consumed) at its end; true when an item follows.
+    bool next_list_item();
     label read_count();
     label read_label_ascii();
     void expect_char(char c, const char* what);
