@@ -30,3 +30,11 @@ endif()
 
 add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
 set_tests_properties(install_tree PROPERTIES LABELS "regression" TIMEOUT 300)
+
+# With OpenFOAM installed (scripts/install-deps --openfoam), OpenFOAM must read Froude's output.
+find_program(OPENFOAM_SETFIELDS setFields PATHS /usr/bin NO_DEFAULT_PATH)
+if(OPENFOAM_SETFIELDS AND EXISTS /usr/share/openfoam/etc/bashrc)
+    add_test(NAME openfoam_reads_froude
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam_reads_froude.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/openfoam)
+    set_tests_properties(openfoam_reads_froude PROPERTIES LABELS "regression;openfoam" TIMEOUT 300)
+endif()

@@ -22,10 +22,13 @@ int main(int argc, char** argv) {
         const froude::Dict& dict = run.dict(dict_path);
         froude::MeshWriteOptions opts;
         if (run.has_file("system/controlDict")) {
+            // Validated as a solver would; blockMesh uses only the output format.
             const froude::Dict& control = run.dict("system/controlDict");
-            opts.binary = control.get_choice_or("writeFormat", {"ascii", "binary"}, "ascii") == "binary";
-            opts.precision = control.get_or<froude::label>("writePrecision", 6);
-            control.mark_all_read();  // blockMesh needs only the output format
+            const auto rc = froude::RunControl::from_dict(control);
+            opts.binary = rc.write_binary;
+            opts.precision = rc.write_precision;
+            opts.compress = rc.write_compression;
+            control.mark_all_read();
         }
         const froude::PolyMesh mesh = froude::block_mesh(dict);
         const std::string unread = run.unread_report();
