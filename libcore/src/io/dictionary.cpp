@@ -279,7 +279,7 @@ Dict& Dict::set_dict(std::string key, Dict dict) {
 
 bool Dict::remove(std::string_view key) {
     const auto n = entries_.size();
-    std::erase_if(entries_, [&](const auto& e) { return e->matches(key) || e->key_ == key; });
+    std::erase_if(entries_, [&](const auto& e) { return e->key_ == key; });
     rebuild_index();
     return entries_.size() != n;
 }

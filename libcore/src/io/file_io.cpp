@@ -108,11 +108,11 @@ fs::path write_file_atomic(const fs::path& path, std::string_view content, bool 
         }
     }
     commit_atomic(tmp, target);
-    // A stale file of the other compression would shadow or duplicate this one.
-    fs::path other = gzip ? path : fs::path(path.string() + ".gz");
-    if (gzip && ends_with_gz(path)) other = fs::path(path.string().substr(0, path.string().size() - 3));
+    // A stale copy in the other compression would shadow or duplicate this one.
+    const fs::path plain = ends_with_gz(target) ? fs::path(target.string().substr(0, target.string().size() - 3)) : target;
+    const fs::path other = gzip ? plain : fs::path(plain.string() + ".gz");
     std::error_code ec;
-    if (other != target) fs::remove(other, ec);
+    fs::remove(other, ec);
     return target;
 }
 

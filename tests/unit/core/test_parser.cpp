@@ -282,3 +282,10 @@ TEST(ParserErrors, MissingKeySuggests) {
 TEST(ParserErrors, BadRegexKey) {
     EXPECT_NE(error_of("\"(unclosed\" 1;").find("invalid regular expression key"), std::string::npos);
 }
+
+TEST(Parser, RemoveLeavesPatternsThatMatch) {
+    const auto d = parse("\"a.*\" 1; a 2; #remove a");
+    EXPECT_EQ(d.size(), 1u);              // the literal 'a' is gone
+    EXPECT_EQ(d.get<label>("ab"), 1);     // the pattern stays
+    EXPECT_EQ(d.get<label>("a"), 1);      // and now answers for 'a'
+}

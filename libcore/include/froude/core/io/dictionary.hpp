@@ -116,6 +116,7 @@ public:
     Entry& add(std::unique_ptr<Entry> entry);
     Entry& set(std::string key, Tokens tokens, SourcePos pos = {});
     Dict& set_dict(std::string key, Dict dict);
+    /// Removes the entries whose key is spelled `key` (a pattern only by its own text).
     bool remove(std::string_view key);
     /// Copy every entry of `other` into this dictionary (the `$dict;` macro at key position).
     void merge(const Dict& other);
