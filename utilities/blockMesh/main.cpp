@@ -2,7 +2,7 @@
 // blockMesh numbers it, and an XDMF view of the mesh for ParaView.
 #include <iostream>
 
-#include "froude/core/io/case.hpp"
+#include "froude/core/io/run_context.hpp"
 #include "froude/core/io/run_control.hpp"
 #include "froude/core/mesh/block_mesh.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
@@ -11,13 +11,14 @@
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
-        froude::CommandLine cl("blockMesh", "Generate a hexahedral block mesh from system/blockMeshDict.");
-        cl.option("dict", "FILE", "blockMeshDict to read (default: system/blockMeshDict)");
-        cl.flag("strict", "treat keys that were never read as errors");
-        cl.flag("noXdmf", "do not write the XDMF/HDF5 view of the mesh");
-        if (!cl.parse(argc, argv)) return 0;
-        froude::Case run(cl.case_dir());
-        const std::string dict_path = cl.value("dict").value_or("system/blockMeshDict");
+        auto ctx = froude::RunContext::from_command_line(
+            argc, argv, "blockMesh", "Generate a hexahedral block mesh from system/blockMeshDict.", [](froude::CommandLine& cl) {
+                cl.option("dict", "FILE", "blockMeshDict to read (default: system/blockMeshDict)");
+                cl.flag("noXdmf", "do not write the XDMF/HDF5 view of the mesh");
+            });
+        if (ctx.help_requested()) return 0;
+        froude::Case& run = ctx.case_dir();
+        const std::string dict_path = ctx.args().value("dict").value_or("system/blockMeshDict");
         std::cout << "Creating block mesh from \"" << dict_path << "\"\n";
         const froude::Dict& dict = run.dict(dict_path);
         froude::MeshWriteOptions opts;
@@ -31,12 +32,7 @@ int main(int argc, char** argv) {
             control.mark_all_read();
         }
         const froude::PolyMesh mesh = froude::block_mesh(dict);
-        const std::string unread = run.unread_report();
-        std::cerr << unread;
-        if (cl.has("strict") && !unread.empty()) {
-            std::cerr << "error: -strict: keys above were never read\n";
-            return 1;
-        }
+        ctx.check_inputs();
         std::cout << "Writing polyMesh with " << mesh.n_points() << " points, " << mesh.n_cells() << " cells, "
                   << mesh.n_faces() << " faces (" << mesh.n_internal_faces() << " internal), "
                   << mesh.patches().size() << " patches\n";
@@ -44,11 +40,10 @@ int main(int argc, char** argv) {
             std::cout << "    patch " << p.name << " (" << p.type << "): " << p.size << " faces\n";
         }
         froude::write_poly_mesh(mesh, run.root() / "constant" / "polyMesh", opts);
-        if (!cl.has("noXdmf")) {
+        if (!ctx.args().has("noXdmf")) {
             const auto xdmf = froude::write_mesh_xdmf(mesh, run.root());
             std::cout << "Wrote " << xdmf.string() << " (open it in ParaView)\n";
         }
-        std::cout << "End\n";
-        return 0;
+        return ctx.finish();
     });
 }

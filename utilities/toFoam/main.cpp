@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "froude/core/field/field_io.hpp"
-#include "froude/core/io/case.hpp"
+#include "froude/core/io/run_context.hpp"
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/time_selection.hpp"
 #include "froude/core/output/xdmf_writer.hpp"
@@ -11,10 +11,11 @@
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
-        froude::CommandLine cl("toFoam", "Write Froude's HDF5 output as OpenFOAM ASCII time directories.");
-        froude::add_time_options(cl);
-        if (!cl.parse(argc, argv)) return 0;
-        froude::Case run(cl.case_dir());
+        auto ctx = froude::RunContext::from_command_line(argc, argv, "toFoam",
+                                                         "Write Froude's HDF5 output as OpenFOAM ASCII time directories.",
+                                                         froude::add_time_options);
+        if (ctx.help_requested()) return 0;
+        froude::Case& run = ctx.case_dir();
         int precision = 6;
         if (run.has_file("system/controlDict")) {
             precision = run.dict("system/controlDict").get_or<froude::label>("writePrecision", 6);
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
         }
         std::vector<std::pair<double, std::string>> available;
         for (const auto& [t, file] : froude::list_time_h5(run.root())) available.emplace_back(t, file.stem().string());
-        const auto times = froude::select_times(available, cl);
+        const auto times = froude::select_times(available, ctx.args());
         if (times.empty()) std::cout << "No Froude output in " << froude::output_dir(run.root()).string() << "\n";
         for (const auto& [t, name] : times) {
             const froude::TimeData data = froude::read_time_h5(froude::output_dir(run.root()) / (name + ".h5"));
@@ -31,7 +32,6 @@ int main(int argc, char** argv) {
             }
             std::cout << "Time = " << data.time_name << ": wrote " << data.fields.size() << " fields\n";
         }
-        std::cout << "End\n";
-        return 0;
+        return ctx.finish();
     });
 }

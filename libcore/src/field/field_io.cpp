@@ -112,20 +112,25 @@ VolField<T> restore_vol_field(const FieldData& data, const PolyMesh& mesh, const
 }
 
 template <class T>
-VolField<T> read_vol_field(const std::filesystem::path& file, const PolyMesh& mesh, const BcRegistries& bcs,
-                           const ParseOptions& parse, const FieldReadOptions& opts) {
-    const Dict d = read_dictionary(file, parse);
+VolField<T> vol_field_from_file(const std::string& name, const Dict& d, const PolyMesh& mesh, const BcRegistries& bcs,
+                                const FieldReadOptions& opts) {
     const Dict* header = d.sub_or_null("FoamFile");
     const std::string cls = header ? header->get_or<std::string>("class", "") : "";
     if (cls != vol_field_class<T>()) {
         InputErrorInfo info;
-        info.pos = header ? header->pos() : SourcePos{file.string()};
+        info.pos = header ? header->pos() : d.pos();
         info.message = "field file is a '" + cls + "', not a " + vol_field_class<T>();
         info.expected = "FoamFile { class " + vol_field_class<T>() + "; }";
         throw InputError(std::move(info));
     }
-    const std::string name = header->get_or<std::string>("object", file.filename().string());
+    header->mark_all_read();
     return vol_field_from_dict<T>(name, d, mesh, bcs, opts);
+}
+
+template <class T>
+VolField<T> read_vol_field(const std::filesystem::path& file, const PolyMesh& mesh, const BcRegistries& bcs,
+                           const ParseOptions& parse, const FieldReadOptions& opts) {
+    return vol_field_from_file<T>(file.filename().string(), read_dictionary(file, parse), mesh, bcs, opts);
 }
 
 template <class T>
@@ -185,6 +190,8 @@ std::string write_field_data(const FieldData& d, const std::string& time_name, i
 #define FROUDE_INSTANTIATE(T)                                                                                     \
     template std::string vol_field_class<T>();                                                                    \
     template VolField<T> vol_field_from_dict<T>(const std::string&, const Dict&, const PolyMesh&, const BcRegistries&, \
+                                                const FieldReadOptions&);                                         \
+    template VolField<T> vol_field_from_file<T>(const std::string&, const Dict&, const PolyMesh&, const BcRegistries&, \
                                                 const FieldReadOptions&);                                         \
     template VolField<T> read_vol_field<T>(const std::filesystem::path&, const PolyMesh&, const BcRegistries&,     \
                                            const ParseOptions&, const FieldReadOptions&);                         \

@@ -26,6 +26,12 @@ template <class T>
 VolField<T> vol_field_from_dict(const std::string& name, const Dict& file, const PolyMesh& mesh,
                                 const BcRegistries& bcs, const FieldReadOptions& opts = {});
 
+/// A field from a parsed field file whose FoamFile header must name a volume field of T; the field
+/// is named `name` (OpenFOAM names a field by its file).
+template <class T>
+VolField<T> vol_field_from_file(const std::string& name, const Dict& file, const PolyMesh& mesh, const BcRegistries& bcs,
+                                const FieldReadOptions& opts = {});
+
 /// Read `file` (e.g. case/0/U); its header must name a volume field of T.
 template <class T>
 VolField<T> read_vol_field(const std::filesystem::path& file, const PolyMesh& mesh, const BcRegistries& bcs,
