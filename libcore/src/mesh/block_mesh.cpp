@@ -3,305 +3,23 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <unordered_map>
 
-#include "froude/core/io/parser.hpp"
-#include "froude/core/io/token_cursor.hpp"
-#include "froude/core/io/writer.hpp"
-#include "froude/core/mesh/block_edges.hpp"
+#include "block_mesh_spec.hpp"
 
 namespace froude {
 
 namespace {
 
-using Quad = std::array<label, 4>;
-
-// OpenFOAM's hex model: the six faces (outward normals) in its order, and the twelve edges in
-// the order edgeGrading lists them (four along x, four along y, four along z).
-constexpr std::array<Quad, 6> hex_faces{{{0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}}};
-constexpr std::array<std::array<int, 2>, 12> hex_edges{
-    {{0, 1}, {3, 2}, {7, 6}, {4, 5}, {0, 3}, {1, 2}, {5, 6}, {4, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}};
-
-struct BlockSpec {
-    std::array<label, 8> verts{};
-    std::array<label, 3> n{};
-    std::string zone;
-    std::array<std::vector<GradingSection>, 12> grading;
-    SourcePos pos;
-};
-
-struct CurvedEdgeSpec {
-    label v0, v1;
-    std::unique_ptr<BlockEdge> curve;
-};
-
-struct PatchSpec {
-    std::string name, type;
-    std::vector<std::string> groups;
-    std::vector<Quad> faces;
-    std::vector<std::pair<std::string, std::string>> extra;
-    SourcePos pos;
-};
+using detail::hex_faces;
+using detail::Quad;
 
 Quad sorted(Quad q) {
     std::sort(q.begin(), q.end());
     return q;
 }
 
-std::vector<GradingSection> read_grading(TokenCursor& cur) {
-    if (cur.peek().is_number()) return {GradingSection{1, 1, cur.read_scalar()}};
-    std::vector<GradingSection> g;
-    cur.expect_punct('(');
-    while (!cur.accept_punct(')')) {
-        cur.expect_punct('(');
-        GradingSection s;
-        s.length_fraction = cur.read_scalar();
-        s.cell_fraction = cur.read_scalar();
-        s.expansion = cur.read_scalar();
-        cur.expect_punct(')');
-        g.push_back(s);
-    }
-    if (g.empty()) cur.fail("at least one grading section (lengthFraction cellFraction expansionRatio)");
-    return g;
-}
-
-std::vector<BlockSpec> read_blocks(const Entry& e, label n_vertices) {
-    std::vector<BlockSpec> blocks;
-    TokenCursor cur(e.tokens(), e);
-    e.mark_read();
-    cur.expect_punct('(');
-    while (!cur.accept_punct(')')) {
-        BlockSpec b;
-        const Token& shape = cur.next();
-        b.pos = {shape.file ? *shape.file : "", shape.line, shape.column};
-        if (!shape.is_word() || shape.text != "hex") cur.fail("a block shape 'hex'");
-        cur.expect_punct('(');
-        for (auto& v : b.verts) {
-            v = cur.read_label();
-            if (v < 0 || v >= n_vertices) {
-                cur.fail("a vertex label between 0 and " + std::to_string(n_vertices - 1) + " (block uses " + std::to_string(v) + ")");
-            }
-        }
-        cur.expect_punct(')');
-        if (cur.peek().is_word()) b.zone = cur.read_word();
-        cur.expect_punct('(');
-        for (auto& n : b.n) {
-            n = cur.read_label();
-            if (n < 1) cur.fail("cell counts of at least 1");
-        }
-        cur.expect_punct(')');
-        std::string kind = "simpleGrading";
-        if (cur.peek().is_word()) kind = cur.read_word();
-        if (kind == "simpleGrading") {
-            cur.expect_punct('(');
-            std::array<std::vector<GradingSection>, 3> g;
-            for (auto& gi : g) gi = read_grading(cur);
-            cur.expect_punct(')');
-            for (int k = 0; k < 12; ++k) b.grading[static_cast<std::size_t>(k)] = g[static_cast<std::size_t>(k / 4)];
-        } else if (kind == "edgeGrading") {
-            cur.expect_punct('(');
-            for (auto& gi : b.grading) gi = read_grading(cur);
-            cur.expect_punct(')');
-        } else {
-            cur.fail("simpleGrading or edgeGrading");
-        }
-        blocks.push_back(std::move(b));
-    }
-    cur.expect_end();
-    return blocks;
-}
-
-std::vector<CurvedEdgeSpec> read_edges(const Dict& dict, const std::vector<Vec3>& verts) {
-    std::vector<CurvedEdgeSpec> edges;
-    const Entry* e = dict.find("edges");
-    if (!e) return edges;
-    TokenCursor cur(e->tokens(), *e);
-    cur.expect_punct('(');
-    const label nv = static_cast<label>(verts.size());
-    while (!cur.accept_punct(')')) {
-        const std::string type = cur.read_word();
-        CurvedEdgeSpec s{cur.read_label(), cur.read_label(), nullptr};
-        if (s.v0 < 0 || s.v0 >= nv || s.v1 < 0 || s.v1 >= nv) cur.fail("edge vertex labels below " + std::to_string(nv));
-        const Vec3& a = verts[static_cast<std::size_t>(s.v0)];
-        const Vec3& b = verts[static_cast<std::size_t>(s.v1)];
-        try {
-            if (type == "arc") {
-                if (cur.peek().is_word()) {
-                    if (cur.read_word() != "origin") cur.fail("arc v0 v1 (point) or arc v0 v1 origin (point)");
-                    if (cur.peek().is_number()) cur.read_scalar();  // optional radius factor, 1
-                    const Vec3 o = cur.read_value<Vec3>();
-                    const Vec3 ra = a - o, rb = b - o;
-                    Vec3 mid = ra + rb;
-                    mid = o + (0.5 * (mag(ra) + mag(rb)) / mag(mid)) * mid;
-                    s.curve = make_arc_edge(a, mid, b);
-                } else {
-                    s.curve = make_arc_edge(a, cur.read_value<Vec3>(), b);
-                }
-            } else if (type == "polyLine" || type == "spline") {
-                std::vector<Vec3> pts{a};
-                for (const Vec3& p : cur.read_list<Vec3>()) pts.push_back(p);
-                pts.push_back(b);
-                s.curve = type == "polyLine" ? make_polyline_edge(std::move(pts)) : make_spline_edge(std::move(pts));
-            } else if (type == "line") {
-                s.curve = make_polyline_edge({a, b});
-            } else {
-                e->fail("unknown edge type '" + type + "'", {}, {"arc", "line", "polyLine", "spline"});
-            }
-        } catch (const NumericalError& err) {
-            e->fail(std::string("bad ") + type + " edge " + std::to_string(s.v0) + "-" + std::to_string(s.v1) + ": " + err.what());
-        }
-        edges.push_back(std::move(s));
-    }
-    return edges;
-}
-
-std::vector<PatchSpec> read_patches(const Dict& dict) {
-    std::vector<PatchSpec> patches;
-    auto read_faces = [](TokenCursor& cur) {
-        std::vector<Quad> faces;
-        cur.expect_punct('(');
-        while (!cur.accept_punct(')')) {
-            Quad q;
-            cur.expect_punct('(');
-            for (auto& v : q) v = cur.read_label();
-            cur.expect_punct(')');
-            faces.push_back(q);
-        }
-        return faces;
-    };
-    if (const Entry* e = dict.find("boundary")) {
-        TokenCursor cur(e->tokens(), *e);
-        cur.expect_punct('(');
-        std::size_t i = 1;
-        const Tokens& toks = e->tokens();
-        while (i < toks.size() && !toks[i].is_punct(')')) {
-            const Token& name = toks[i++];
-            if (i >= toks.size() || !toks[i].is_punct('{')) {
-                e->fail("expected 'name { type ...; faces (...); }' in boundary", "name { type patch; faces ((a b c d)); }");
-            }
-            ++i;
-            Dict pd(name.text, {name.file ? *name.file : "", name.line, name.column});
-            parse_dictionary_tokens(toks, i, pd);
-            PatchSpec p;
-            p.name = name.text;
-            p.pos = pd.pos();
-            p.type = pd.get<std::string>("type");
-            if (pd.contains("inGroups")) p.groups = pd.get<std::vector<std::string>>("inGroups");
-            const Entry& fe = pd.at("faces");
-            TokenCursor fc(fe.tokens(), fe);
-            p.faces = read_faces(fc);
-            fc.expect_end();
-            for (std::size_t k = 0; k < pd.size(); ++k) {
-                const Entry& x = pd.entry(k);
-                if (x.key() == "type" || x.key() == "faces" || x.key() == "inGroups" || x.is_dict()) continue;
-                p.extra.emplace_back(x.key(), write_tokens(x.tokens()));
-            }
-            patches.push_back(std::move(p));
-        }
-        return patches;
-    }
-    if (const Entry* e = dict.find("patches")) {
-        // Old format: patches ( type name ((faces)) ... );
-        TokenCursor cur(e->tokens(), *e);
-        cur.expect_punct('(');
-        while (!cur.accept_punct(')')) {
-            PatchSpec p;
-            p.type = cur.read_word();
-            p.name = cur.read_word();
-            p.faces = read_faces(cur);
-            p.pos = e->pos();
-            patches.push_back(std::move(p));
-        }
-    }
-    return patches;
-}
-
-/// Points of one block, i fastest, then j, then k.
-std::vector<Vec3> block_points(const BlockSpec& b, const std::vector<Vec3>& verts, const std::vector<CurvedEdgeSpec>& curved) {
-    const label ni = b.n[0], nj = b.n[1], nk = b.n[2];
-    std::array<Vec3, 8> v;
-    for (int c = 0; c < 8; ++c) v[static_cast<std::size_t>(c)] = verts[static_cast<std::size_t>(b.verts[static_cast<std::size_t>(c)])];
-    // Edge parameters w[e][i] and positions p[e][i].
-    std::array<std::vector<scalar>, 12> w;
-    std::array<std::vector<Vec3>, 12> p;
-    for (std::size_t e = 0; e < 12; ++e) {
-        const label n = b.n[e / 4];
-        w[e] = divide_edge(b.grading[e], n);
-        const label a = b.verts[static_cast<std::size_t>(hex_edges[e][0])];
-        const label z = b.verts[static_cast<std::size_t>(hex_edges[e][1])];
-        const BlockEdge* curve = nullptr;
-        bool reversed = false;
-        for (const auto& ce : curved) {
-            if (ce.v0 == a && ce.v1 == z) curve = ce.curve.get();
-            if (ce.v0 == z && ce.v1 == a) {
-                curve = ce.curve.get();
-                reversed = true;
-            }
-        }
-        const Vec3& pa = v[static_cast<std::size_t>(hex_edges[e][0])];
-        const Vec3& pz = v[static_cast<std::size_t>(hex_edges[e][1])];
-        p[e].resize(w[e].size());
-        for (std::size_t i = 0; i < w[e].size(); ++i) {
-            if (curve) {
-                p[e][i] = curve->position(reversed ? 1 - w[e][i] : w[e][i]);
-            } else {
-                p[e][i] = pa + w[e][i] * (pz - pa);
-            }
-        }
-    }
-    std::vector<Vec3> pts(static_cast<std::size_t>((ni + 1) * (nj + 1) * (nk + 1)));
-    auto deviation = [&](std::size_t e, std::size_t i) {
-        const Vec3& pa = v[static_cast<std::size_t>(hex_edges[e][0])];
-        const Vec3& pz = v[static_cast<std::size_t>(hex_edges[e][1])];
-        return p[e][i] - (pa + w[e][i] * (pz - pa));
-    };
-    for (label k = 0; k <= nk; ++k) {
-        for (label j = 0; j <= nj; ++j) {
-            for (label i = 0; i <= ni; ++i) {
-                const auto I = static_cast<std::size_t>(i), J = static_cast<std::size_t>(j), K = static_cast<std::size_t>(k);
-                // Importance of each edge at this point: how near the point lies to it, judged
-                // by the parameters of the edges across the other two directions.
-                std::array<scalar, 12> imp{
-                    ((1 - w[4][J]) * (1 - w[8][K]) + (1 - w[5][J]) * (1 - w[9][K])) / 2,
-                    (w[4][J] * (1 - w[11][K]) + w[5][J] * (1 - w[10][K])) / 2,
-                    (w[7][J] * w[11][K] + w[6][J] * w[10][K]) / 2,
-                    ((1 - w[7][J]) * w[8][K] + (1 - w[6][J]) * w[9][K]) / 2,
-                    ((1 - w[0][I]) * (1 - w[8][K]) + (1 - w[1][I]) * (1 - w[11][K])) / 2,
-                    (w[0][I] * (1 - w[9][K]) + w[1][I] * (1 - w[10][K])) / 2,
-                    (w[3][I] * w[9][K] + w[2][I] * w[10][K]) / 2,
-                    ((1 - w[3][I]) * w[8][K] + (1 - w[2][I]) * w[11][K]) / 2,
-                    ((1 - w[0][I]) * (1 - w[4][J]) + (1 - w[3][I]) * (1 - w[7][J])) / 2,
-                    (w[0][I] * (1 - w[5][J]) + w[3][I] * (1 - w[6][J])) / 2,
-                    (w[1][I] * w[5][J] + w[2][I] * w[6][J]) / 2,
-                    ((1 - w[1][I]) * w[4][J] + (1 - w[2][I]) * w[7][J]) / 2,
-                };
-                std::array<scalar, 3> coord{};
-                Vec3 correction{};
-                const std::array<std::size_t, 3> idx{I, J, K};
-                for (std::size_t d = 0; d < 3; ++d) {
-                    scalar sum = 0;
-                    for (std::size_t e = 4 * d; e < 4 * d + 4; ++e) sum += imp[e];
-                    for (std::size_t e = 4 * d; e < 4 * d + 4; ++e) {
-                        imp[e] /= sum;
-                        coord[d] += imp[e] * w[e][idx[d]];
-                        correction += imp[e] * deviation(e, idx[d]);
-                    }
-                }
-                const scalar x = coord[0], y = coord[1], z = coord[2];
-                const Vec3 base = (1 - x) * (1 - y) * (1 - z) * v[0] + x * (1 - y) * (1 - z) * v[1] +
-                                  x * y * (1 - z) * v[2] + (1 - x) * y * (1 - z) * v[3] +
-                                  (1 - x) * (1 - y) * z * v[4] + x * (1 - y) * z * v[5] + x * y * z * v[6] +
-                                  (1 - x) * y * z * v[7];
-                pts[static_cast<std::size_t>(i + (ni + 1) * (j + (nj + 1) * k))] = base + correction;
-            }
-        }
-    }
-    return pts;
-}
-
-/// (cell, local hex face) of the boundary faces on face `f` of a block, in blockMesh's order.
-std::vector<std::pair<label, int>> block_face_cells(const BlockSpec& b, label cell_offset, int f) {
+std::vector<std::pair<label, int>> block_face_cells(const detail::BlockSpec& b, label cell_offset, int f) {
     const label ni = b.n[0], nj = b.n[1], nk = b.n[2];
     auto cell = [&](label i, label j, label k) { return cell_offset + i + ni * (j + nj * k); };
     std::vector<std::pair<label, int>> out;
@@ -330,31 +48,19 @@ struct QuadHash {
     }
 };
 
-}  // namespace
+/// Points of all blocks merged where blocks meet: new labels in order of first appearance, block
+/// by block (as blockMesh numbers them); `merge[b][local]` is the label of block b's point.
+struct MergedPoints {
+    std::vector<Vec3> points;
+    std::vector<std::vector<label>> merge;
+};
 
-PolyMesh block_mesh(const Dict& dict) {
-    scalar scale = 1;
-    if (dict.contains("convertToMeters")) scale = dict.get<scalar>("convertToMeters");
-    else if (dict.contains("scale")) scale = dict.get<scalar>("scale");
-    std::vector<Vec3> verts = dict.get<std::vector<Vec3>>("vertices");
-    const std::vector<BlockSpec> blocks = read_blocks(dict.at("blocks"), static_cast<label>(verts.size()));
-    const std::vector<CurvedEdgeSpec> curved = read_edges(dict, verts);
-    const std::vector<PatchSpec> patch_specs = read_patches(dict);
-    if (const Entry* m = dict.find("mergePatchPairs")) {
-        if (!m->get<Tokens>().empty() && m->tokens().size() > 2) m->fail("mergePatchPairs is not supported yet", "an empty list ()");
-    }
-    std::string default_name = "defaultFaces", default_type = "empty";
-    if (const Dict* dp = dict.sub_or_null("defaultPatch")) {
-        default_name = dp->get_or<std::string>("name", default_name);
-        default_type = dp->get_or<std::string>("type", default_type);
-    }
-    if (blocks.empty()) dict.at("blocks").fail("no blocks", "at least one hex block");
-
-    // ---- points, merged across blocks: new labels in order of first appearance ----
+MergedPoints merge_points(const detail::BlockMeshSpec& spec) {
+    const auto& blocks = spec.blocks;
     std::vector<std::vector<Vec3>> bpts(blocks.size());
     scalar min_spacing = 1e300;
     for (std::size_t b = 0; b < blocks.size(); ++b) {
-        bpts[b] = block_points(blocks[b], verts, curved);
+        bpts[b] = detail::block_points(blocks[b], spec.vertices, spec.edges);
         const label ni = blocks[b].n[0], nj = blocks[b].n[1];
         for (label k = 0; k <= blocks[b].n[2]; k += std::max<label>(1, blocks[b].n[2])) {
             for (label i = 0; i < ni; ++i) {
@@ -378,8 +84,10 @@ PolyMesh block_mesh(const Dict& dict) {
         }
     };
     std::unordered_map<Key, std::vector<label>, KeyHash> grid;
-    std::vector<Vec3> points;
-    std::vector<std::vector<label>> merge(blocks.size());
+    MergedPoints out;
+    std::vector<Vec3>& points = out.points;
+    std::vector<std::vector<label>>& merge = out.merge;
+    merge.resize(blocks.size());
     for (std::size_t b = 0; b < blocks.size(); ++b) {
         const label ni = blocks[b].n[0], nj = blocks[b].n[1], nk = blocks[b].n[2];
         merge[b].resize(bpts[b].size());
@@ -417,11 +125,23 @@ PolyMesh block_mesh(const Dict& dict) {
             }
         }
     }
-    for (auto& p : points) p *= scale;
+    for (auto& p : points) p *= spec.scale;
 
-    // ---- cells (hexes), block by block ----
+    return out;
+}
+
+/// Hex cells block by block (i fastest, then j, k), with each block's first cell.
+struct HexCells {
     std::vector<std::array<label, 8>> cells;
-    std::vector<label> block_cell_offset(blocks.size());
+    std::vector<label> block_offset;
+};
+
+HexCells hex_cells(const detail::BlockMeshSpec& spec, const std::vector<std::vector<label>>& merge) {
+    const auto& blocks = spec.blocks;
+    HexCells out;
+    auto& cells = out.cells;
+    auto& block_cell_offset = out.block_offset;
+    block_cell_offset.resize(blocks.size());
     for (std::size_t b = 0; b < blocks.size(); ++b) {
         block_cell_offset[b] = static_cast<label>(cells.size());
         const label ni = blocks[b].n[0], nj = blocks[b].n[1], nk = blocks[b].n[2];
@@ -443,6 +163,20 @@ PolyMesh block_mesh(const Dict& dict) {
                     cells.push_back(c);
                 }
     }
+    return out;
+}
+
+}  // namespace
+
+PolyMesh block_mesh(const Dict& dict) {
+    const detail::BlockMeshSpec spec = detail::read_block_mesh_spec(dict);
+    const auto& blocks = spec.blocks;
+    MergedPoints merged = merge_points(spec);
+    std::vector<Vec3> points = std::move(merged.points);
+    const auto& merge = merged.merge;
+    const HexCells hexes = hex_cells(spec, merge);
+    const auto& cells = hexes.cells;
+    const auto& block_cell_offset = hexes.block_offset;
     const std::size_t nc = cells.size();
     auto cell_face = [&](std::size_t c, int f) {
         Quad q;
@@ -503,7 +237,7 @@ PolyMesh block_mesh(const Dict& dict) {
             for (int k = 0; k < 4; ++k) q[static_cast<std::size_t>(k)] = blocks[b].verts[static_cast<std::size_t>(hex_faces[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)])];
             block_faces.push_back({sorted(q), {b, f}});
         }
-    for (const PatchSpec& ps : patch_specs) {
+    for (const detail::PatchSpec& ps : spec.patches) {
         Patch p;
         p.name = ps.name;
         p.type = ps.type;
@@ -561,9 +295,9 @@ PolyMesh block_mesh(const Dict& dict) {
     }
     if (static_cast<label>(owner.size()) > default_start) {
         Patch p;
-        p.name = default_name;
-        p.type = default_type;
-        if (default_type != "patch") p.in_groups = {default_type};
+        p.name = spec.default_name;
+        p.type = spec.default_type;
+        if (spec.default_type != "patch") p.in_groups = {spec.default_type};
         p.start = default_start;
         p.size = static_cast<label>(owner.size()) - default_start;
         patches.push_back(std::move(p));
