@@ -7,7 +7,8 @@
 namespace froude {
 
 Time::Time(const RunControl& control, double start_value)
-    : control_(control), value_(start_value), start_value_(start_value), delta_t_(control.delta_t) {
+    : control_(control), value_(start_value), start_value_(start_value), delta_t_(control.delta_t),
+      precision_(control.time_precision) {
     if (control_.write_control == WriteControl::runTime ||
         control_.write_control == WriteControl::adjustableRunTime) {
         write_time_index_ = static_cast<long>((value_ - start_value_ + 0.5 * delta_t_) / control_.write_interval);
@@ -38,8 +39,13 @@ bool Time::finished() const {
 
 bool Time::advance() {
     if (finished()) return false;
+    const double previous = value_;
     value_ += delta_t_;
     ++index_;
+    while (precision_ < 15 && time_name(value_, control_.time_format, precision_) ==
+                                  time_name(previous, control_.time_format, precision_)) {
+        ++precision_;
+    }
     write_time_ = false;
     switch (control_.write_control) {
         case WriteControl::timeStep:

@@ -1,5 +1,6 @@
 #include "froude/core/io/writer.hpp"
 
+#include <charconv>
 #include <sstream>
 
 namespace froude {
@@ -30,10 +31,10 @@ std::string foam_footer() {
 }
 
 std::string format_scalar(double v, int precision) {
-    std::ostringstream os;
-    os.precision(precision);
-    os << v;
-    return os.str();
+    // Same text as a C++ stream in general format at this precision (printf's %g), much faster.
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, precision);
+    return std::string(buf, r.ptr);
 }
 
 std::string write_tokens(const Tokens& tokens) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "froude/core/io/parser.hpp"
 #include "froude/core/io/token_cursor.hpp"
@@ -288,4 +289,15 @@ TEST(Parser, RemoveLeavesPatternsThatMatch) {
     EXPECT_EQ(d.size(), 1u);              // the literal 'a' is gone
     EXPECT_EQ(d.get<label>("ab"), 1);     // the pattern stays
     EXPECT_EQ(d.get<label>("a"), 1);      // and now answers for 'a'
+}
+
+TEST(Writer, ScalarsAsAStreamWritesThem) {
+    for (double v : {0.0, 1.0, -2.5, 0.005, 1e-05, 123456.0, 1234567.0, 0.1 + 0.2, 1.0 / 3.0, -1e300, 5e-324}) {
+        for (int p : {1, 6, 12, 17}) {
+            std::ostringstream os;
+            os.precision(p);
+            os << v;
+            EXPECT_EQ(format_scalar(v, p), os.str()) << v << " at precision " << p;
+        }
+    }
 }

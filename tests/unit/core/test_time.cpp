@@ -101,3 +101,11 @@ functions
     EXPECT_EQ(c.function_objects_warning(),
               "warning: function objects not available in Froude yet, ignored: residuals (residuals) forces1 (forces)");
 }
+
+TEST(Time, PrecisionGrowsWhenNamesWouldCollide) {
+    Time t(control("startTime 0.1; endTime 0.2; deltaT 1e-7; writeControl timeStep; writeInterval 1;"), 0.1);
+    EXPECT_EQ(t.name(), "0.1");
+    ASSERT_TRUE(t.advance());
+    EXPECT_EQ(t.time_precision(), 7);
+    EXPECT_EQ(t.name(), "0.1000001");
+}

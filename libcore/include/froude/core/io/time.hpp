@@ -15,7 +15,10 @@ public:
     double value() const { return value_; }
     double delta_t() const { return delta_t_; }
     long index() const { return index_; }
-    std::string name() const { return control_.time_name(value_); }
+    /// The time directory name; the precision grows (up to 15 digits) when two successive times
+    /// would otherwise share a name, as OpenFOAM does.
+    std::string name() const { return time_name(value_, control_.time_format, precision_); }
+    int time_precision() const { return precision_; }
     const RunControl& control() const { return control_; }
 
     /// Proposes a time step (e.g. from a Courant limit); clipped to maxDeltaT, to a 20% increase
@@ -35,6 +38,7 @@ private:
     double start_value_;
     double delta_t_;
     long index_ = 0;
+    int precision_;
     long write_time_index_ = 0;
     bool write_time_ = false;
     bool stop_requested_ = false;
