@@ -74,7 +74,7 @@ std::size_t Parser::size_of(const Dict& d) {
     std::size_t n = d.size();
     for (std::size_t i = 0; i < d.size(); ++i) {
         const Entry& e = d.entry(i);
-        n += e.is_dict() ? size_of(*const_cast<Entry&>(e).raw_dict()) : e.tokens().size();
+        n += e.is_dict() ? size_of(*e.raw_dict()) : e.tokens().size();
     }
     return n;
 }
@@ -133,13 +133,11 @@ void Parser::parse_into(Lexer& lex, Dict& d, bool top, int nesting, bool from_et
             if (const Dict* h = header.sub_or_null("FoamFile")) lex.set_format(stream_format(*h));
             continue;
         }
-        parse_value(lex, d, *tok, from_etc, nesting);
-        if (top && tok->text == "FoamFile" && d.contains("FoamFile")) {
-            const Entry* h = d.find("FoamFile");
-            if (h && h->is_dict()) {
-                lex.set_format(stream_format(h->dict()));
-                const_cast<Entry*>(h)->set_exempt(true);
-            }
+        const bool header = top && tok->text == "FoamFile";
+        parse_value(lex, d, *tok, from_etc || header, nesting);
+        if (header) {
+            // The header sets the format of what follows (binary lists) and is never "unused".
+            if (const Dict* h = d.sub_or_null("FoamFile")) lex.set_format(stream_format(*h));
         }
     }
 }

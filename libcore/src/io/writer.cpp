@@ -73,7 +73,7 @@ std::string write_dict_entries(const Dict& d, int indent) {
         const std::string key = e.is_pattern() ? "\"" + e.key() + "\"" : e.key();
         if (e.is_dict()) {
             s += pad + key + "\n" + pad + "{\n";
-            s += write_dict_entries(*const_cast<Entry&>(e).raw_dict(), indent + 1);
+            s += write_dict_entries(*e.raw_dict(), indent + 1);
             s += pad + "}\n";
         } else {
             std::string k = key;

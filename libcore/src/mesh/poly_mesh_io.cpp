@@ -99,7 +99,7 @@ std::vector<Patch> read_boundary(const fs::path& p) {
             const Entry& e = d.entry(i);
             if (e.key() == "type" || e.key() == "nFaces" || e.key() == "startFace" || e.key() == "inGroups") continue;
             if (e.is_dict()) {
-                patch.extra.emplace_back(e.key(), "{\n" + write_dict_entries(*const_cast<Entry&>(e).raw_dict(), 2) + "    }");
+                patch.extra.emplace_back(e.key(), "{\n" + write_dict_entries(*e.raw_dict(), 2) + "    }");
             } else {
                 patch.extra.emplace_back(e.key(), write_tokens(e.tokens()));
             }

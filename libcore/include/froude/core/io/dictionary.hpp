@@ -31,6 +31,7 @@ public:
     Dict& dict();
     /// The sub-dictionary without marking the entry read (nullptr for a value); for builders.
     Dict* raw_dict() { return dict_.get(); }
+    const Dict* raw_dict() const { return dict_.get(); }
     const Tokens& tokens() const { return tokens_; }
     Tokens& tokens() { return tokens_; }
     const SourcePos& pos() const { return pos_; }
