@@ -24,9 +24,15 @@ std::vector<T> BoundaryCondition<T>::patch_internal(std::span<const T> cells) co
 }
 
 template <class T>
+void BoundaryCondition<T>::geometry_changed() {
+    delta_coeffs_.clear();
+    normals_.clear();
+}
+
+template <class T>
 const std::vector<scalar>& BoundaryCondition<T>::delta_coeffs() const {
     if (delta_coeffs_.empty() && !values_.empty()) {
-        const auto n = unit_normals();
+        const auto& n = unit_normals();
         delta_coeffs_.resize(values_.size());
         const auto start = static_cast<std::size_t>(patch().start);
         for (std::size_t i = 0; i < n.size(); ++i) {
@@ -38,11 +44,15 @@ const std::vector<scalar>& BoundaryCondition<T>::delta_coeffs() const {
 }
 
 template <class T>
-std::vector<Vec3> BoundaryCondition<T>::unit_normals() const {
-    std::vector<Vec3> n(values_.size());
-    const auto start = static_cast<std::size_t>(patch().start);
-    for (std::size_t i = 0; i < n.size(); ++i) n[i] = mesh_.face_areas()[start + i] / std::max(mesh_.face_mag_areas()[start + i], 1e-300);
-    return n;
+const std::vector<Vec3>& BoundaryCondition<T>::unit_normals() const {
+    if (normals_.empty() && !values_.empty()) {
+        normals_.resize(values_.size());
+        const auto start = static_cast<std::size_t>(patch().start);
+        for (std::size_t i = 0; i < normals_.size(); ++i) {
+            normals_[i] = mesh_.face_areas()[start + i] / std::max(mesh_.face_mag_areas()[start + i], 1e-300);
+        }
+    }
+    return normals_;
 }
 
 template <class T>

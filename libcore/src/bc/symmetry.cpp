@@ -77,14 +77,14 @@ Symmetry<T>::Symmetry(const PolyMesh& mesh, label patch, const Dict& params, std
 template <class T>
 void Symmetry<T>::evaluate(std::span<const T> cells, const BcContext&) {
     internal_ = this->patch_internal(cells);
-    const auto n = this->unit_normals();
+    const auto& n = this->unit_normals();
     for (std::size_t i = 0; i < this->size(); ++i) this->values_[i] = remove_normal(internal_[i], n[i]);
 }
 
 template <class T>
 BcCoeffs<T> Symmetry<T>::value_coeffs() const {
     // internal = 1 - D, boundary = value - internal * cell (component-wise)
-    const auto n = this->unit_normals();
+    const auto& n = this->unit_normals();
     BcCoeffs<T> c{std::vector<T>(this->size()), std::vector<T>(this->size())};
     for (std::size_t i = 0; i < this->size(); ++i) {
         c.internal[i] = detail::filled<T>(1.0) - transform_diag<T>(n[i]);
@@ -96,7 +96,7 @@ BcCoeffs<T> Symmetry<T>::value_coeffs() const {
 template <class T>
 BcCoeffs<T> Symmetry<T>::gradient_coeffs() const {
     // internal = -deltaCoeffs D, boundary = snGrad - internal * cell
-    const auto n = this->unit_normals();
+    const auto& n = this->unit_normals();
     const auto& dc = this->delta_coeffs();
     BcCoeffs<T> c{std::vector<T>(this->size()), std::vector<T>(this->size())};
     for (std::size_t i = 0; i < this->size(); ++i) {

@@ -50,6 +50,9 @@ public:
     virtual BcCoeffs<T> value_coeffs() const = 0;
     virtual BcCoeffs<T> gradient_coeffs() const = 0;
 
+    /// Drops the cached patch geometry (normals, deltaCoeffs); call after the mesh has moved.
+    void geometry_changed();
+
     /// Sets the face values saved by an earlier run (restart); sizes must match.
     void restore_values(std::span<const T> values);
 
@@ -59,9 +62,10 @@ public:
 protected:
     /// Owner-cell values of the patch faces.
     std::vector<T> patch_internal(std::span<const T> cells) const;
-    /// 1 / (n . (Cf - C)): OpenFOAM's patch deltaCoeffs.
+    /// 1 / (n . (Cf - C)): OpenFOAM's patch deltaCoeffs (cached).
     const std::vector<scalar>& delta_coeffs() const;
-    std::vector<Vec3> unit_normals() const;
+    /// Outward unit normals of the patch faces (cached).
+    const std::vector<Vec3>& unit_normals() const;
     /// `value` read from the dictionary if present, else the owner-cell values.
     void init_values(const Dict& params, std::span<const T> cells, bool required);
 
@@ -73,6 +77,7 @@ protected:
 
 private:
     mutable std::vector<scalar> delta_coeffs_;
+    mutable std::vector<Vec3> normals_;
 };
 
 /// Factory arguments: mesh, patch index, the patch's dictionary, the internal field values.
