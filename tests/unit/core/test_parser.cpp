@@ -301,3 +301,10 @@ TEST(Writer, ScalarsAsAStreamWritesThem) {
         }
     }
 }
+
+TEST(DidYouMean, TranspositionsAreOneTypo) {
+    EXPECT_EQ(edit_distance("PGC", "PCG"), 1);
+    EXPECT_EQ(edit_distance("kitten", "sitting"), 3);
+    EXPECT_EQ(did_you_mean("PGC", {"PCG", "PBiCGStab", "smoothSolver"}), "PCG");
+    EXPECT_EQ(did_you_mean("xyz", {"PCG", "PBiCGStab"}), "");
+}

@@ -1,0 +1,60 @@
+#pragma once
+// Sparse matrices of finite-volume equations in CSR (row-major) form. The sparsity pattern comes
+// from the mesh once per topology (row = cell; columns = the cell and its face neighbours, sorted)
+// and is shared by every equation on that mesh; each internal face knows where its two
+// off-diagonal coefficients sit (a_own,nei in the owner's row, a_nei,own in the neighbour's).
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "froude/core/mesh/poly_mesh.hpp"
+
+namespace froude {
+
+class CsrPattern {
+public:
+    explicit CsrPattern(const PolyMesh& mesh);
+
+    label n_rows() const { return static_cast<label>(row_offsets_.size()) - 1; }
+    std::span<const label> row_offsets() const { return row_offsets_; }
+    std::span<const label> columns() const { return columns_; }
+    /// Position of a_ii in the value array, per row.
+    std::span<const label> diagonal() const { return diagonal_; }
+    /// Positions of a_own,nei (upper) and a_nei,own (lower) per internal face.
+    std::span<const label> face_upper() const { return face_upper_; }
+    std::span<const label> face_lower() const { return face_lower_; }
+    /// Lower (owner) and upper (neighbour) row of each internal face, in the mesh's face order.
+    std::span<const label> face_owner() const { return face_owner_; }
+    std::span<const label> face_neighbour() const { return face_neighbour_; }
+    std::size_t n_values() const { return columns_.size(); }
+
+private:
+    std::vector<label> row_offsets_, columns_, diagonal_, face_upper_, face_lower_, face_owner_, face_neighbour_;
+};
+
+/// A square CSR matrix on a shared pattern.
+class CsrMatrix {
+public:
+    explicit CsrMatrix(std::shared_ptr<const CsrPattern> pattern);
+
+    const CsrPattern& pattern() const { return *pattern_; }
+    std::shared_ptr<const CsrPattern> shared_pattern() const { return pattern_; }
+    label n_rows() const { return pattern_->n_rows(); }
+    std::span<scalar> values() { return values_; }
+    std::span<const scalar> values() const { return values_; }
+    scalar& diag(label i) { return values_[static_cast<std::size_t>(pattern_->diagonal()[static_cast<std::size_t>(i)])]; }
+    scalar diag(label i) const { return values_[static_cast<std::size_t>(pattern_->diagonal()[static_cast<std::size_t>(i)])]; }
+
+    /// y = A x
+    void multiply(std::span<const scalar> x, std::span<scalar> y) const;
+    /// Row sums of A (OpenFOAM's sumA).
+    std::vector<scalar> row_sums() const;
+    /// True if a_ij == a_ji for every face pair (exactly); the pattern holds face pairs only.
+    bool is_symmetric() const;
+
+private:
+    std::shared_ptr<const CsrPattern> pattern_;
+    std::vector<scalar> values_;
+};
+
+}  // namespace froude

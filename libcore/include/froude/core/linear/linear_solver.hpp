@@ -1,0 +1,47 @@
+#pragma once
+// Iterative linear solvers selected by name from fvSolution, with OpenFOAM's residual: the
+// L1 norm of b - A x divided by the normalisation factor
+//     n = sum_i ( |(A x)_i - (sumA)_i xbar| + |b_i - (sumA)_i xbar| ) + 1e-20,
+// where sumA is the row sum of A and xbar the mean of x (so that logs compare line by line), and
+// OpenFOAM's convergence test: converged when r < tolerance or r < relTol * r_initial, but never
+// before minIter iterations.
+//   PCG          preconditioned conjugate gradients (symmetric): DIC, FDIC, diagonal, none
+//   PBiCGStab    preconditioned bi-conjugate gradients stabilised: DILU, diagonal, none
+//   smoothSolver GaussSeidel / symGaussSeidel sweeps (nSweeps per residual check)
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "froude/core/linear/csr_matrix.hpp"
+#include "froude/core/linear/solver_controls.hpp"
+#include "froude/core/output/log.hpp"
+#include "froude/core/util/registry.hpp"
+
+namespace froude {
+
+class LinearSolver {
+public:
+    explicit LinearSolver(SolverControls controls) : controls_(std::move(controls)) {}
+    virtual ~LinearSolver() = default;
+    /// Solves A x = b starting from x; returns OpenFOAM's performance record.
+    virtual SolveReport solve(const CsrMatrix& A, std::span<scalar> x, std::span<const scalar> b) const = 0;
+    const SolverControls& controls() const { return controls_; }
+
+protected:
+    bool converged(scalar initial, scalar current, label iterations) const;
+    SolverControls controls_;
+};
+
+/// OpenFOAM's residual normalisation factor (see the file comment); `Ax` is A x.
+scalar normalisation_factor(const CsrMatrix& A, std::span<const scalar> x, std::span<const scalar> b, std::span<const scalar> Ax);
+
+using LinearSolverRegistry = Registry<LinearSolver, const SolverControls&>;
+
+/// Adds PCG, PBiCGStab and smoothSolver.
+void register_linear_solvers(LinearSolverRegistry& r);
+
+/// The solver the controls name, built from the registry (InputError listing the names otherwise).
+std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverRegistry& r, const SolverControls& controls);
+
+}  // namespace froude

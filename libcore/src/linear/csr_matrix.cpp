@@ -1,0 +1,80 @@
+#include "froude/core/linear/csr_matrix.hpp"
+
+#include <algorithm>
+
+#include "froude/core/util/error.hpp"
+
+namespace froude {
+
+CsrPattern::CsrPattern(const PolyMesh& mesh) {
+    const auto nc = static_cast<std::size_t>(mesh.n_cells());
+    const auto own = mesh.owner();
+    const auto nei = mesh.neighbour();
+    const std::size_t ni = nei.size();
+    std::vector<label> count(nc, 1);  // the diagonal
+    for (std::size_t f = 0; f < ni; ++f) {
+        ++count[static_cast<std::size_t>(own[f])];
+        ++count[static_cast<std::size_t>(nei[f])];
+    }
+    row_offsets_.assign(nc + 1, 0);
+    for (std::size_t c = 0; c < nc; ++c) row_offsets_[c + 1] = row_offsets_[c] + count[c];
+    columns_.assign(static_cast<std::size_t>(row_offsets_[nc]), -1);
+    std::vector<label> fill(row_offsets_.begin(), row_offsets_.end() - 1);
+    for (std::size_t c = 0; c < nc; ++c) columns_[static_cast<std::size_t>(fill[c]++)] = static_cast<label>(c);
+    for (std::size_t f = 0; f < ni; ++f) {
+        const auto o = static_cast<std::size_t>(own[f]), n = static_cast<std::size_t>(nei[f]);
+        columns_[static_cast<std::size_t>(fill[o]++)] = nei[f];
+        columns_[static_cast<std::size_t>(fill[n]++)] = own[f];
+    }
+    for (std::size_t c = 0; c < nc; ++c) std::sort(columns_.begin() + row_offsets_[c], columns_.begin() + row_offsets_[c + 1]);
+    auto position = [&](label row, label col) {
+        const auto b = columns_.begin() + row_offsets_[static_cast<std::size_t>(row)];
+        const auto e = columns_.begin() + row_offsets_[static_cast<std::size_t>(row) + 1];
+        return static_cast<label>(std::lower_bound(b, e, col) - columns_.begin());
+    };
+    diagonal_.resize(nc);
+    for (std::size_t c = 0; c < nc; ++c) diagonal_[c] = position(static_cast<label>(c), static_cast<label>(c));
+    face_owner_.assign(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(ni));
+    face_neighbour_.assign(nei.begin(), nei.end());
+    face_upper_.resize(ni);
+    face_lower_.resize(ni);
+    for (std::size_t f = 0; f < ni; ++f) {
+        face_upper_[f] = position(own[f], nei[f]);
+        face_lower_[f] = position(nei[f], own[f]);
+    }
+}
+
+CsrMatrix::CsrMatrix(std::shared_ptr<const CsrPattern> pattern)
+    : pattern_(std::move(pattern)), values_(pattern_->n_values(), 0.0) {}
+
+void CsrMatrix::multiply(std::span<const scalar> x, std::span<scalar> y) const {
+    FROUDE_ASSERT(x.size() == static_cast<std::size_t>(n_rows()) && y.size() == x.size());
+    const auto ro = pattern_->row_offsets();
+    const auto col = pattern_->columns();
+    const std::size_t n = static_cast<std::size_t>(n_rows());
+    for (std::size_t i = 0; i < n; ++i) {
+        scalar s = 0;
+        for (auto k = static_cast<std::size_t>(ro[i]); k < static_cast<std::size_t>(ro[i + 1]); ++k) {
+            s += values_[k] * x[static_cast<std::size_t>(col[k])];
+        }
+        y[i] = s;
+    }
+}
+
+std::vector<scalar> CsrMatrix::row_sums() const {
+    const auto ro = pattern_->row_offsets();
+    std::vector<scalar> s(static_cast<std::size_t>(n_rows()), 0.0);
+    for (std::size_t i = 0; i < s.size(); ++i)
+        for (auto k = static_cast<std::size_t>(ro[i]); k < static_cast<std::size_t>(ro[i + 1]); ++k) s[i] += values_[k];
+    return s;
+}
+
+bool CsrMatrix::is_symmetric() const {
+    const auto up = pattern_->face_upper();
+    const auto lo = pattern_->face_lower();
+    for (std::size_t f = 0; f < up.size(); ++f)
+        if (values_[static_cast<std::size_t>(up[f])] != values_[static_cast<std::size_t>(lo[f])]) return false;
+    return true;
+}
+
+}  // namespace froude
