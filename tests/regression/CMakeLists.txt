@@ -38,3 +38,7 @@ if(OPENFOAM_SETFIELDS AND EXISTS /usr/share/openfoam/etc/bashrc)
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoam_reads_froude.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/openfoam)
     set_tests_properties(openfoam_reads_froude PROPERTIES LABELS "regression;openfoam" TIMEOUT 300)
 endif()
+
+add_test(NAME readme_tutorial_command
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_tutorial_command.sh $<TARGET_FILE_DIR:froude> ${CMAKE_CURRENT_BINARY_DIR}/readme)
+set_tests_properties(readme_tutorial_command PROPERTIES LABELS "regression" TIMEOUT 300)
