@@ -10,8 +10,10 @@
 #include "froude/core/io/parser.hpp"
 #include "froude/core/mesh/block_mesh.hpp"
 #include "froude/core/output/xdmf_writer.hpp"
+#include "test_helpers.hpp"
 
 using namespace froude;
+using froude::test::error_of;
 
 namespace {
 
@@ -40,15 +42,6 @@ VolField<T> field_from(const std::string& text, const PolyMesh& mesh, const std:
     ParseOptions opts;
     opts.etc_dirs = {std::filesystem::path(FROUDE_SOURCE_DIR) / "etc"};
     return vol_field_from_dict<T>(name, parse_dictionary(text, "0/" + name, opts), mesh, registries());
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "<no error>";
 }
 
 /// Every BC keeps its contract: value = a*cell + b and snGrad = c*cell + d agree with its values.

@@ -7,8 +7,10 @@
 #include "froude/core/linear/linear_solver.hpp"
 #include "froude/core/linear/preconditioner.hpp"
 #include "froude/core/mesh/block_mesh.hpp"
+#include "test_helpers.hpp"
 
 using namespace froude;
+using froude::test::error_of;
 
 namespace {
 
@@ -66,15 +68,6 @@ SolveReport run(const std::string& entry, const Problem& p, std::vector<scalar>&
     LinearSolverRegistry reg("linear solver");
     register_linear_solvers(reg);
     return make_linear_solver(reg, controls(entry))->solve(p.A, x, p.b);
-}
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "<no error>";
 }
 
 }  // namespace

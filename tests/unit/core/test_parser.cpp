@@ -7,6 +7,7 @@
 #include "froude/core/io/parser.hpp"
 #include "froude/core/io/token_cursor.hpp"
 #include "froude/core/io/writer.hpp"
+#include "test_helpers.hpp"
 
 using namespace froude;
 
@@ -15,12 +16,7 @@ namespace {
 Dict parse(const std::string& text) { return parse_dictionary(text, "test.dict"); }
 
 std::string error_of(const std::string& text) {
-    try {
-        parse(text);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "<no error>";
+    return test::error_of([&] { parse(text); });
 }
 
 }  // namespace

@@ -11,15 +11,17 @@ struct BcRegistries {
     BcRegistry<Tensor> tensor_bcs{"boundary condition"};
 
     template <class T>
-    BcRegistry<T>& get() {
-        if constexpr (std::is_same_v<T, scalar>) return scalar_bcs;
-        else if constexpr (std::is_same_v<T, Vec3>) return vector_bcs;
-        else if constexpr (std::is_same_v<T, SymmTensor>) return symm_tensor_bcs;
-        else return tensor_bcs;
-    }
+    BcRegistry<T>& get() { return pick<T>(*this); }
     template <class T>
-    const BcRegistry<T>& get() const {
-        return const_cast<BcRegistries*>(this)->get<T>();
+    const BcRegistry<T>& get() const { return pick<T>(*this); }
+
+private:
+    template <class T, class Self>
+    static auto& pick(Self& self) {
+        if constexpr (std::is_same_v<T, scalar>) return self.scalar_bcs;
+        else if constexpr (std::is_same_v<T, Vec3>) return self.vector_bcs;
+        else if constexpr (std::is_same_v<T, SymmTensor>) return self.symm_tensor_bcs;
+        else return self.tensor_bcs;
     }
 };
 
