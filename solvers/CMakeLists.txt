@@ -1,1 +1,2 @@
-# One folder per solver executable; the first (flow) arrives with the finite-volume core issue.
+# One folder per solver executable (a main.cpp of about a page; the algorithms live in the libraries).
+add_subdirectory(flow)

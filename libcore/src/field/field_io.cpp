@@ -5,6 +5,7 @@
 #include "froude/core/bc/generic.hpp"
 #include "froude/core/field/field_values.hpp"
 #include "froude/core/io/file_io.hpp"
+#include "froude/core/io/token_cursor.hpp"
 #include "froude/core/io/writer.hpp"
 #include "froude/core/util/error.hpp"
 
@@ -164,6 +165,46 @@ FieldData to_field_data(const VolField<T>& f, int precision) {
         d.boundary_text += "    " + f.boundary(p).patch().name + "\n    {\n" + f.boundary(p).write(precision, false) + "    }\n";
     }
     return d;
+}
+
+std::string write_surface_field(const SurfaceField<scalar>& f, const std::string& time_name, int precision, bool binary) {
+    const PolyMesh& mesh = f.mesh();
+    std::string s = foam_header({"surfaceScalarField", f.name(), time_name, binary, ""});
+    s += pad_key("dimensions") + dimensions_text(f.dimensions()) + ";\n\n";
+    const auto internal = f.faces().first(static_cast<std::size_t>(mesh.n_internal_faces()));
+    s += pad_key("internalField") + write_field_values<scalar>(internal, precision, binary) + ";\n\n";
+    s += "boundaryField\n{\n";
+    for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
+        const Patch& patch = mesh.patches()[p];
+        const bool empty = patch.type == "empty";
+        s += "    " + patch.name + "\n    {\n        " + pad_key("type") + (empty ? "empty" : "calculated") + ";\n";
+        const auto v = empty ? std::span<const scalar>() : f.patch(p);
+        s += "        " + pad_key("value") + (empty ? std::string("nonuniform List<scalar> 0()") : write_field_values<scalar>(v, precision, binary)) + ";\n    }\n";
+    }
+    s += "}\n";
+    return s + foam_footer();
+}
+
+SurfaceField<scalar> read_surface_field(const std::string& name, const Dict& file, const PolyMesh& mesh) {
+    const Entry& dims = file.at("dimensions");
+    TokenCursor dc(dims.tokens(), dims);
+    const DimensionSet d = dc.read_dimensions();
+    std::vector<scalar> faces(static_cast<std::size_t>(mesh.n_faces()), 0.0);
+    const auto internal = read_field_values<scalar>(file.at("internalField"), static_cast<std::size_t>(mesh.n_internal_faces()));
+    std::copy(internal.begin(), internal.end(), faces.begin());
+    const Dict& bf = file.sub("boundaryField");
+    for (const Patch& patch : mesh.patches()) {
+        const Entry* e = find_patch_entry(bf, patch);
+        if (!e) bf.fail("no entry for patch '" + patch.name + "'", "one entry per patch of constant/polyMesh/boundary");
+        if (patch.type == "empty") {
+            e->dict().mark_all_read();
+            continue;
+        }
+        const auto v = read_field_values<scalar>(e->dict().at("value"), static_cast<std::size_t>(patch.size));
+        e->dict().find("type");
+        std::copy(v.begin(), v.end(), faces.begin() + patch.start);
+    }
+    return SurfaceField<scalar>(name, mesh, d, std::move(faces));
 }
 
 std::string field_file_class(const std::filesystem::path& file) {

@@ -20,16 +20,24 @@ void VolField<T>::correct_boundary(const BcContext& ctx) {
 template <class T>
 void VolField<T>::store_old_time(int levels) {
     FROUDE_REQUIRE(levels >= 1, "at least one old-time level");
-    if (static_cast<int>(old_.size()) < levels) old_.resize(static_cast<std::size_t>(levels));
-    for (std::size_t k = old_.size() - 1; k > 0; --k) old_[k] = old_[k - 1];
-    old_[0] = cells_;
+    Level now{cells_, {}};
+    for (const auto& bc : boundary_) now.boundary.emplace_back(bc->values().begin(), bc->values().end());
+    old_.insert(old_.begin(), std::move(now));
+    if (static_cast<int>(old_.size()) > levels) old_.resize(static_cast<std::size_t>(levels));
 }
 
 template <class T>
 std::span<const T> VolField<T>::old_time(int level) const {
     FROUDE_REQUIRE(level >= 1 && level <= static_cast<int>(old_.size()),
                    name_ + ": old-time level " + std::to_string(level) + " not stored");
-    return old_[static_cast<std::size_t>(level - 1)];
+    return old_[static_cast<std::size_t>(level - 1)].cells;
+}
+
+template <class T>
+std::span<const T> VolField<T>::old_boundary(int level, std::size_t patch) const {
+    FROUDE_REQUIRE(level >= 1 && level <= static_cast<int>(old_.size()),
+                   name_ + ": old-time level " + std::to_string(level) + " not stored");
+    return old_[static_cast<std::size_t>(level - 1)].boundary[patch];
 }
 
 template <class T>
@@ -42,6 +50,20 @@ template <class T>
 std::span<const T> SurfaceField<T>::patch(std::size_t p) const {
     const Patch& pp = mesh_->patches()[p];
     return std::span<const T>(faces_).subspan(static_cast<std::size_t>(pp.start), static_cast<std::size_t>(pp.size));
+}
+
+template <class T>
+void SurfaceField<T>::store_old_time(int levels) {
+    FROUDE_REQUIRE(levels >= 1, "at least one old-time level");
+    old_.insert(old_.begin(), faces_);
+    if (static_cast<int>(old_.size()) > levels) old_.resize(static_cast<std::size_t>(levels));
+}
+
+template <class T>
+std::span<const T> SurfaceField<T>::old_time(int level) const {
+    FROUDE_REQUIRE(level >= 1 && level <= static_cast<int>(old_.size()),
+                   name_ + ": old-time level " + std::to_string(level) + " not stored");
+    return old_[static_cast<std::size_t>(level - 1)];
 }
 
 template class VolField<scalar>;

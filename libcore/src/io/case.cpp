@@ -1,5 +1,9 @@
 #include "froude/core/io/case.hpp"
 
+#include <cmath>
+
+#include "froude/core/io/run_control.hpp"
+
 #include <algorithm>
 #include <charconv>
 
@@ -75,6 +79,20 @@ std::string Case::unread_report() const {
         s += "\n";
     }
     return s;
+}
+
+std::pair<double, std::string> Case::start_time(const RunControl& control) {
+    const auto all = times();
+    if (control.start_from != StartFrom::startTime && !all.empty()) {
+        return control.start_from == StartFrom::latestTime ? all.back() : all.front();
+    }
+    for (const auto& t : all) {
+        if (std::abs(t.first - control.start_time) <= 1e-12 * std::max(1.0, std::abs(control.start_time))) return t;
+    }
+    const Entry& e = dict("system/controlDict").at(control.start_from == StartFrom::startTime ? "startTime" : "startFrom");
+    std::string have;
+    for (const auto& t : all) have += (have.empty() ? "" : ", ") + t.second;
+    e.fail("no time directory for the start time", "a time directory of the case (" + (have.empty() ? std::string("none found") : have) + ")");
 }
 
 }  // namespace froude

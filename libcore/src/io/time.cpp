@@ -8,6 +8,7 @@ namespace froude {
 
 Time::Time(const RunControl& control, double start_value)
     : control_(control), value_(start_value), start_value_(start_value), delta_t_(control.delta_t),
+      delta_t0_(control.delta_t), last_step_(control.delta_t),
       precision_(control.time_precision) {
     if (control_.write_control == WriteControl::runTime ||
         control_.write_control == WriteControl::adjustableRunTime) {
@@ -40,6 +41,8 @@ bool Time::finished() const {
 bool Time::advance() {
     if (finished()) return false;
     const double previous = value_;
+    delta_t0_ = last_step_;
+    last_step_ = delta_t_;
     value_ += delta_t_;
     ++index_;
     while (precision_ < 15 && time_name(value_, control_.time_format, precision_) ==

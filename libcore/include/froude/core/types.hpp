@@ -72,6 +72,31 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 inline scalar mag(const Vec3& a) { return std::sqrt(dot(a, a)); }
 constexpr scalar mag_sqr(const Vec3& a) { return dot(a, a); }
 
+/// Outer product a b (OpenFOAM's `a*b` of two vectors): T_ij = a_i b_j.
+constexpr Tensor outer(const Vec3& a, const Vec3& b) {
+    Tensor t;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) t.c[static_cast<std::size_t>(3 * i + j)] = a.c[static_cast<std::size_t>(i)] * b.c[static_cast<std::size_t>(j)];
+    return t;
+}
+/// Inner product d . T: (d . T)_j = sum_i d_i T_ij (OpenFOAM's `d & gradU`).
+constexpr Vec3 dot(const Vec3& d, const Tensor& t) {
+    Vec3 r;
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i) r.c[static_cast<std::size_t>(j)] += d.c[static_cast<std::size_t>(i)] * t.c[static_cast<std::size_t>(3 * i + j)];
+    return r;
+}
+
+/// The gradient's value type: grad of a scalar is a vector, of a vector a tensor (d_i u_j).
+template <class T> struct GradType;
+template <> struct GradType<double> { using type = Vec3; };
+template <> struct GradType<Vec3> { using type = Tensor; };
+template <class T>
+using grad_t = typename GradType<T>::type;
+
+/// a b for a vector a and a value b: a*b (scalar b) or the outer product (vector b).
+constexpr Vec3 outer(const Vec3& a, scalar b) { return a * b; }
+
 /// Number of scalar components of a field value type.
 template <class T>
 inline constexpr int n_components_v = T::n_components;

@@ -50,6 +50,13 @@ public:
     virtual BcCoeffs<T> value_coeffs() const = 0;
     virtual BcCoeffs<T> gradient_coeffs() const = 0;
 
+    /// True if the condition fixes the face value (fixedValue and its kin): the pressure level is
+    /// then set, the ddt flux correction vanishes on the patch.
+    virtual bool fixes_value() const { return false; }
+    /// False if the face values must not be overwritten by a derived field (OpenFOAM's
+    /// assignable(): fixed-value and mixed conditions); HbyA takes U's values there.
+    virtual bool assignable() const { return !fixes_value(); }
+
     /// Drops the cached patch geometry (normals, deltaCoeffs); call after the mesh has moved.
     void geometry_changed();
 

@@ -11,6 +11,7 @@ public:
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
+    bool fixes_value() const override { return true; }
 
 };
 

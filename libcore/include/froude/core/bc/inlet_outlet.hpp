@@ -12,6 +12,7 @@ public:
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
+    bool assignable() const override { return false; }
 
 protected:
     std::vector<T> inlet_value_;

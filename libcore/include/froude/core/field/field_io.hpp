@@ -51,6 +51,12 @@ template <class T>
 VolField<T> restore_vol_field(const FieldData& data, const PolyMesh& mesh, const BcRegistries& bcs,
                               const FieldReadOptions& opts = {});
 
+/// A surfaceScalarField file (the flux phi): internal faces, then each patch's values as
+/// `calculated` (empty patches: no values), as OpenFOAM writes it.
+std::string write_surface_field(const SurfaceField<scalar>& field, const std::string& time_name, int precision, bool binary);
+/// Reads a surfaceScalarField file written by OpenFOAM or Froude.
+SurfaceField<scalar> read_surface_field(const std::string& name, const Dict& file, const PolyMesh& mesh);
+
 /// The field class named in a field file's header ("" if the file has none).
 std::string field_file_class(const std::filesystem::path& file);
 

@@ -35,10 +35,13 @@ public:
     /// Re-evaluates every boundary condition from the cell values.
     void correct_boundary(const BcContext& ctx = {});
 
-    /// Keeps the current values as the old-time level (shifting older levels back); `levels` old
-    /// levels are kept (1 for Euler, 2 for backward).
+    /// Keeps the current values (cells and boundary) as the old-time level, shifting older levels
+    /// back; at most `levels` old levels are kept (1 for Euler, 2 for backward).
     void store_old_time(int levels = 1);
+    /// Cell values `level` steps back (1 = the start of the current step).
     std::span<const T> old_time(int level = 1) const;
+    /// Boundary values of patch `patch`, `level` steps back.
+    std::span<const T> old_boundary(int level, std::size_t patch) const;
     int n_old_times() const { return static_cast<int>(old_.size()); }
 
 private:
@@ -47,7 +50,11 @@ private:
     DimensionSet dims_;
     std::vector<T> cells_;
     Boundary boundary_;
-    std::vector<std::vector<T>> old_;
+    struct Level {
+        std::vector<T> cells;
+        std::vector<std::vector<T>> boundary;
+    };
+    std::vector<Level> old_;  ///< old_[0] is one step back
 };
 
 /// Face field (one value per mesh face, internal faces first), e.g. the flux phi.
@@ -63,11 +70,17 @@ public:
     /// Values on one patch's faces.
     std::span<const T> patch(std::size_t p) const;
 
+    /// Keeps the current values as the old-time level (at most `levels` kept), as VolField.
+    void store_old_time(int levels = 1);
+    std::span<const T> old_time(int level = 1) const;
+    int n_old_times() const { return static_cast<int>(old_.size()); }
+
 private:
     std::string name_;
     const PolyMesh* mesh_;
     DimensionSet dims_;
     std::vector<T> faces_;
+    std::vector<std::vector<T>> old_;
 };
 
 using VolScalarField = VolField<scalar>;

@@ -12,6 +12,8 @@
 
 namespace froude {
 
+struct RunControl;
+
 class Case {
 public:
     explicit Case(std::filesystem::path root);
@@ -28,6 +30,9 @@ public:
     std::vector<std::pair<double, std::string>> times() const;
     /// The latest time directory's name; "" if there is none.
     std::string latest_time() const;
+    /// The time a run starts from (controlDict's startFrom / startTime) and its directory name;
+    /// InputError when that time directory does not exist.
+    std::pair<double, std::string> start_time(const RunControl& control);
 
     /// Entries of every dictionary read so far that nobody looked up.
     std::vector<const Entry*> unread_entries() const;

@@ -14,6 +14,8 @@ public:
 
     double value() const { return value_; }
     double delta_t() const { return delta_t_; }
+    /// The step that led to the previous time level (OpenFOAM's deltaT0; used by backward).
+    double delta_t0() const { return delta_t0_; }
     long index() const { return index_; }
     /// The time directory name; the precision grows (up to 15 digits) when two successive times
     /// would otherwise share a name, as OpenFOAM does.
@@ -37,6 +39,8 @@ private:
     double value_;
     double start_value_;
     double delta_t_;
+    double delta_t0_;
+    double last_step_;
     long index_ = 0;
     int precision_;
     long write_time_index_ = 0;

@@ -1,0 +1,67 @@
+#pragma once
+// Laminar incompressible flow of a Newtonian fluid (OpenFOAM's icoFoam, pimpleFoam, simpleFoam
+// without turbulence):
+//     ddt(U) + div(phi, U) - laplacian(nu, U) = -grad(p),   div(U) = 0
+// Pressure-velocity coupling by PISO/PIMPLE (transient) or SIMPLE (steady): the momentum matrix
+// gives A (diagonal per volume) and H; the face flux is Rhie-Chow's
+//     phiHbyA = S_f . (H/A)_f + (1/A)_f ddtCorr(U, phi),
+// the pressure equation  laplacian(1/A, p) = div(phiHbyA),  then
+//     phi = phiHbyA - pEqn.flux(),  U = H/A - (1/A) grad(p).
+// Owns U, p and phi; reads constant/transportProperties (nu). The solver main drives the loops.
+#include <string>
+#include <vector>
+
+#include "froude/core/algorithms/pimple_control.hpp"
+#include "froude/core/bc/register_bcs.hpp"
+#include "froude/core/fvm/fv_matrix.hpp"
+#include "froude/core/io/case.hpp"
+#include "froude/core/output/log.hpp"
+
+namespace froude {
+
+struct CourantNumber {
+    scalar mean = 0;
+    scalar max = 0;
+};
+
+class IncompressibleFlow {
+public:
+    /// Reads U, p (and phi if present, else S_f . U_f) from `time_name`, nu from transportProperties.
+    IncompressibleFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
+                       const std::string& time_name, Log& log);
+
+    /// Keeps the old-time levels the ddt scheme needs; call at the start of every time step.
+    void start_step();
+    /// Assembles (and, with momentumPredictor, solves) the momentum equation.
+    void predict_momentum(bool final_outer);
+    /// One pressure corrector (with its non-orthogonal correctors); `final` selects pFinal.
+    void correct_pressure(bool final);
+    /// Courant numbers of the current flux (OpenFOAM's: 0.5 sum|phi| dt / V).
+    CourantNumber courant() const;
+    /// Throws NumericalError naming the field, cell and time when U or p is not finite.
+    void check_finite() const;
+    /// Writes U, p and phi into the time directory `time_name` (OpenFOAM format).
+    void write(const std::string& time_name, int precision, bool binary) const;
+
+    VolField<Vec3>& U() { return U_; }
+    VolField<scalar>& p() { return p_; }
+    SurfaceField<scalar>& phi() { return phi_; }
+    scalar nu() const { return nu_; }
+
+private:
+    SolverControls controls(const std::string& field, bool final) const;
+    Case& case_;
+    const FvContext& fv_;
+    const PimpleControl& control_;
+    Log& log_;
+    VolField<Vec3> U_;
+    VolField<scalar> p_;
+    SurfaceField<scalar> phi_;
+    scalar nu_ = 0;
+    label p_ref_cell_ = -1;
+    scalar p_ref_value_ = 0;
+    scalar cumulative_cont_err_ = 0;
+    std::vector<FvMatrix<Vec3>> UEqn_;  ///< the current momentum matrix (0 or 1 element)
+};
+
+}  // namespace froude

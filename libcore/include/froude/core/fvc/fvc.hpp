@@ -1,0 +1,37 @@
+#pragma once
+// Explicit finite-volume operators: fields in, fields out (cell values or values on all faces,
+// internal faces first). Scheme keys as OpenFOAM spells them.
+//   interpolate(vf)   face values by the interpolationSchemes entry `key`
+//   flux(U)           S_f . U_f (U_f by the interpolation scheme `key`)
+//   div(phi)          sum_f phi_f / V (outward flux per unit volume)
+//   grad(vf)          cell gradient by the gradSchemes entry `key`
+//   sn_grad(vf)       face-normal gradient by the snGradSchemes entry `key`
+//   ddt_corr(U, phi)  the ddt flux correction of Rhie-Chow interpolation (OpenFOAM's ddtCorr):
+//                     beta (c1 phi^n - c2 phi^{n-1} - S_f . (c1 U^n - c2 U^{n-1})_f) / dt,
+//                     beta = 1 - min(|phiCorr| / |phi^n|, 1), zero where U is fixed
+#include <string>
+#include <vector>
+
+#include "froude/core/schemes/fv_context.hpp"
+
+namespace froude::fvc {
+
+template <class T>
+std::vector<T> interpolate(const FvContext& fv, const VolField<T>& vf, const std::string& key);
+
+std::vector<scalar> flux(const FvContext& fv, const VolField<Vec3>& U, const std::string& key);
+
+std::vector<scalar> div(const FvContext& fv, std::span<const scalar> phi);
+
+template <class T>
+std::vector<grad_t<T>> grad(const FvContext& fv, const VolField<T>& vf, const std::string& key);
+
+template <class T>
+std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::string& key);
+
+std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<scalar>& phi, const std::string& key);
+
+/// sum over each cell's faces of |phi| (for the Courant number), per cell.
+std::vector<scalar> surface_sum_mag(const FvContext& fv, std::span<const scalar> phi);
+
+}  // namespace froude::fvc

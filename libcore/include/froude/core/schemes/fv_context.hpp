@@ -1,0 +1,80 @@
+#pragma once
+// The discretisation context every fvm:: and fvc:: operator takes: the mesh, the schemes of
+// system/fvSchemes, simulated time (for ddt), the matrix pattern shared by all equations, the
+// linear solvers, and the geometry of finite-volume discretisation computed once per mesh:
+//     delta coefficients 1/|d| (d = C_N - C_P, internal faces),
+//     non-orthogonal delta coefficients 1/max(n . d, 0.05 |d|),
+//     non-orthogonal correction vectors k = n - d / max(n . d, 0.05 |d|)   (OpenFOAM's).
+// Holds the mesh, dictionary and time by reference: they must outlive it.
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "froude/core/io/time.hpp"
+#include "froude/core/linear/csr_matrix.hpp"
+#include "froude/core/linear/linear_solver.hpp"
+#include "froude/core/schemes/ddt/ddt_scheme.hpp"
+#include "froude/core/schemes/fv_schemes.hpp"
+#include "froude/core/schemes/grad/grad_scheme.hpp"
+#include "froude/core/schemes/interpolation/interpolation_scheme.hpp"
+
+namespace froude {
+
+class FvContext {
+public:
+    FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& time);
+    FvContext(const FvContext&) = delete;
+    FvContext& operator=(const FvContext&) = delete;
+
+    const PolyMesh& mesh() const { return mesh_; }
+    const FvSchemes& schemes() const { return schemes_; }
+    const Time& time() const { return time_; }
+    const std::shared_ptr<const CsrPattern>& pattern() const { return pattern_; }
+    const LinearSolverRegistry& linear_solvers() const { return linear_solvers_; }
+
+    std::span<const scalar> delta_coeffs() const { return delta_coeffs_; }
+    std::span<const scalar> non_orth_delta_coeffs() const { return non_orth_delta_coeffs_; }
+    std::span<const Vec3> non_orth_correction_vectors() const { return non_orth_correction_; }
+    /// Directions the equations are solved in: false for the normal of empty patches (2-D, 1-D).
+    const std::array<bool, 3>& solution_directions() const { return solution_directions_; }
+    /// Empty patches hold no faces for the discretisation (as OpenFOAM's emptyFvPatch).
+    static bool is_empty(const Patch& p) { return p.type == "empty"; }
+
+    /// The interpolation scheme `key` of interpolationSchemes, with the face flux if it needs one.
+    template <class T>
+    std::unique_ptr<InterpolationScheme<T>> interpolation_scheme(const std::string& key, std::span<const scalar> flux = {}) const;
+    /// A convection scheme `[bounded] Gauss <interpolation>` of divSchemes.
+    template <class T>
+    std::unique_ptr<InterpolationScheme<T>> convection_scheme(const std::string& key, std::span<const scalar> flux, bool* bounded) const;
+    /// The gradient scheme `key` of gradSchemes (built once, then cached).
+    template <class T>
+    const GradScheme<T>& grad_scheme(const std::string& key) const;
+    /// The time scheme `key` of ddtSchemes (built once, then cached).
+    const DdtScheme& ddt_scheme(const std::string& key) const;
+
+    template <class T>
+    const InterpolationRegistry<T>& interpolation_registry() const;
+    template <class T>
+    const GradRegistry<T>& grad_registry() const;
+
+private:
+    const PolyMesh& mesh_;
+    FvSchemes schemes_;
+    const Time& time_;
+    std::shared_ptr<const CsrPattern> pattern_;
+    LinearSolverRegistry linear_solvers_{"linear solver"};
+    InterpolationRegistry<scalar> interp_scalar_{"interpolation scheme"};
+    InterpolationRegistry<Vec3> interp_vector_{"interpolation scheme"};
+    GradRegistry<scalar> grad_scalar_{"gradient scheme"};
+    GradRegistry<Vec3> grad_vector_{"gradient scheme"};
+    DdtRegistry ddt_{"ddt scheme"};
+    std::vector<scalar> delta_coeffs_, non_orth_delta_coeffs_;
+    std::vector<Vec3> non_orth_correction_;
+    std::array<bool, 3> solution_directions_{true, true, true};
+    mutable std::map<std::string, std::unique_ptr<GradScheme<scalar>>> grad_scalar_cache_;
+    mutable std::map<std::string, std::unique_ptr<GradScheme<Vec3>>> grad_vector_cache_;
+    mutable std::map<std::string, std::unique_ptr<DdtScheme>> ddt_cache_;
+};
+
+}  // namespace froude

@@ -1,0 +1,49 @@
+#pragma once
+// Face interpolation (OpenFOAM's surfaceInterpolationScheme): the value on an internal face is
+//     phi_f = w phi_P + (1 - w) phi_N  (+ an explicit correction for corrected schemes),
+// P the owner, N the neighbour; upwind-biased schemes take the face flux to choose the upwind
+// cell. Boundary faces take the boundary condition's values. The weights go into implicit
+// matrices (fvm::div), the correction into their source.
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "froude/core/field/vol_field.hpp"
+#include "froude/core/io/token_cursor.hpp"
+#include "froude/core/util/registry.hpp"
+
+namespace froude {
+
+class FvContext;
+
+template <class T>
+class InterpolationScheme {
+public:
+    virtual ~InterpolationScheme() = default;
+    /// Owner weight w of every internal face.
+    virtual std::vector<scalar> weights(const VolField<T>& vf) const = 0;
+    virtual bool corrected() const { return false; }
+    /// Explicit correction of every internal face value (empty unless corrected()).
+    virtual std::vector<T> correction(const VolField<T>&) const { return {}; }
+};
+
+/// Factory arguments: the discretisation, the face flux (empty for schemes that need none; all
+/// faces), the rest of the scheme specification after its name.
+template <class T>
+using InterpolationRegistry = Registry<InterpolationScheme<T>, const FvContext&, std::span<const scalar>, TokenCursor&>;
+
+/// Builds the scheme named next in `spec` (InputError listing the schemes otherwise); an
+/// upwind-biased scheme without a flux is an error.
+template <class T>
+std::unique_ptr<InterpolationScheme<T>> make_interpolation(const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec);
+
+/// Face values of `vf` on every face: interpolated on internal faces, the BC's values on
+/// boundary faces (zero on empty patches).
+template <class T>
+std::vector<T> interpolate(const VolField<T>& vf, const InterpolationScheme<T>& scheme);
+
+/// Registers linear, upwind, linearUpwind, limitedLinear, limitedLinear01, vanLeer.
+template <class T>
+void register_interpolation_schemes(InterpolationRegistry<T>& r);
+
+}  // namespace froude

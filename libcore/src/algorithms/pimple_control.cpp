@@ -1,0 +1,92 @@
+#include "froude/core/algorithms/pimple_control.hpp"
+
+#include <limits>
+
+#include "froude/core/io/token_cursor.hpp"
+
+namespace froude {
+
+PimpleControl::PimpleControl(const Dict& fv_solution, const PolyMesh& mesh) : fv_solution_(fv_solution), mesh_(mesh) {
+    for (const auto& [name, mode] : {std::pair{"PIMPLE", CouplingMode::pimple}, std::pair{"PISO", CouplingMode::piso},
+                                     std::pair{"SIMPLE", CouplingMode::simple}}) {
+        if (const Dict* d = fv_solution.sub_or_null(name)) {
+            dict_ = d;
+            name_ = name;
+            mode_ = mode;
+            break;
+        }
+    }
+    if (!dict_) fv_solution.fail("no pressure-velocity controls", "a PIMPLE, PISO or SIMPLE dictionary");
+    const Dict& d = *dict_;
+    if (mode_ == CouplingMode::pimple) n_outer_ = d.get_or<label>("nOuterCorrectors", 1);
+    if (mode_ != CouplingMode::simple) n_corr_ = d.get_or<label>("nCorrectors", 1);
+    n_non_orth_ = d.get_or<label>("nNonOrthogonalCorrectors", 0);
+    momentum_predictor_ = d.get_or<bool>("momentumPredictor", true);
+    consistent_ = d.get_or<bool>("consistent", false);
+    if (n_outer_ < 1) d.at("nOuterCorrectors").fail("nOuterCorrectors must be at least 1", "an integer >= 1");
+    if (n_corr_ < 1) d.at("nCorrectors").fail("nCorrectors must be at least 1", "an integer >= 1");
+    if (n_non_orth_ < 0) d.at("nNonOrthogonalCorrectors").fail("nNonOrthogonalCorrectors must not be negative", "an integer >= 0");
+}
+
+std::pair<label, scalar> PimpleControl::pressure_reference(bool needed) const {
+    const Dict& d = *dict_;
+    const scalar value = d.get_or<scalar>("pRefValue", 0.0);
+    if (const Entry* e = d.find("pRefCell")) {
+        const label cell = e->get<label>();
+        if (cell < 0 || cell >= mesh_.n_cells()) {
+            e->fail("pRefCell " + std::to_string(cell) + " is not a cell of the mesh",
+                    "a cell index in [0, " + std::to_string(mesh_.n_cells() - 1) + "]");
+        }
+        return {cell, value};
+    }
+    if (const Entry* e = d.find("pRefPoint")) {
+        const Vec3 x = e->get<Vec3>();
+        // The cell whose centre is nearest to the point.
+        label best = -1;
+        scalar best_d = std::numeric_limits<scalar>::max();
+        const auto C = mesh_.cell_centres();
+        for (std::size_t c = 0; c < C.size(); ++c) {
+            const scalar dist = mag_sqr(C[c] - x);
+            if (dist < best_d) {
+                best_d = dist;
+                best = static_cast<label>(c);
+            }
+        }
+        return {best, value};
+    }
+    if (needed) {
+        InputErrorInfo info;
+        info.pos = d.pos();
+        info.message = "the pressure level is not fixed by any boundary condition (all-Neumann): the pressure equation is singular";
+        info.key_path = d.path();
+        info.expected = "pRefCell <cell> or pRefPoint (x y z), and pRefValue, in " + name_;
+        info.hint = "or give p a fixedValue (or totalPressure) condition on an outlet";
+        throw InputError(std::move(info));
+    }
+    return {-1, value};
+}
+
+std::optional<scalar> PimpleControl::relaxation(const char* kind, const std::string& field, bool final) const {
+    const Dict* rf = fv_solution_.sub_or_null("relaxationFactors");
+    if (!rf) return std::nullopt;
+    const Dict* d = rf->sub_or_null(kind);
+    if (!d) {
+        // The older flat form (relaxationFactors { p 0.3; U 0.7; }) holds field and equation factors alike.
+        if (rf->sub_or_null("fields") || rf->sub_or_null("equations")) return std::nullopt;
+        d = rf;
+    }
+    if (final) {
+        if (const Entry* e = d->find(field + "Final")) return e->get<scalar>();
+    }
+    if (const Entry* e = d->find(field)) return e->get<scalar>();
+    return std::nullopt;
+}
+
+std::optional<scalar> PimpleControl::equation_relaxation(const std::string& field, bool final) const {
+    return relaxation("equations", field, final);
+}
+std::optional<scalar> PimpleControl::field_relaxation(const std::string& field, bool final) const {
+    return relaxation("fields", field, final);
+}
+
+}  // namespace froude

@@ -1,0 +1,162 @@
+#include "froude/core/fvc/fvc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/core/schemes/scheme_stream.hpp"
+#include "froude/core/schemes/sn_grad_scheme.hpp"
+
+namespace froude::fvc {
+
+template <class T>
+std::vector<T> interpolate(const FvContext& fv, const VolField<T>& vf, const std::string& key) {
+    return froude::interpolate(vf, *fv.interpolation_scheme<T>(key));
+}
+
+std::vector<scalar> flux(const FvContext& fv, const VolField<Vec3>& U, const std::string& key) {
+    const auto Uf = interpolate(fv, U, key);
+    const auto Sf = fv.mesh().face_areas();
+    std::vector<scalar> phi(Uf.size());
+    for (std::size_t f = 0; f < phi.size(); ++f) phi[f] = dot(Sf[f], Uf[f]);
+    for (const Patch& p : fv.mesh().patches()) {
+        if (FvContext::is_empty(p)) std::fill(phi.begin() + p.start, phi.begin() + p.start + p.size, 0.0);
+    }
+    return phi;
+}
+
+std::vector<scalar> div(const FvContext& fv, std::span<const scalar> phi) {
+    const PolyMesh& mesh = fv.mesh();
+    std::vector<scalar> d(static_cast<std::size_t>(mesh.n_cells()), 0.0);
+    const auto own = mesh.owner(), nei = mesh.neighbour();
+    const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+    for (std::size_t f = 0; f < n_int; ++f) {
+        d[static_cast<std::size_t>(own[f])] += phi[f];
+        d[static_cast<std::size_t>(nei[f])] -= phi[f];
+    }
+    for (const Patch& p : mesh.patches()) {
+        if (FvContext::is_empty(p)) continue;
+        for (auto f = static_cast<std::size_t>(p.start); f < static_cast<std::size_t>(p.start + p.size); ++f) d[static_cast<std::size_t>(own[f])] += phi[f];
+    }
+    const auto V = mesh.cell_volumes();
+    for (std::size_t c = 0; c < d.size(); ++c) d[c] /= V[c];
+    return d;
+}
+
+std::vector<scalar> surface_sum_mag(const FvContext& fv, std::span<const scalar> phi) {
+    const PolyMesh& mesh = fv.mesh();
+    std::vector<scalar> s(static_cast<std::size_t>(mesh.n_cells()), 0.0);
+    const auto own = mesh.owner(), nei = mesh.neighbour();
+    const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+    for (std::size_t f = 0; f < n_int; ++f) {
+        s[static_cast<std::size_t>(own[f])] += std::abs(phi[f]);
+        s[static_cast<std::size_t>(nei[f])] += std::abs(phi[f]);
+    }
+    for (const Patch& p : mesh.patches()) {
+        if (FvContext::is_empty(p)) continue;
+        for (auto f = static_cast<std::size_t>(p.start); f < static_cast<std::size_t>(p.start + p.size); ++f) s[static_cast<std::size_t>(own[f])] += std::abs(phi[f]);
+    }
+    return s;
+}
+
+template <class T>
+std::vector<grad_t<T>> grad(const FvContext& fv, const VolField<T>& vf, const std::string& key) {
+    return fv.grad_scheme<T>(key).grad(vf);
+}
+
+template <class T>
+std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::string& key) {
+    const Entry& e = fv.schemes().lookup(SchemeSection::snGrad, key);
+    TokenCursor spec(e.tokens(), e);
+    const SnGradScheme sn = SnGradScheme::read(spec);
+    spec.expect_end();
+    const PolyMesh& mesh = fv.mesh();
+    std::vector<T> s(static_cast<std::size_t>(mesh.n_faces()));
+    const auto own = mesh.owner(), nei = mesh.neighbour();
+    const auto dc = sn.uses_non_orthogonal_deltas() ? fv.non_orth_delta_coeffs() : fv.delta_coeffs();
+    const auto c = vf.cells();
+    const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+    for (std::size_t f = 0; f < n_int; ++f) s[f] = dc[f] * (c[static_cast<std::size_t>(nei[f])] - c[static_cast<std::size_t>(own[f])]);
+    if (sn.corrected()) {
+        const auto g = grad(fv, vf, "grad(" + vf.name() + ")");
+        const auto k = fv.non_orth_correction_vectors();
+        const auto w = mesh.weights();
+        for (std::size_t f = 0; f < n_int; ++f) {
+            const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
+            T corr = dot(k[f], w[f] * g[P] + (1 - w[f]) * g[N]);
+            if (sn.kind == SnGradScheme::Kind::limited) {
+                auto mag_of = [](const auto& v) {
+                    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, scalar>) return std::abs(v);
+                    else return mag(v);
+                };
+                corr *= std::min(sn.psi * mag_of(s[f]) / ((1 - sn.psi) * mag_of(corr) + 1e-15), 1.0);
+            }
+            s[f] += corr;
+        }
+    }
+    for (std::size_t p = 0; p < vf.n_patches(); ++p) {
+        const Patch& patch = mesh.patches()[p];
+        if (FvContext::is_empty(patch)) continue;
+        const auto gc = vf.boundary(p).gradient_coeffs();
+        for (std::size_t i = 0; i < gc.internal.size(); ++i) {
+            const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+            T v{};
+            const T& P = c[static_cast<std::size_t>(own[f])];
+            for (int k = 0; k < n_components_v<T>; ++k) component(v, k) = component(gc.internal[i], k) * component(P, k) + component(gc.boundary[i], k);
+            s[f] = v;
+        }
+    }
+    return s;
+}
+
+std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<scalar>& phi, const std::string& key) {
+    const PolyMesh& mesh = fv.mesh();
+    std::vector<scalar> corr(static_cast<std::size_t>(mesh.n_faces()), 0.0);
+    const DdtScheme& scheme = fv.ddt_scheme(key);
+    if (scheme.is_steady() || U.n_old_times() < 1 || phi.n_old_times() < 1) return corr;
+    const int n_old = std::min(U.n_old_times(), phi.n_old_times());
+    const auto c = scheme.coefficients(fv.time(), n_old);
+    const bool two_levels = n_old >= 2 && c[2] != 0;
+    const scalar rdt = 1.0 / fv.time().delta_t();
+    const auto U0 = U.old_time(1);
+    const auto phi0 = phi.old_time(1);
+    const auto Sf = mesh.face_areas();
+    const auto own = mesh.owner(), nei = mesh.neighbour();
+    const auto w = mesh.weights();
+    // phiCorr = c1 phi^n - c2 phi^{n-1} - S_f . (c1 U^n - c2 U^{n-1})_f, coupled by
+    // beta = 1 - min(|phiCorr| / (|phi^n| + small), 1).
+    auto coupled = [&](std::size_t f, scalar phi_corr) {
+        const scalar beta = 1 - std::min(std::abs(phi_corr) / (std::abs(phi0[f]) + 1e-15), 1.0);
+        corr[f] = beta * rdt * phi_corr;
+    };
+    const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+    for (std::size_t f = 0; f < n_int; ++f) {
+        const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
+        scalar phic = c[1] * phi0[f] - dot(Sf[f], c[1] * (w[f] * U0[P] + (1 - w[f]) * U0[N]));
+        if (two_levels) {
+            const auto U00 = U.old_time(2);
+            phic -= c[2] * (phi.old_time(2)[f] - dot(Sf[f], w[f] * U00[P] + (1 - w[f]) * U00[N]));
+        }
+        coupled(f, phic);
+    }
+    for (std::size_t p = 0; p < U.n_patches(); ++p) {
+        const Patch& patch = mesh.patches()[p];
+        if (FvContext::is_empty(patch) || U.boundary(p).fixes_value()) continue;
+        const auto Ub0 = U.old_boundary(1, p);
+        for (std::size_t i = 0; i < Ub0.size(); ++i) {
+            const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+            scalar phic = c[1] * (phi0[f] - dot(Sf[f], Ub0[i]));
+            if (two_levels) phic -= c[2] * (phi.old_time(2)[f] - dot(Sf[f], U.old_boundary(2, p)[i]));
+            coupled(f, phic);
+        }
+    }
+    return corr;
+}
+
+template std::vector<scalar> interpolate<scalar>(const FvContext&, const VolField<scalar>&, const std::string&);
+template std::vector<Vec3> interpolate<Vec3>(const FvContext&, const VolField<Vec3>&, const std::string&);
+template std::vector<Vec3> grad<scalar>(const FvContext&, const VolField<scalar>&, const std::string&);
+template std::vector<Tensor> grad<Vec3>(const FvContext&, const VolField<Vec3>&, const std::string&);
+template std::vector<scalar> sn_grad<scalar>(const FvContext&, const VolField<scalar>&, const std::string&);
+template std::vector<Vec3> sn_grad<Vec3>(const FvContext&, const VolField<Vec3>&, const std::string&);
+
+}  // namespace froude::fvc

@@ -1,0 +1,194 @@
+#include "froude/core/fvm/fvm.hpp"
+
+#include <cmath>
+
+#include "froude/core/fvc/fvc.hpp"
+#include "froude/core/schemes/scheme_stream.hpp"
+#include "froude/core/schemes/sn_grad_scheme.hpp"
+
+namespace froude::fvm {
+
+namespace {
+
+scalar mag_of(scalar v) { return std::abs(v); }
+scalar mag_of(const Vec3& v) { return mag(v); }
+
+}  // namespace
+
+template <class T>
+FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key) {
+    const DdtScheme& scheme = fv.ddt_scheme(key);
+    FvMatrix<T> m(fv, psi);
+    if (scheme.is_steady()) return m;
+    const int n_old = psi.n_old_times();
+    const auto c = scheme.coefficients(fv.time(), n_old);
+    const scalar rdt = 1.0 / fv.time().delta_t();
+    const auto V = fv.mesh().cell_volumes();
+    const auto psi0 = n_old >= 1 ? psi.old_time(1) : std::span<const T>(psi.cells());
+    const bool has_00 = n_old >= 2 && c[2] != 0;
+    for (std::size_t i = 0; i < V.size(); ++i) {
+        m.matrix().diag(static_cast<label>(i)) += c[0] * rdt * V[i];
+        T rhs = c[1] * psi0[i];
+        if (has_00) rhs -= c[2] * psi.old_time(2)[i];
+        m.source()[i] += rdt * V[i] * rhs;
+    }
+    return m;
+}
+
+template <class T>
+FvMatrix<T> div(const FvContext& fv, const SurfaceField<scalar>& phi, VolField<T>& psi, const std::string& key) {
+    bool bounded = false;
+    const auto flux = phi.faces();
+    const auto scheme = fv.convection_scheme<T>(key, flux, &bounded);
+    FvMatrix<T> m(fv, psi);
+    const PolyMesh& mesh = fv.mesh();
+    const auto& pat = *fv.pattern();
+    auto a = m.matrix().values();
+    const auto own = pat.face_owner(), nei = pat.face_neighbour(), up = pat.face_upper(), lo = pat.face_lower();
+    const auto w = scheme->weights(psi);
+    for (std::size_t f = 0; f < own.size(); ++f) {
+        const scalar lower = -w[f] * flux[f];
+        const scalar upper = lower + flux[f];
+        a[static_cast<std::size_t>(up[f])] = upper;
+        a[static_cast<std::size_t>(lo[f])] = lower;
+        m.matrix().diag(own[f]) -= lower;
+        m.matrix().diag(nei[f]) -= upper;
+    }
+    for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
+        const Patch& patch = mesh.patches()[p];
+        if (FvContext::is_empty(patch)) continue;
+        const auto vc = psi.boundary(p).value_coeffs();
+        for (std::size_t i = 0; i < vc.internal.size(); ++i) {
+            const scalar phib = flux[static_cast<std::size_t>(patch.start) + i];
+            m.internal_coeffs()[p][i] = phib * vc.internal[i];
+            m.boundary_coeffs()[p][i] = -phib * vc.boundary[i];
+        }
+    }
+    if (scheme->corrected()) {
+        const auto corr = scheme->correction(psi);
+        for (std::size_t f = 0; f < own.size(); ++f) {
+            const T c = flux[f] * corr[f];
+            m.source()[static_cast<std::size_t>(own[f])] -= c;
+            m.source()[static_cast<std::size_t>(nei[f])] += c;
+        }
+    }
+    if (bounded) m -= Sp(fv, fvc::div(fv, flux), psi);
+    return m;
+}
+
+template <class T>
+FvMatrix<T> laplacian(const FvContext& fv, std::span<const scalar> gamma_faces, VolField<T>& psi, const std::string& key) {
+    const Entry& e = fv.schemes().lookup(SchemeSection::laplacian, key);
+    TokenCursor spec(e.tokens(), e);
+    read_scheme_name(spec, {"Gauss"}, "laplacian scheme");
+    make_interpolation<scalar>(fv, {}, spec);  // the diffusivity's interpolation (used by the callers)
+    const SnGradScheme sn = SnGradScheme::read(spec);
+    spec.expect_end();
+
+    const PolyMesh& mesh = fv.mesh();
+    FvMatrix<T> m(fv, psi);
+    const auto& pat = *fv.pattern();
+    auto a = m.matrix().values();
+    const auto own = pat.face_owner(), nei = pat.face_neighbour(), up = pat.face_upper(), lo = pat.face_lower();
+    const auto dc = sn.uses_non_orthogonal_deltas() ? fv.non_orth_delta_coeffs() : fv.delta_coeffs();
+    const auto magSf = mesh.face_mag_areas();
+    for (std::size_t f = 0; f < own.size(); ++f) {
+        const scalar coeff = dc[f] * gamma_faces[f] * magSf[f];
+        a[static_cast<std::size_t>(up[f])] = coeff;
+        a[static_cast<std::size_t>(lo[f])] = coeff;
+        m.matrix().diag(own[f]) -= coeff;
+        m.matrix().diag(nei[f]) -= coeff;
+    }
+    for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
+        const Patch& patch = mesh.patches()[p];
+        if (FvContext::is_empty(patch)) continue;
+        const auto gc = psi.boundary(p).gradient_coeffs();
+        for (std::size_t i = 0; i < gc.internal.size(); ++i) {
+            const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+            const scalar g = gamma_faces[f] * magSf[f];
+            m.internal_coeffs()[p][i] = g * gc.internal[i];
+            m.boundary_coeffs()[p][i] = -g * gc.boundary[i];
+        }
+    }
+    if (sn.corrected()) {
+        // Explicit non-orthogonal correction k . (grad psi)_f, limited for `limited psi`.
+        const auto g = fvc::grad(fv, psi, "grad(" + psi.name() + ")");
+        const auto k = fv.non_orth_correction_vectors();
+        const auto w = mesh.weights();
+        const auto cells = psi.cells();
+        std::vector<T> corr_flux(own.size());
+        for (std::size_t f = 0; f < own.size(); ++f) {
+            const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
+            const auto gf = w[f] * g[P] + (1 - w[f]) * g[N];
+            T corr = dot(k[f], gf);
+            if (sn.kind == SnGradScheme::Kind::limited) {
+                const scalar uncorrected = mag_of(dc[f] * (cells[N] - cells[P]));
+                const scalar limiter = std::min(sn.psi * uncorrected / ((1 - sn.psi) * mag_of(corr) + 1e-15), 1.0);
+                corr *= limiter;
+            }
+            corr_flux[f] = gamma_faces[f] * magSf[f] * corr;
+            m.source()[P] -= corr_flux[f];
+            m.source()[N] += corr_flux[f];
+        }
+        m.set_face_flux_correction(std::move(corr_flux));
+    }
+    return m;
+}
+
+template <class T>
+FvMatrix<T> laplacian(const FvContext& fv, scalar gamma, VolField<T>& psi, const std::string& key) {
+    const std::vector<scalar> g(static_cast<std::size_t>(fv.mesh().n_faces()), gamma);
+    return laplacian(fv, std::span<const scalar>(g), psi, key);
+}
+
+template <class T>
+FvMatrix<T> laplacian(const FvContext& fv, const VolField<scalar>& gamma, VolField<T>& psi, const std::string& key) {
+    const Entry& e = fv.schemes().lookup(SchemeSection::laplacian, key);
+    TokenCursor spec(e.tokens(), e);
+    read_scheme_name(spec, {"Gauss"}, "laplacian scheme");
+    const auto interp = make_interpolation<scalar>(fv, {}, spec);
+    const auto g = interpolate(gamma, *interp);
+    return laplacian(fv, std::span<const scalar>(g), psi, key);
+}
+
+template <class T>
+FvMatrix<T> Sp(const FvContext& fv, std::span<const scalar> rho, VolField<T>& psi) {
+    FvMatrix<T> m(fv, psi);
+    const auto V = fv.mesh().cell_volumes();
+    for (std::size_t i = 0; i < V.size(); ++i) m.matrix().diag(static_cast<label>(i)) += V[i] * rho[i];
+    return m;
+}
+
+template <class T>
+FvMatrix<T> Su(const FvContext& fv, std::span<const T> s, VolField<T>& psi) {
+    FvMatrix<T> m(fv, psi);
+    m.add_source(s);
+    return m;
+}
+
+template <class T>
+FvMatrix<T> SuSp(const FvContext& fv, std::span<const scalar> rho, VolField<T>& psi) {
+    FvMatrix<T> m(fv, psi);
+    const auto V = fv.mesh().cell_volumes();
+    const auto cells = psi.cells();
+    for (std::size_t i = 0; i < V.size(); ++i) {
+        m.matrix().diag(static_cast<label>(i)) += V[i] * std::max(rho[i], 0.0);
+        m.source()[i] -= V[i] * std::min(rho[i], 0.0) * cells[i];
+    }
+    return m;
+}
+
+#define FROUDE_INSTANTIATE(T)                                                                                        \
+    template FvMatrix<T> ddt<T>(const FvContext&, VolField<T>&, const std::string&);                                 \
+    template FvMatrix<T> div<T>(const FvContext&, const SurfaceField<scalar>&, VolField<T>&, const std::string&);    \
+    template FvMatrix<T> laplacian<T>(const FvContext&, scalar, VolField<T>&, const std::string&);                   \
+    template FvMatrix<T> laplacian<T>(const FvContext&, const VolField<scalar>&, VolField<T>&, const std::string&);  \
+    template FvMatrix<T> laplacian<T>(const FvContext&, std::span<const scalar>, VolField<T>&, const std::string&);  \
+    template FvMatrix<T> Sp<T>(const FvContext&, std::span<const scalar>, VolField<T>&);                             \
+    template FvMatrix<T> Su<T>(const FvContext&, std::span<const T>, VolField<T>&);                                  \
+    template FvMatrix<T> SuSp<T>(const FvContext&, std::span<const scalar>, VolField<T>&);
+FROUDE_INSTANTIATE(scalar)
+FROUDE_INSTANTIATE(Vec3)
+#undef FROUDE_INSTANTIATE
+
+}  // namespace froude::fvm

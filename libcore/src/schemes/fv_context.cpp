@@ -1,0 +1,123 @@
+#include "froude/core/schemes/fv_context.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/core/schemes/scheme_stream.hpp"
+
+namespace froude {
+
+FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& time)
+    : mesh_(mesh), schemes_(fv_schemes), time_(time), pattern_(std::make_shared<CsrPattern>(mesh)) {
+    register_linear_solvers(linear_solvers_);
+    register_interpolation_schemes(interp_scalar_);
+    register_interpolation_schemes(interp_vector_);
+    register_grad_schemes(grad_scalar_);
+    register_grad_schemes(grad_vector_);
+    register_ddt_schemes(ddt_);
+
+    const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+    delta_coeffs_.resize(n_int);
+    non_orth_delta_coeffs_.resize(n_int);
+    non_orth_correction_.resize(n_int);
+    const auto own = mesh.owner();
+    const auto nei = mesh.neighbour();
+    const auto C = mesh.cell_centres();
+    for (std::size_t f = 0; f < n_int; ++f) {
+        const Vec3 d = C[static_cast<std::size_t>(nei[f])] - C[static_cast<std::size_t>(own[f])];
+        const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
+        delta_coeffs_[f] = 1.0 / mag(d);
+        non_orth_delta_coeffs_[f] = 1.0 / std::max(dot(n, d), 0.05 * mag(d));
+        non_orth_correction_[f] = n - d * non_orth_delta_coeffs_[f];
+    }
+    // As OpenFOAM's polyMesh::solutionD: a direction with area on empty patches is not solved.
+    Vec3 empty_dir{};
+    scalar total = 0;
+    for (const Patch& p : mesh.patches()) {
+        if (!is_empty(p)) continue;
+        for (label f = p.start; f < p.start + p.size; ++f) {
+            const Vec3 s = mesh.face_areas()[static_cast<std::size_t>(f)];
+            for (int c = 0; c < 3; ++c) empty_dir[c] += std::abs(s[c]);
+        }
+    }
+    for (int c = 0; c < 3; ++c) total += empty_dir[c];
+    if (total > 0) {
+        for (int c = 0; c < 3; ++c) solution_directions_[static_cast<std::size_t>(c)] = empty_dir[c] / total <= 1e-6;
+    }
+}
+
+template <>
+const InterpolationRegistry<scalar>& FvContext::interpolation_registry<scalar>() const { return interp_scalar_; }
+template <>
+const InterpolationRegistry<Vec3>& FvContext::interpolation_registry<Vec3>() const { return interp_vector_; }
+template <>
+const GradRegistry<scalar>& FvContext::grad_registry<scalar>() const { return grad_scalar_; }
+template <>
+const GradRegistry<Vec3>& FvContext::grad_registry<Vec3>() const { return grad_vector_; }
+
+template <class T>
+std::unique_ptr<InterpolationScheme<T>> FvContext::interpolation_scheme(const std::string& key, std::span<const scalar> flux) const {
+    const Entry& e = schemes_.lookup(SchemeSection::interpolation, key);
+    TokenCursor spec(e.tokens(), e);
+    auto s = make_interpolation<T>(*this, flux, spec);
+    spec.expect_end();
+    return s;
+}
+
+template <class T>
+std::unique_ptr<InterpolationScheme<T>> FvContext::convection_scheme(const std::string& key, std::span<const scalar> flux,
+                                                                     bool* bounded) const {
+    const Entry& e = schemes_.lookup(SchemeSection::div, key);
+    TokenCursor spec(e.tokens(), e);
+    const std::string first = read_scheme_name(spec, {"Gauss", "bounded"}, "convection scheme");
+    const bool is_bounded = first == "bounded";
+    if (is_bounded) read_scheme_name(spec, {"Gauss"}, "convection scheme");
+    if (bounded) *bounded = is_bounded;
+    auto s = make_interpolation<T>(*this, flux, spec);
+    spec.expect_end();
+    return s;
+}
+
+namespace {
+template <class Cache, class Make>
+const auto& cached(Cache& cache, const std::string& key, Make make) {
+    auto it = cache.find(key);
+    if (it == cache.end()) it = cache.emplace(key, make()).first;
+    return *it->second;
+}
+}  // namespace
+
+template <class T>
+const GradScheme<T>& FvContext::grad_scheme(const std::string& key) const {
+    auto make = [&] {
+        const Entry& e = schemes_.lookup(SchemeSection::grad, key);
+        TokenCursor spec(e.tokens(), e);
+        auto s = make_grad<T>(*this, spec);
+        spec.expect_end();
+        return s;
+    };
+    if constexpr (std::is_same_v<T, scalar>) {
+        return cached(grad_scalar_cache_, key, make);
+    } else {
+        return cached(grad_vector_cache_, key, make);
+    }
+}
+
+const DdtScheme& FvContext::ddt_scheme(const std::string& key) const {
+    return cached(ddt_cache_, key, [&] {
+        const Entry& e = schemes_.lookup(SchemeSection::ddt, key);
+        TokenCursor spec(e.tokens(), e);
+        auto s = make_ddt(ddt_, spec);
+        spec.expect_end();
+        return s;
+    });
+}
+
+template std::unique_ptr<InterpolationScheme<scalar>> FvContext::interpolation_scheme<scalar>(const std::string&, std::span<const scalar>) const;
+template std::unique_ptr<InterpolationScheme<Vec3>> FvContext::interpolation_scheme<Vec3>(const std::string&, std::span<const scalar>) const;
+template std::unique_ptr<InterpolationScheme<scalar>> FvContext::convection_scheme<scalar>(const std::string&, std::span<const scalar>, bool*) const;
+template std::unique_ptr<InterpolationScheme<Vec3>> FvContext::convection_scheme<Vec3>(const std::string&, std::span<const scalar>, bool*) const;
+template const GradScheme<scalar>& FvContext::grad_scheme<scalar>(const std::string&) const;
+template const GradScheme<Vec3>& FvContext::grad_scheme<Vec3>(const std::string&) const;
+
+}  // namespace froude

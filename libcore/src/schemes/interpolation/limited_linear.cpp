@@ -1,0 +1,115 @@
+// TVD-limited schemes: w = L w_linear + (1 - L) w_upwind per face, the limiter L(r) of the
+// gradient ratio (OpenFOAM's NVD/TVD form, d = C_N - C_P):
+//     r = 2 (d . grad phi_U) / (phi_N - phi_P) - 1        (U the upwind cell)
+//     limitedLinear k:    L = max(min(4 r / k, 1), 0)      (k in [0,1]; 1 = most limited)
+//     vanLeer:            L = (r + |r|) / (1 + |r|)
+//     limitedLinear01 k:  limitedLinear k, and upwind where a value leaves [0, 1]
+// For vectors the limiter is computed from |phi|^2 (OpenFOAM's magSqr limit function). The
+// limiter's gradient is Gauss linear.
+#include <algorithm>
+#include <cmath>
+
+#include "../grad/gauss_grad.hpp"
+#include "froude/core/schemes/fv_context.hpp"
+#include "froude/core/schemes/scheme_stream.hpp"
+#include "schemes.hpp"
+
+namespace froude::detail {
+
+namespace {
+
+enum class Limiter { limited_linear, van_leer };
+
+inline scalar lim_value(scalar v) { return v; }
+inline scalar lim_value(const Vec3& v) { return mag_sqr(v); }
+
+template <class T>
+class Limited final : public InterpolationScheme<T> {
+public:
+    Limited(const FvContext& fv, std::span<const scalar> flux, Limiter kind, scalar k, bool bounded01)
+        : fv_(fv), flux_(flux), kind_(kind), two_by_k_(2.0 / std::max(k / 2.0, 1e-15)), bounded01_(bounded01) {}
+
+    std::vector<scalar> weights(const VolField<T>& vf) const override {
+        const PolyMesh& mesh = fv_.mesh();
+        const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+        // The limited quantity in cells and on faces (boundary faces from the BC values).
+        std::vector<scalar> lc(vf.cells().size());
+        for (std::size_t c = 0; c < lc.size(); ++c) lc[c] = lim_value(vf.cells()[c]);
+        std::vector<scalar> lf(static_cast<std::size_t>(mesh.n_faces()));
+        const auto own = mesh.owner(), nei = mesh.neighbour();
+        const auto w_lin = mesh.weights();
+        for (std::size_t f = 0; f < n_int; ++f) lf[f] = w_lin[f] * lc[static_cast<std::size_t>(own[f])] + (1 - w_lin[f]) * lc[static_cast<std::size_t>(nei[f])];
+        for (std::size_t p = 0; p < vf.n_patches(); ++p) {
+            const Patch& patch = mesh.patches()[p];
+            if (FvContext::is_empty(patch)) continue;
+            const auto v = vf.boundary(p).values();
+            for (std::size_t i = 0; i < v.size(); ++i) lf[static_cast<std::size_t>(patch.start) + i] = lim_value(v[i]);
+        }
+        const auto grad = gauss_grad<scalar>(mesh, lf);
+        const auto C = mesh.cell_centres();
+        std::vector<scalar> w(n_int);
+        for (std::size_t f = 0; f < n_int; ++f) {
+            const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
+            const scalar upwind_w = flux_[f] >= 0 ? 1.0 : 0.0;
+            scalar L = limiter(lc[P], lc[N], flux_[f] >= 0 ? grad[P] : grad[N], C[N] - C[P]);
+            if (bounded01_) {
+                const scalar up = flux_[f] >= 0 ? lc[P] : lc[N], down = flux_[f] >= 0 ? lc[N] : lc[P];
+                if (up < 0 || up > 1 || down < 0 || down > 1) L = 0;
+            }
+            w[f] = L * w_lin[f] + (1 - L) * upwind_w;
+        }
+        return w;
+    }
+
+private:
+    scalar limiter(scalar phiP, scalar phiN, const Vec3& grad_up, const Vec3& d) const {
+        const scalar gradcf = phiN - phiP;
+        const scalar gradf = dot(d, grad_up);
+        scalar r;
+        if (std::abs(gradcf) >= 1000 * std::abs(gradf)) {
+            r = 2 * 1000 * std::copysign(1.0, gradcf) * std::copysign(1.0, gradf) - 1;
+        } else {
+            r = 2 * (gradf / gradcf) - 1;
+        }
+        if (kind_ == Limiter::van_leer) return (r + std::abs(r)) / (1 + std::abs(r));
+        return std::max(std::min(two_by_k_ * r, 1.0), 0.0);
+    }
+
+    const FvContext& fv_;
+    std::span<const scalar> flux_;
+    Limiter kind_;
+    scalar two_by_k_;
+    bool bounded01_;
+};
+
+scalar read_k(TokenCursor& spec) {
+    const scalar k = spec.read_scalar();
+    if (k < 0 || k > 1) spec.fail("a limiter coefficient k between 0 and 1");
+    return k;
+}
+
+}  // namespace
+
+template <class T>
+void register_limited(InterpolationRegistry<T>& r) {
+    using Ptr = std::unique_ptr<InterpolationScheme<T>>;
+    r.add("limitedLinear", [](const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec) -> Ptr {
+        require_flux(flux, spec, "limitedLinear");
+        return std::make_unique<Limited<T>>(fv, flux, Limiter::limited_linear, read_k(spec), false);
+    }, ParamSchema("limitedLinear", "TVD linear/upwind blend; coefficient k in [0,1] (1: most limited)"));
+    r.add("vanLeer", [](const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec) -> Ptr {
+        require_flux(flux, spec, "vanLeer");
+        return std::make_unique<Limited<T>>(fv, flux, Limiter::van_leer, 1, false);
+    }, ParamSchema("vanLeer", "TVD scheme with van Leer's limiter"));
+    if constexpr (std::is_same_v<T, scalar>) {
+        r.add("limitedLinear01", [](const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec) -> Ptr {
+            require_flux(flux, spec, "limitedLinear01");
+            return std::make_unique<Limited<T>>(fv, flux, Limiter::limited_linear, read_k(spec), true);
+        }, ParamSchema("limitedLinear01", "limitedLinear for a quantity bounded by 0 and 1"));
+    }
+}
+
+template void register_limited<scalar>(InterpolationRegistry<scalar>&);
+template void register_limited<Vec3>(InterpolationRegistry<Vec3>&);
+
+}  // namespace froude::detail

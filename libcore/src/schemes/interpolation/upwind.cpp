@@ -1,0 +1,34 @@
+// upwind: the face takes the upwind cell's value, w = 1 where the flux leaves the owner
+// (phi >= 0), else 0. First order, bounded.
+#include "froude/core/schemes/fv_context.hpp"
+#include "schemes.hpp"
+
+namespace froude::detail {
+
+namespace {
+template <class T>
+class Upwind final : public InterpolationScheme<T> {
+public:
+    explicit Upwind(std::span<const scalar> flux) : flux_(flux) {}
+    std::vector<scalar> weights(const VolField<T>& vf) const override {
+        std::vector<scalar> w(static_cast<std::size_t>(vf.mesh().n_internal_faces()));
+        for (std::size_t f = 0; f < w.size(); ++f) w[f] = flux_[f] >= 0 ? 1.0 : 0.0;
+        return w;
+    }
+
+private:
+    std::span<const scalar> flux_;
+};
+}  // namespace
+
+template <class T>
+void register_upwind(InterpolationRegistry<T>& r) {
+    r.add("upwind", [](const FvContext&, std::span<const scalar> flux, TokenCursor& spec) -> std::unique_ptr<InterpolationScheme<T>> {
+        return std::make_unique<Upwind<T>>(require_flux(flux, spec, "upwind"));
+    }, ParamSchema("upwind", "first-order upwind (bounded)"));
+}
+
+template void register_upwind<scalar>(InterpolationRegistry<scalar>&);
+template void register_upwind<Vec3>(InterpolationRegistry<Vec3>&);
+
+}  // namespace froude::detail

@@ -1,0 +1,71 @@
+// froude flow: laminar incompressible flow, transient (PISO as icoFoam, PIMPLE as pimpleFoam) or
+// steady (SIMPLE as simpleFoam), chosen by the dictionary present in system/fvSolution.
+#include <chrono>
+#include <ctime>
+
+#include "froude/core/algorithms/incompressible_flow.hpp"
+#include "froude/core/io/run_context.hpp"
+#include "froude/core/io/run_control.hpp"
+#include "froude/core/io/time.hpp"
+#include "froude/core/io/writer.hpp"
+#include "froude/core/mesh/poly_mesh_io.hpp"
+
+int main(int argc, char** argv) {
+    return froude::run_tool([&] {
+        auto run = froude::RunContext::from_command_line(
+            argc, argv, "flow", "Laminar incompressible flow (icoFoam, pimpleFoam and simpleFoam cases).",
+            [](froude::CommandLine& cl) { cl.flag("listSchemes", "print the fvSchemes keys the run used, at the end"); });
+        if (run.help_requested()) return 0;
+        froude::Case& cs = run.case_dir();
+        froude::Log& log = run.log();
+        const auto control = froude::RunControl::from_dict(cs.dict("system/controlDict"));
+        const auto [t0, t0_name] = cs.start_time(control);
+        const froude::PolyMesh mesh = froude::read_poly_mesh(cs.root() / "constant" / "polyMesh");
+        froude::Time time(control, t0);
+        froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time);
+        froude::BcRegistries bcs;
+        froude::register_bcs(bcs);
+        const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
+        log.line(pimple.dict_name() + ": Operating solver in " + pimple.dict_name() + " mode\n");
+        froude::IncompressibleFlow flow(cs, fv, pimple, bcs, t0_name, log);
+        if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
+        run.check_inputs();
+
+        const auto wall0 = std::chrono::steady_clock::now();
+        auto adjust_dt = [&] {
+            if (!control.adjust_time_step) return;
+            const double co = flow.courant().max;
+            const double max_fact = control.max_co / (co + 1e-15);
+            time.set_delta_t(std::min(std::min(max_fact, 1.0 + 0.1 * max_fact), 1.2) * time.delta_t());
+            log.line("deltaT = " + froude::format_scalar(time.delta_t(), 6));
+        };
+        log.line("\nStarting time loop\n");
+        while (true) {
+            adjust_dt();
+            if (!time.advance()) break;
+            log.line("Time = " + time.name() + "\n");
+            flow.start_step();
+            const auto co = flow.courant();
+            log.line("Courant Number mean: " + froude::format_scalar(co.mean, 6) + " max: " + froude::format_scalar(co.max, 6));
+            if (co.max > 1e3) throw froude::NumericalError("Courant number " + froude::format_scalar(co.max, 6) + " at time " + time.name() + ": diverging");
+            for (int outer = 1; outer <= pimple.n_outer(); ++outer) {
+                const bool final_outer = outer == pimple.n_outer();
+                flow.predict_momentum(final_outer);
+                for (int corr = 1; corr <= pimple.n_correctors(); ++corr) flow.correct_pressure(final_outer && corr == pimple.n_correctors());
+            }
+            flow.check_finite();
+            if (froude::RunContext::stop_requested()) {
+                log.line("Stop requested (signal): writing time " + time.name());
+                time.request_write_and_stop();
+            }
+            if (time.is_write_time()) flow.write(time.name(), control.write_precision, control.write_binary);
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            log.line("ExecutionTime = " + froude::format_scalar(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6) +
+                     " s  ClockTime = " + std::to_string(std::lround(wall)) + " s\n");
+            log.progress(time.value(), t0, control.end_time, wall);
+            if (time.finished()) break;
+        }
+        if (run.args().has("listSchemes")) log.line(fv.schemes().requested_report());
+        return run.finish();
+    });
+}
