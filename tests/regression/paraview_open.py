@@ -1,5 +1,5 @@
 """Opens a Froude XDMF file in ParaView's XDMF3 reader (run with pvpython) and checks what ParaView
-sees: the cell count of the XDMF index, the field arrays of the first time, and the total cell
+sees: the cell count of the XDMF index, the field arrays of the first time (of a temporal collection: the first time step), and the total cell
 volume computed by ParaView from the polyhedra against the volume checkMesh reported (relative
 tolerance 1e-5: checkMesh prints six significant digits). Exits non-zero on any mismatch."""
 import pathlib
@@ -17,8 +17,10 @@ fields = sorted({a.get("Name") for a in tree.iter("Attribute")})
 log = (xdmf.parent / "log.checkMesh").read_text()
 volume = float(re.search(r"Total volume = (\d+(?:\.\d+)?(?:e[-+]?\d+)?)", log).group(1))
 
-reader = Xdmf3ReaderS(FileName=[str(xdmf)])
-reader.UpdatePipeline()
+reader = Xdmf3ReaderS(FileName=[str(xdmf.resolve())])
+# A temporal collection must be asked for one of its times (ParaView returns an empty grid otherwise).
+t0 = reader.TimestepValues[0] if reader.TimestepValues else 0.0
+reader.UpdatePipeline(t0)
 data = servermanager.Fetch(reader)
 block = data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data
 failures = []
@@ -28,6 +30,7 @@ arrays = sorted(block.GetCellData().GetArrayName(i) for i in range(block.GetCell
 if arrays != fields:
     failures.append(f"ParaView reads cell arrays {arrays}, the XDMF has {fields}")
 sizes = IntegrateVariables(Input=CellSize(Input=reader, ComputeVolume=1))
+sizes.UpdatePipeline(t0)
 integrated = servermanager.Fetch(sizes)
 paraview_volume = integrated.GetCellData().GetArray("Volume").GetValue(0)
 if abs(paraview_volume - volume) > 1e-5 * abs(volume):  # checkMesh prints 6 digits

@@ -18,11 +18,26 @@ test -s "$case_dir/froude/mesh.h5"
 test -s "$case_dir/froude/0.h5"
 # Mesh statistics and quality as checkMesh printed them, without paths.
 sed -n '/^Mesh stats/,/^Mesh OK\|^Failed/p' "$case_dir/log.checkMesh" > "$work/checkMesh.txt"
+# For a tutorial that runs a solver: the solver's log lines of its last time step (residuals,
+# iterations, local continuity error; timings and the round-off-sized global errors removed).
+gold_files=(checkMesh.txt)
+for solver in flow; do
+    if [ -f "$case_dir/log.$solver" ]; then
+        last=$(grep '^Time = ' "$case_dir/log.$solver" | tail -1)
+        awk -v last="$last" '$0 == last {keep = 1} keep && /^ExecutionTime/ {exit} keep' "$case_dir/log.$solver" |
+            sed 's/, global = .*//' > "$work/$solver.txt"
+        gold_files+=("$solver.txt")
+    fi
+done
 if [ "${REGENERATE_GOLD:-0}" = 1 ]; then
     mkdir -p "$gold"
-    cp "$work/checkMesh.txt" "$gold/checkMesh.txt"
-    echo "regenerated $gold/checkMesh.txt"
+    for f in "${gold_files[@]}"; do
+        cp "$work/$f" "$gold/$f"
+        echo "regenerated $gold/$f"
+    done
     exit 0
 fi
-diff -u "$gold/checkMesh.txt" "$work/checkMesh.txt"
+for f in "${gold_files[@]}"; do
+    diff -u "$gold/$f" "$work/$f"
+done
 echo "$name: output matches $gold"

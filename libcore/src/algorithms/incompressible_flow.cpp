@@ -89,6 +89,26 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
     std::tie(p_ref_cell_, p_ref_value_) = control_.pressure_reference(!level_fixed(p_));
+    declare_inputs();
+}
+
+void IncompressibleFlow::declare_inputs() {
+    // Every scheme and solver entry the time loop uses, built once now: mistakes are reported
+    // before the first step, and the unused-key check sees every key as read.
+    const bool piso = control_.mode() == CouplingMode::piso;
+    auto UEqn = fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") -
+                fvm::laplacian(fv_, nu_, U_, piso ? "laplacian(nu,U)" : "laplacian(nuEff,U)");
+    const auto rAU = calculated_field<scalar>("(1|A(U))", fv_.mesh(), UEqn.A());
+    auto pEqn = fvm::laplacian(fv_, rAU, p_, "laplacian((1|A(U)),p)");
+    fvc::grad(fv_, p_, "grad(p)");
+    fv_.interpolation_scheme<Vec3>("flux(HbyA)");
+    fv_.interpolation_scheme<scalar>("interpolate((1|A(U)))");
+    for (const bool final : {false, true}) {
+        if (final || control_.mode() != CouplingMode::pimple) controls("U", final && control_.mode() == CouplingMode::pimple);
+        controls("p", final);
+        control_.equation_relaxation("U", final);
+        control_.field_relaxation("p", final);
+    }
 }
 
 SolverControls IncompressibleFlow::controls(const std::string& field, bool final) const {

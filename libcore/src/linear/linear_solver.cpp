@@ -30,7 +30,8 @@ void residual(const CsrMatrix& A, std::span<const scalar> x, std::span<const sca
     for (std::size_t i = 0; i < r.size(); ++i) r[i] = b[i] - Ax[i];
 }
 
-std::string preconditioned_name(const SolverControls& c) { return c.preconditioner == "none" ? c.solver : c.preconditioner + c.solver; }
+/// OpenFOAM's log name: the preconditioner's name, then the solver's ("DICPCG", "nonePCG").
+std::string preconditioned_name(const SolverControls& c) { return c.preconditioner + c.solver; }
 
 class Pcg final : public LinearSolver {
 public:

@@ -16,7 +16,16 @@ std::string section_name(SchemeSection s) {
     return {};
 }
 
-FvSchemes::FvSchemes(const Dict& fv_schemes) : dict_(fv_schemes) {}
+FvSchemes::FvSchemes(const Dict& fv_schemes) : dict_(fv_schemes) {
+    // OpenFOAM reads every section's `default` (and fluxRequired) when it reads fvSchemes, so
+    // these count as read even when no term uses them.
+    for (const SchemeSection s : {SchemeSection::ddt, SchemeSection::grad, SchemeSection::div, SchemeSection::laplacian,
+                                  SchemeSection::interpolation, SchemeSection::snGrad}) {
+        if (const Dict* d = dict_.sub_or_null(section_name(s))) d->find("default");
+    }
+    if (const Dict* d = dict_.sub_or_null("fluxRequired")) d->mark_all_read();
+    if (const Dict* d = dict_.sub_or_null("d2dt2Schemes")) d->mark_all_read();
+}
 
 const Entry& FvSchemes::lookup(SchemeSection section, const std::string& key) const {
     const std::pair<SchemeSection, std::string> req{section, key};

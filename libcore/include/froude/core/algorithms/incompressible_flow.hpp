@@ -50,6 +50,7 @@ public:
 
 private:
     SolverControls controls(const std::string& field, bool final) const;
+    void declare_inputs();
     Case& case_;
     const FvContext& fv_;
     const PimpleControl& control_;

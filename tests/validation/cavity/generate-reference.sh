@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Regenerates the OpenFOAM reference for the cavity validation: the unmodified tutorials/cavity
+# case meshed with OpenFOAM's blockMesh and run with OpenFOAM's icoFoam (v1912, Debian packages
+# installed by `scripts/install-deps --openfoam`). Writes reference/0.5/{U,p} and log.icoFoam.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../../.." && pwd)
+[ -f /usr/share/openfoam/etc/bashrc ] || { echo "OpenFOAM is not installed: scripts/install-deps --openfoam" >&2; exit 1; }
+# shellcheck disable=SC1091
+set +u; . /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true; set -u
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp -r "$root/tutorials/cavity" "$work/"
+cd "$work/cavity"
+blockMesh > log.blockMesh
+icoFoam > log.icoFoam
+mkdir -p "$here/reference/0.5"
+cp 0.5/U 0.5/p "$here/reference/0.5/"
+cp log.icoFoam "$here/reference/"
+echo "reference written to $here/reference ($(grep -m1 "^Build" log.icoFoam))"
