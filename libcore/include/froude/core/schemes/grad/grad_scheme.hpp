@@ -1,7 +1,8 @@
 #pragma once
 // Cell gradients (OpenFOAM's gradSchemes): Gauss <interpolation> (Green-Gauss with face values
 // from an interpolation scheme), leastSquares (distance-weighted least squares, exact for linear
-// fields on any mesh), and the limiters cellLimited / cellMDLimited <scheme> <k>. The gradient of
+// fields in interior cells of any mesh; at a boundary face OpenFOAM's normal distance is used, so
+// there only where the face is orthogonal), and the limiters cellLimited / cellMDLimited <scheme> <k>. The gradient of
 // a scalar is a vector, of a vector a tensor with G_ij = d u_j / d x_i (OpenFOAM's convention).
 #include <memory>
 #include <vector>
