@@ -61,6 +61,22 @@ void CsrMatrix::multiply(std::span<const scalar> x, std::span<scalar> y) const {
     }
 }
 
+scalar CsrMatrix::multiply_dot(std::span<const scalar> x, std::span<scalar> y) const {
+    FROUDE_ASSERT(x.size() == static_cast<std::size_t>(n_rows()) && y.size() == x.size());
+    const label* __restrict ro = pattern_->row_offsets().data();
+    const label* __restrict col = pattern_->columns().data();
+    const scalar* __restrict v = values_.data();
+    const std::size_t n = static_cast<std::size_t>(n_rows());
+    scalar dot = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        scalar s = 0;
+        for (label k = ro[i]; k < ro[i + 1]; ++k) s += v[k] * x[static_cast<std::size_t>(col[k])];
+        y[i] = s;
+        dot += s * x[i];
+    }
+    return dot;
+}
+
 std::vector<scalar> CsrMatrix::row_sums() const {
     const auto ro = pattern_->row_offsets();
     std::vector<scalar> s(static_cast<std::size_t>(n_rows()), 0.0);

@@ -56,15 +56,16 @@ public:
                     const scalar beta = wArA / wArA_old;
                     for (std::size_t i = 0; i < n; ++i) pA[i] = wA[i] + beta * pA[i];
                 }
-                A.multiply(pA, wA);
-                const scalar wApA = dot(wA, pA);
+                const scalar wApA = A.multiply_dot(pA, wA);
                 if (std::abs(wApA) / norm < vsmall) break;
                 const scalar alpha = wArA / wApA;
+                scalar sum_r = 0;
                 for (std::size_t i = 0; i < n; ++i) {
                     x[i] += alpha * pA[i];
                     rA[i] -= alpha * wA[i];
+                    sum_r += std::abs(rA[i]);
                 }
-                rep.final_residual = sum_mag(rA) / norm;
+                rep.final_residual = sum_r / norm;
             } while ((++rep.iterations < controls_.max_iter && !converged(rep.initial_residual, rep.final_residual, rep.iterations)) ||
                      rep.iterations < controls_.min_iter);
         }

@@ -47,6 +47,8 @@ public:
 
     /// y = A x
     void multiply(std::span<const scalar> x, std::span<scalar> y) const;
+    /// y = A x, returning x . y (one pass over memory, as CG needs both).
+    scalar multiply_dot(std::span<const scalar> x, std::span<scalar> y) const;
     /// Row sums of A (OpenFOAM's sumA).
     std::vector<scalar> row_sums() const;
     /// True if a_ij == a_ji for every face pair (exactly); the pattern holds face pairs only.
