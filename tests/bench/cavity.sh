@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Solver benchmark, Froude `flow` against OpenFOAM v1912 `icoFoam` on the same case: the OpenFOAM
-# cavity tutorial refined to N x N cells (time step scaled with the cell size, so the Courant
-# number stays that of the tutorial), PISO with 2 correctors and the tutorial's solver settings
+# cavity tutorial refined to N x N cells (time step 0.05/N s: Courant number about 0.5, half the
+# tutorial's; at the tutorial's Co = 1 both codes diverge on 400 x 400), PISO with 2 correctors and the tutorial's solver settings
 # (p: PCG/DIC, U: smoothSolver/symGaussSeidel), a fixed number of steps, no field output. Both
 # codes read one mesh (OpenFOAM's blockMesh). Prints wall time, peak RSS, pressure iterations per
 # step and the ratios. Needs a release build and OpenFOAM (scripts/install-deps --openfoam).
@@ -27,8 +27,8 @@ for n in "${sizes[@]}"; do
     rm -rf "$work"
     cp -r "$root/tutorials/cavity" "$work"
     rm -f "$work/Allrun" "$work/Allclean" "$work/plot.py" "$work/README.md"
-    dt=$(python3 -c "print(0.005 * 20 / $n)")
-    end=$(python3 -c "print(0.005 * 20 / $n * $steps)")
+    dt=$(python3 -c "print(0.05 / $n)")
+    end=$(python3 -c "print(0.05 / $n * $steps)")
     sed -i -e "s/(20 20 1)/($n $n 1)/" "$work/system/blockMeshDict"
     sed -i -e "s/^deltaT .*/deltaT          $dt;/" -e "s/^endTime .*/endTime         $end;/" \
         -e "s/^writeInterval .*/writeInterval   1000000;/" "$work/system/controlDict"
