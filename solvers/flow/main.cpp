@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
         const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
         log.line(pimple.dict_name() + ": Operating solver in " + pimple.dict_name() + " mode\n");
         froude::IncompressibleFlow flow(cs, fv, pimple, bcs, t0_name, log);
+        if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
                 log.line("Stop requested (signal): writing time " + time.name());
                 time.request_write_and_stop();
             }
-            if (time.is_write_time()) flow.write(time.name(), control.write_precision, control.write_binary);
+            if (time.is_write_time()) flow.write(time, control.write_precision, control.write_binary);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
             log.line("ExecutionTime = " + froude::format_scalar(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6) +
                      " s  ClockTime = " + std::to_string(std::lround(wall)) + " s\n");

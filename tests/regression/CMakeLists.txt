@@ -42,3 +42,8 @@ endif()
 add_test(NAME readme_tutorial_command
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_tutorial_command.sh $<TARGET_FILE_DIR:froude> ${CMAKE_CURRENT_BINARY_DIR}/readme)
 set_tests_properties(readme_tutorial_command PROPERTIES LABELS "regression" TIMEOUT 300)
+
+# Exact restart (startFrom latestTime) and SIGTERM handling of the flow solver.
+add_test(NAME flow_restart_and_signals
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart)
+set_tests_properties(flow_restart_and_signals PROPERTIES LABELS "regression" TIMEOUT 600)

@@ -34,6 +34,13 @@ void Time::set_delta_t(double dt) {
     if (control_.write_control == WriteControl::adjustableRunTime) adjust_to_write_time();
 }
 
+void Time::restore(long index, double delta_t, double delta_t0) {
+    index_ = index;
+    delta_t_ = delta_t;
+    last_step_ = delta_t0;
+    delta_t0_ = delta_t0;
+}
+
 bool Time::finished() const {
     return stop_requested_ || value_ >= control_.end_time - 0.5 * delta_t_;
 }

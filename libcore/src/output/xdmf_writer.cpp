@@ -229,6 +229,15 @@ fs::path write_time_h5(const PolyMesh& mesh, const fs::path& case_root, const Ti
             }
             write_string_attr(g.id, "patch_names", pnames);
         }
+        if (!data.restart.empty()) {
+            H5Handle rg{H5Gcreate2(h5.file, "restart", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+            std::string rnames;
+            for (const NamedArray& a : data.restart) {
+                write_dataset(rg.id, a.name, H5T_NATIVE_DOUBLE, a.values.data(), {a.values.size(), 1}, h5.tmp);
+                rnames += (rnames.empty() ? "" : " ") + a.name;
+            }
+            write_string_attr(h5.file, "restart", rnames);
+        }
         h5.commit();
     }
     write_xdmf_index(case_root);
@@ -258,6 +267,11 @@ TimeData read_time_h5(const fs::path& file) {
         H5Handle pg{H5Gopen2(g.id, "patches", H5P_DEFAULT), H5Gclose};
         while (pn >> p) fd.patches.push_back({p, read_doubles(pg.id, p, file)});
         d.fields.push_back(std::move(fd));
+    }
+    if (H5Aexists(f.id, "restart") > 0) {
+        std::stringstream rn(read_string_attr(f.id, "restart"));
+        H5Handle rg{H5Gopen2(f.id, "restart", H5P_DEFAULT), H5Gclose};
+        while (rn >> n) d.restart.push_back({n, read_doubles(rg.id, n, file)});
     }
     return d;
 }

@@ -336,7 +336,7 @@ boundaryField {
     const auto dir = std::filesystem::temp_directory_path() / "froude_restart";
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
-    write_time_h5(mesh, dir, TimeData{0.7, "0.7", {to_field_data(U, 17)}});
+    write_time_h5(mesh, dir, TimeData{0.7, "0.7", {to_field_data(U, 17)}, {}});
     const TimeData back = read_time_h5(dir / "froude" / "0.7.h5");
     const auto R = restore_vol_field<Vec3>(back.fields[0], mesh, registries());
     for (std::size_t c = 0; c < U.cells().size(); ++c) EXPECT_EQ(R.cells()[c], U.cells()[c]);

@@ -40,8 +40,12 @@ public:
     CourantNumber courant() const;
     /// Throws NumericalError naming the field, cell and time when U or p is not finite.
     void check_finite() const;
-    /// Writes U, p and phi into the time directory `time_name` (OpenFOAM format).
-    void write(const std::string& time_name, int precision, bool binary) const;
+    /// Writes U, p and phi into the time directory `time_name` (OpenFOAM format), and the same
+    /// time to froude/<time>.h5 at full precision with what an exact restart needs.
+    void write(const Time& time, int precision, bool binary) const;
+    /// Continues from froude/<time>.h5 if it holds restart data (exactly as if never stopped):
+    /// U, p, phi, their old-time levels and the step sizes. False if there is none.
+    bool restore(const std::string& time_name, Time& time);
 
     VolField<Vec3>& U() { return U_; }
     VolField<scalar>& p() { return p_; }

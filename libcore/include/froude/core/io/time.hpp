@@ -30,6 +30,9 @@ public:
     bool advance();
     bool is_write_time() const { return write_time_; }
     bool finished() const;
+    /// Restores the step counter and step sizes of a run being continued, so that write times,
+    /// adjusted steps and two-level schemes carry on exactly (OpenFOAM's uniform/time).
+    void restore(long index, double delta_t, double delta_t0);
     /// Ask for a write at the current time and a stop (used on SIGINT/SIGTERM).
     void request_write_and_stop() { write_time_ = true; stop_requested_ = true; }
 

@@ -22,10 +22,24 @@ struct FieldData {
     std::string boundary_text;        ///< boundaryField entries in OpenFOAM syntax (values included)
 };
 
+/// A named array of numbers kept only for an exact restart (face fluxes, old-time levels, time
+/// step sizes): stored in the time file, not shown in the XDMF index.
+struct NamedArray {
+    std::string name;
+    std::vector<double> values;
+};
+
 struct TimeData {
     double time = 0;
     std::string time_name;
     std::vector<FieldData> fields;
+    std::vector<NamedArray> restart;
+    /// The restart array `name`, or nullptr.
+    const NamedArray* find_restart(const std::string& name) const {
+        for (const auto& a : restart)
+            if (a.name == name) return &a;
+        return nullptr;
+    }
 };
 
 }  // namespace froude
