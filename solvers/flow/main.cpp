@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
         froude::BcRegistries bcs;
         froude::register_bcs(bcs);
         const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
+        const bool steady = pimple.mode() == froude::CouplingMode::simple;
         log.line(pimple.dict_name() + ": Operating solver in " + pimple.dict_name() + " mode\n");
         froude::IncompressibleFlow flow(cs, fv, pimple, bcs, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
@@ -46,9 +47,11 @@ int main(int argc, char** argv) {
             if (!time.advance()) break;
             log.line("Time = " + time.name() + "\n");
             flow.start_step();
-            const auto co = flow.courant();
-            log.line("Courant Number mean: " + froude::format_scalar(co.mean, 6) + " max: " + froude::format_scalar(co.max, 6));
-            if (co.max > 1e3) throw froude::NumericalError("Courant number " + froude::format_scalar(co.max, 6) + " at time " + time.name() + ": diverging");
+            if (!steady) {
+                const auto co = flow.courant();
+                log.line("Courant Number mean: " + froude::format_scalar(co.mean, 6) + " max: " + froude::format_scalar(co.max, 6));
+                if (co.max > 1e3) throw froude::NumericalError("Courant number " + froude::format_scalar(co.max, 6) + " at time " + time.name() + ": diverging");
+            }
             for (int outer = 1; outer <= pimple.n_outer(); ++outer) {
                 const bool final_outer = outer == pimple.n_outer();
                 flow.predict_momentum(final_outer);
@@ -59,12 +62,14 @@ int main(int argc, char** argv) {
                 log.line("Stop requested (signal): writing time " + time.name());
                 time.request_write_and_stop();
             }
-            if (time.is_write_time()) flow.write(time, control.write_precision, control.write_binary);
+            const bool converged = steady && pimple.residuals_converged(flow.initial_residuals());
+            if (converged) log.line("\nSIMPLE solution converged in " + time.name() + " iterations\n");
+            if (time.is_write_time() || converged) flow.write(time, control.write_precision, control.write_binary);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
             log.line("ExecutionTime = " + froude::format_scalar(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6) +
                      " s  ClockTime = " + std::to_string(std::lround(wall)) + " s\n");
             log.progress(time.value(), t0, control.end_time, wall);
-            if (time.finished()) break;
+            if (time.finished() || converged) break;
         }
         if (run.args().has("listSchemes")) log.line(fv.schemes().requested_report());
         return run.finish();

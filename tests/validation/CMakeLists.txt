@@ -3,3 +3,12 @@
 add_test(NAME validation_cavity_icoFoam
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cavity/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/cavity)
 set_tests_properties(validation_cavity_icoFoam PROPERTIES LABELS "validation" TIMEOUT 300)
+
+# Plane Poiseuille flow: hexahedra in CI; triangular prisms on demand (the 0.1% target is not met
+# on prisms yet: see docs/VALIDATION.md).
+add_test(NAME validation_poiseuille_hex
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-hex hex)
+set_tests_properties(validation_poiseuille_hex PROPERTIES LABELS "validation" TIMEOUT 300)
+add_test(NAME validation_poiseuille_prism
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-prism prism)
+set_tests_properties(validation_poiseuille_prism PROPERTIES LABELS "validation-full" TIMEOUT 1800)

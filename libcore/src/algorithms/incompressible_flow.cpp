@@ -105,12 +105,33 @@ void IncompressibleFlow::declare_inputs() {
     fvc::grad(fv_, p_, "grad(p)");
     fv_.interpolation_scheme<Vec3>("flux(HbyA)");
     fv_.interpolation_scheme<scalar>("interpolate((1|A(U)))");
+    const bool pimple = control_.mode() == CouplingMode::pimple;
+    if (!pimple || control_.n_outer() > 1) controls("U", false);
+    if (pimple) controls("U", true);
+    if (control_.mode() == CouplingMode::simple || control_.n_outer() > 1 || control_.n_correctors() > 1 || control_.n_non_orth() > 0) {
+        controls("p", false);
+    }
+    if (control_.mode() != CouplingMode::simple) controls("p", true);
     for (const bool final : {false, true}) {
-        if (final || control_.mode() != CouplingMode::pimple) controls("U", final && control_.mode() == CouplingMode::pimple);
-        controls("p", final);
         control_.equation_relaxation("U", final);
         control_.field_relaxation("p", final);
     }
+}
+
+void IncompressibleFlow::record(const SolveReport& r) {
+    log_.solve(r);
+    first_residuals_.emplace(r.field, r.initial_residual);  // the first solve of the step counts
+}
+
+std::map<std::string, scalar> IncompressibleFlow::initial_residuals() const {
+    // Per field; a vector's is its largest component's (as OpenFOAM's residualControl takes it).
+    std::map<std::string, scalar> out;
+    for (const auto& [name, r] : first_residuals_) {
+        const bool component = name.size() == 2 && name[0] == 'U';
+        auto& v = out[component ? "U" : name];
+        v = std::max(v, r);
+    }
+    return out;
 }
 
 SolverControls IncompressibleFlow::controls(const std::string& field, bool final) const {
@@ -118,6 +139,7 @@ SolverControls IncompressibleFlow::controls(const std::string& field, bool final
 }
 
 void IncompressibleFlow::start_step() {
+    first_residuals_.clear();
     const int levels = std::max(1, fv_.ddt_scheme("ddt(U)").n_old_times());
     U_.store_old_time(levels);
     phi_.store_old_time(levels);
@@ -135,12 +157,13 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
         // solve(UEqn == -grad(p)), keeping UEqn itself free of the pressure gradient for A and H.
         const std::vector<Vec3> saved = UEqn.source();
         UEqn.add_source(fvc::grad(fv_, p_, "grad(p)"));
-        for (const auto& r : UEqn.solve(controls("U", final))) log_.solve(r);
+        for (const auto& r : UEqn.solve(controls("U", final))) record(r);
         UEqn.source() = saved;
     }
 }
 
-void IncompressibleFlow::correct_pressure(bool final) {
+void IncompressibleFlow::correct_pressure(bool final_corrector) {
+    const bool final = final_corrector && control_.mode() != CouplingMode::simple;  // simpleFoam never uses pFinal
     const PolyMesh& mesh = fv_.mesh();
     const FvMatrix<Vec3>& UEqn = UEqn_.front();
     const auto n = static_cast<std::size_t>(mesh.n_cells());
@@ -169,7 +192,7 @@ void IncompressibleFlow::correct_pressure(bool final) {
         const bool last = corr == control_.n_non_orth();
         auto pEqn = fvm::laplacian(fv_, rAU, p_, "laplacian((1|A(U)),p)") == div_phiHbyA;
         pEqn.set_reference(p_ref_cell_, p_ref_value_);
-        for (const auto& r : pEqn.solve(controls("p", final && last))) log_.solve(r);
+        for (const auto& r : pEqn.solve(controls("p", final && last))) record(r);
         if (last) {
             const auto pf = pEqn.flux();
             for (std::size_t f = 0; f < pf.size(); ++f) phi_.faces()[f] = phiHbyA[f] - pf[f];

@@ -23,6 +23,11 @@ PimpleControl::PimpleControl(const Dict& fv_solution, const PolyMesh& mesh) : fv
     n_non_orth_ = d.get_or<label>("nNonOrthogonalCorrectors", 0);
     momentum_predictor_ = d.get_or<bool>("momentumPredictor", true);
     consistent_ = d.get_or<bool>("consistent", false);
+    if (consistent_) d.at("consistent").fail("SIMPLEC (consistent yes) is not available yet", "consistent no (plain SIMPLE/PIMPLE)");
+    if (mode_ == CouplingMode::simple) {
+        // Entries for fields this solver does not solve (k, epsilon) are not typos.
+        if (const Dict* rc = d.sub_or_null("residualControl")) rc->mark_all_read();
+    }
     if (n_outer_ < 1) d.at("nOuterCorrectors").fail("nOuterCorrectors must be at least 1", "an integer >= 1");
     if (n_corr_ < 1) d.at("nCorrectors").fail("nCorrectors must be at least 1", "an integer >= 1");
     if (n_non_orth_ < 0) d.at("nNonOrthogonalCorrectors").fail("nNonOrthogonalCorrectors must not be negative", "an integer >= 0");
@@ -64,6 +69,19 @@ std::pair<label, scalar> PimpleControl::pressure_reference(bool needed) const {
         throw InputError(std::move(info));
     }
     return {-1, value};
+}
+
+bool PimpleControl::residuals_converged(const std::map<std::string, scalar>& initial) const {
+    const Dict* rc = dict_->sub_or_null("residualControl");
+    if (!rc || mode_ != CouplingMode::simple) return false;
+    bool any = false;
+    for (const auto& [field, r] : initial) {
+        const Entry* e = rc->find(field);
+        if (!e) continue;
+        any = true;
+        if (!(r < e->get<scalar>())) return false;
+    }
+    return any;
 }
 
 std::optional<scalar> PimpleControl::relaxation(const char* kind, const std::string& field, bool final) const {

@@ -8,6 +8,7 @@
 // the pressure equation  laplacian(1/A, p) = div(phiHbyA),  then
 //     phi = phiHbyA - pEqn.flux(),  U = H/A - (1/A) grad(p).
 // Owns U, p and phi; reads constant/transportProperties (nu). The solver main drives the loops.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,11 @@ public:
     void start_step();
     /// Assembles (and, with momentumPredictor, solves) the momentum equation.
     void predict_momentum(bool final_outer);
-    /// One pressure corrector (with its non-orthogonal correctors); `final` selects pFinal.
-    void correct_pressure(bool final);
+    /// One pressure corrector (with its non-orthogonal correctors); the final corrector of the
+    /// final outer iteration solves with pFinal (not in SIMPLE).
+    void correct_pressure(bool final_corrector);
+    /// Initial residual of each field's first solve in the current step (U: largest component).
+    std::map<std::string, scalar> initial_residuals() const;
     /// Courant numbers of the current flux (OpenFOAM's: 0.5 sum|phi| dt / V).
     CourantNumber courant() const;
     /// Throws NumericalError naming the field, cell and time when U or p is not finite.
@@ -55,6 +59,7 @@ public:
 private:
     SolverControls controls(const std::string& field, bool final) const;
     void declare_inputs();
+    void record(const SolveReport& r);
     Case& case_;
     const FvContext& fv_;
     const PimpleControl& control_;
@@ -66,6 +71,7 @@ private:
     label p_ref_cell_ = -1;
     scalar p_ref_value_ = 0;
     scalar cumulative_cont_err_ = 0;
+    std::map<std::string, scalar> first_residuals_;
     std::vector<FvMatrix<Vec3>> UEqn_;  ///< the current momentum matrix (0 or 1 element)
 };
 

@@ -4,6 +4,7 @@
 // nCorrectors (1), nNonOrthogonalCorrectors (0), momentumPredictor (true), consistent (false),
 // pRefCell / pRefPoint and pRefValue (0); relaxationFactors { fields {..} equations {..} } (or
 // the older flat form), looked up by field name, `<name>Final` on the final outer corrector.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -31,6 +32,10 @@ public:
     /// The pressure reference cell and value; InputError naming the dictionary when the pressure
     /// level is free (`needed`) and neither pRefCell nor pRefPoint is given.
     std::pair<label, scalar> pressure_reference(bool needed) const;
+
+    /// SIMPLE's residualControl: true when every field it lists (exact names or patterns) that
+    /// was solved has an initial residual below its tolerance. False without residualControl.
+    bool residuals_converged(const std::map<std::string, scalar>& initial) const;
 
     /// Equation / field relaxation factor for `field` (nullopt: not relaxed).
     std::optional<scalar> equation_relaxation(const std::string& field, bool final) const;
