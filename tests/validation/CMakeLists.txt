@@ -12,3 +12,8 @@ set_tests_properties(validation_poiseuille_hex PROPERTIES LABELS "validation" TI
 add_test(NAME validation_poiseuille_prism
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-prism prism)
 set_tests_properties(validation_poiseuille_prism PROPERTIES LABELS "validation-full" TIMEOUT 1800)
+
+# The channel against OpenFOAM's simpleFoam, on hexahedra and on non-orthogonal prisms.
+add_test(NAME validation_channel_simpleFoam
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/channel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/channel)
+set_tests_properties(validation_channel_simpleFoam PROPERTIES LABELS "validation" TIMEOUT 600)

@@ -83,6 +83,12 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
       p_(vol_field_from_file<scalar>("p", cs.dict(time_name + "/p"), fv.mesh(), bcs)),
       phi_("phi", fv.mesh(), DimensionSet{{0, 3, -1, 0, 0, 0, 0}}, std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_faces()))) {
     nu_ = read_nu(cs.dict("constant/transportProperties"));
+    if (cs.has_file("constant/turbulenceProperties")) {
+        // pimpleFoam/simpleFoam cases name their model here; this solver is laminar.
+        const Dict& tp = cs.dict("constant/turbulenceProperties");
+        tp.get_choice("simulationType", {"laminar"});
+        if (const Dict* l = tp.sub_or_null("laminar")) l->mark_all_read();
+    }
     if (cs.has_file(time_name + "/phi")) {
         phi_ = read_surface_field("phi", cs.dict(time_name + "/phi"), fv.mesh());
     } else {
@@ -100,6 +106,7 @@ void IncompressibleFlow::declare_inputs() {
     const bool piso = control_.mode() == CouplingMode::piso;
     auto UEqn = fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") -
                 fvm::laplacian(fv_, nu_, U_, piso ? "laplacian(nu,U)" : "laplacian(nuEff,U)");
+    if (!piso) fvc::div_dev2_transpose(fv_, nu_, U_, "grad(U)", "div((nuEff*dev2(T(grad(U)))))");
     const auto rAU = calculated_field<scalar>("(1|A(U))", fv_.mesh(), UEqn.A());
     auto pEqn = fvm::laplacian(fv_, rAU, p_, "laplacian((1|A(U)),p)");
     fvc::grad(fv_, p_, "grad(p)");
@@ -151,6 +158,12 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
     UEqn_.push_back(fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") -
                     fvm::laplacian(fv_, nu_, U_, piso ? "laplacian(nu,U)" : "laplacian(nuEff,U)"));
     FvMatrix<Vec3>& UEqn = UEqn_.front();
+    if (!piso) {
+        // pimpleFoam/simpleFoam's Newtonian stress: - div(nu dev2(T(grad U))) as well.
+        auto d = fvc::div_dev2_transpose(fv_, nu_, U_, "grad(U)", "div((nuEff*dev2(T(grad(U)))))");
+        for (auto& v : d) v = -v;
+        UEqn.add_source(d);
+    }
     const bool final = control_.mode() == CouplingMode::pimple && final_outer;
     if (const auto alpha = control_.equation_relaxation("U", final)) UEqn.relax(*alpha);
     if (control_.momentum_predictor()) {

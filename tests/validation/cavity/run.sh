@@ -13,5 +13,5 @@ cp -r "$root/tutorials/cavity" "$work/"
 cd "$work/cavity"
 "$froude" blockMesh -case . > log.blockMesh
 "$froude" flow -case . -strict > log.flow
-python3 "$here/compare_fields.py" "$here/reference/0.5/U" 0.5/U 1e-4
-python3 "$here/compare_fields.py" "$here/reference/0.5/p" 0.5/p 1e-4
+python3 "$here/../compare_fields.py" "$here/reference/0.5/U" 0.5/U 1e-4
+python3 "$here/../compare_fields.py" "$here/reference/0.5/p" 0.5/p 1e-4

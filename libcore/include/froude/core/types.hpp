@@ -87,6 +87,22 @@ constexpr Vec3 dot(const Vec3& d, const Tensor& t) {
     return r;
 }
 
+constexpr Tensor transpose(const Tensor& t) {
+    Tensor r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r.c[static_cast<std::size_t>(3 * i + j)] = t.c[static_cast<std::size_t>(3 * j + i)];
+    return r;
+}
+constexpr scalar trace(const Tensor& t) { return t.c[0] + t.c[4] + t.c[8]; }
+/// OpenFOAM's dev2: A - (2/3) tr(A) I.
+constexpr Tensor dev2(Tensor t) {
+    const scalar d = 2.0 / 3.0 * trace(t);
+    t.c[0] -= d;
+    t.c[4] -= d;
+    t.c[8] -= d;
+    return t;
+}
+
 /// The gradient's value type: grad of a scalar is a vector, of a vector a tensor (d_i u_j).
 template <class T> struct GradType;
 template <> struct GradType<double> { using type = Vec3; };

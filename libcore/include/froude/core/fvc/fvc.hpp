@@ -31,6 +31,14 @@ std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::st
 
 std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<scalar>& phi, const std::string& key);
 
+/// div(nu dev2(T(grad U))) per cell: the explicit part of the Newtonian stress divergence of
+/// pimpleFoam and simpleFoam (OpenFOAM's laminar divDevSigma; zero for exactly incompressible,
+/// constant-nu flow, not numerically). grad U by `grad_key`, the divergence by `div_key`
+/// (`Gauss linear`); on boundary faces the gradient is corrected to the BC's normal gradient,
+/// grad_b = grad_P + n (snGrad_b - n . grad_P), as OpenFOAM's Gauss gradient does.
+std::vector<Vec3> div_dev2_transpose(const FvContext& fv, scalar nu, const VolField<Vec3>& U, const std::string& grad_key,
+                                     const std::string& div_key);
+
 /// sum over each cell's faces of |phi| (for the Courant number), per cell.
 std::vector<scalar> surface_sum_mag(const FvContext& fv, std::span<const scalar> phi);
 

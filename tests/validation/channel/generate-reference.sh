@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Regenerates the OpenFOAM reference of the channel comparison: OpenFOAM v1912 simpleFoam on the
+# channel tutorial (hexahedra) and on its triangular-prism variant (make_case.sh), converged by the
+# tutorial's residualControl. Writes reference/<kind>/<iteration>/{U,p} and log.simpleFoam.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+[ -f /usr/share/openfoam/etc/bashrc ] || { echo "OpenFOAM is not installed: scripts/install-deps --openfoam" >&2; exit 1; }
+set +u; . /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true; set -u
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+rm -rf "$here/reference"
+for kind in hex prism; do
+    "$here/make_case.sh" "$work/$kind" "$kind" blockMesh
+    (cd "$work/$kind" && simpleFoam > log.simpleFoam 2>&1)
+    last=$(ls "$work/$kind" | grep -E '^[0-9]+$' | sort -n | tail -1)
+    mkdir -p "$here/reference/$kind/$last"
+    cp "$work/$kind/$last/U" "$work/$kind/$last/p" "$here/reference/$kind/$last/"
+    cp "$work/$kind/log.simpleFoam" "$here/reference/$kind/"
+    echo "$kind: converged at $last ($(grep -m1 '^Build' "$work/$kind/log.simpleFoam"))"
+done
