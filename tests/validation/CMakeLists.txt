@@ -17,3 +17,11 @@ set_tests_properties(validation_poiseuille_prism PROPERTIES LABELS "validation-f
 add_test(NAME validation_channel_simpleFoam
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/channel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/channel)
 set_tests_properties(validation_channel_simpleFoam PROPERTIES LABELS "validation" TIMEOUT 600)
+
+# Lid-driven cavity, Re = 100, against Ghia et al. (1982): 65 x 65 in CI, 129 x 129 on demand.
+add_test(NAME validation_ghia_re100_65
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ghia/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/ghia65 65 100)
+set_tests_properties(validation_ghia_re100_65 PROPERTIES LABELS "validation" TIMEOUT 600)
+add_test(NAME validation_ghia_re100_129
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ghia/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/ghia129 129 100)
+set_tests_properties(validation_ghia_re100_129 PROPERTIES LABELS "validation-full" TIMEOUT 3600)
