@@ -145,8 +145,15 @@ SolverControls IncompressibleFlow::controls(const std::string& field, bool final
     return SolverControls::from_dict(case_.dict("system/fvSolution").sub("solvers"), field, final);
 }
 
+BcContext IncompressibleFlow::bc_context() const {
+    return {fv_.time().value(), fv_.time().delta_t(), phi_.faces()};
+}
+
 void IncompressibleFlow::start_step() {
     first_residuals_.clear();
+    // Boundary values at the new time (time-dependent values; inflow/outflow switches on phi).
+    U_.correct_boundary(bc_context());
+    p_.correct_boundary(bc_context());
     const int levels = std::max(1, fv_.ddt_scheme("ddt(U)").n_old_times());
     U_.store_old_time(levels);
     phi_.store_old_time(levels);
@@ -170,7 +177,7 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
         // solve(UEqn == -grad(p)), keeping UEqn itself free of the pressure gradient for A and H.
         const std::vector<Vec3> saved = UEqn.source();
         UEqn.add_source(fvc::grad(fv_, p_, "grad(p)"));
-        for (const auto& r : UEqn.solve(controls("U", final))) record(r);
+        for (const auto& r : UEqn.solve(controls("U", final), bc_context())) record(r);
         UEqn.source() = saved;
     }
 }
@@ -205,7 +212,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
         const bool last = corr == control_.n_non_orth();
         auto pEqn = fvm::laplacian(fv_, rAU, p_, "laplacian((1|A(U)),p)") == div_phiHbyA;
         pEqn.set_reference(p_ref_cell_, p_ref_value_);
-        for (const auto& r : pEqn.solve(controls("p", final && last))) record(r);
+        for (const auto& r : pEqn.solve(controls("p", final && last), bc_context())) record(r);
         if (last) {
             const auto pf = pEqn.flux();
             for (std::size_t f = 0; f < pf.size(); ++f) phi_.faces()[f] = phiHbyA[f] - pf[f];
@@ -231,14 +238,14 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     if (const auto alpha = control_.field_relaxation("p", final)) {
         auto p = p_.cells();
         for (std::size_t i = 0; i < n; ++i) p[i] = p_prev[i] + *alpha * (p[i] - p_prev[i]);
-        p_.correct_boundary();
+        p_.correct_boundary(bc_context());
     }
 
     // U = HbyA - rAU grad(p)
     const auto gradp = fvc::grad(fv_, p_, "grad(p)");
     auto U = U_.cells();
     for (std::size_t i = 0; i < n; ++i) U[i] = HbyA.cells()[i] - rAU_cells[i] * gradp[i];
-    U_.correct_boundary();
+    U_.correct_boundary(bc_context());
 }
 
 CourantNumber IncompressibleFlow::courant() const {

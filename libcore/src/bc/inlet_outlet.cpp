@@ -16,8 +16,9 @@ InletOutlet<T>::InletOutlet(const PolyMesh& mesh, label patch, const Dict& param
 
 template <class T>
 void InletOutlet<T>::evaluate(std::span<const T> cells, const BcContext& ctx) {
-    if (ctx.patch_flux.size() == this->size()) {
-        for (std::size_t i = 0; i < this->size(); ++i) fraction_[i] = ctx.patch_flux[i] < 0 ? 1.0 : 0.0;
+    const auto phi = ctx.patch_flux(this->patch());
+    if (phi.size() == this->size()) {
+        for (std::size_t i = 0; i < this->size(); ++i) fraction_[i] = phi[i] < 0 ? 1.0 : 0.0;
     }
     const auto inside = this->patch_internal(cells);
     for (std::size_t i = 0; i < this->size(); ++i) {

@@ -164,7 +164,10 @@ internalField uniform 5;
 boundaryField { outlet { type inletOutlet; inletValue uniform 1; } ".*" { type zeroGradient; } frontAndBack { type empty; } }
 )D", mesh, "k");
     auto& out = k.boundary(static_cast<std::size_t>(mesh.find_patch("outlet")));
-    const std::vector<scalar> phi{-1.0, 2.0};  // first face inflow, second outflow
+    std::vector<scalar> phi(static_cast<std::size_t>(mesh.n_faces()), 0.0);
+    const Patch& outlet = mesh.patches()[static_cast<std::size_t>(mesh.find_patch("outlet"))];
+    phi[static_cast<std::size_t>(outlet.start)] = -1.0;     // first face inflow
+    phi[static_cast<std::size_t>(outlet.start) + 1] = 2.0;  // second outflow
     out.evaluate(k.cells(), BcContext{0, 0, phi});
     EXPECT_DOUBLE_EQ(out.values()[0], 1);
     EXPECT_DOUBLE_EQ(out.values()[1], 5);

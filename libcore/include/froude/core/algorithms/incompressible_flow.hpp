@@ -60,6 +60,8 @@ private:
     SolverControls controls(const std::string& field, bool final) const;
     void declare_inputs();
     void record(const SolveReport& r);
+    /// Time and face flux for the boundary conditions.
+    BcContext bc_context() const;
     Case& case_;
     const FvContext& fv_;
     const PimpleControl& control_;

@@ -20,7 +20,11 @@ namespace froude {
 struct BcContext {
     double time = 0;
     double delta_t = 0;
-    std::span<const scalar> patch_flux;  ///< volumetric flux phi on this patch's faces (outward); empty if none
+    std::span<const scalar> flux;  ///< volumetric flux phi on every mesh face (outward on boundary faces); empty if none
+    /// phi on the faces of patch `p` (empty if no flux was given).
+    std::span<const scalar> patch_flux(const Patch& p) const {
+        return flux.empty() ? flux : flux.subspan(static_cast<std::size_t>(p.start), static_cast<std::size_t>(p.size));
+    }
 };
 
 template <class T>
