@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 
+#include "froude/core/bc/fixed_flux_pressure.hpp"
 #include "froude/core/field/calculated_field.hpp"
 #include "froude/core/field/field_io.hpp"
 #include "froude/core/fvc/fvc.hpp"
@@ -146,7 +147,7 @@ SolverControls IncompressibleFlow::controls(const std::string& field, bool final
 }
 
 BcContext IncompressibleFlow::bc_context() const {
-    return {fv_.time().value(), fv_.time().delta_t(), phi_.faces()};
+    return {fv_.time().value(), fv_.time().delta_t(), phi_.faces(), &U_};
 }
 
 void IncompressibleFlow::start_step() {
@@ -205,6 +206,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     const auto ddtCorr = fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
     for (std::size_t f = 0; f < phiHbyA.size(); ++f) phiHbyA[f] += rAUf[f] * ddtCorr[f];
     if (!level_fixed(p_)) adjust_phi(phiHbyA, U_);
+    constrain_pressure(phiHbyA, rAUf);
 
     const std::vector<scalar> p_prev(p_.cells().begin(), p_.cells().end());
     const auto div_phiHbyA = fvc::div(fv_, phiHbyA);
@@ -246,6 +248,24 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     auto U = U_.cells();
     for (std::size_t i = 0; i < n; ++i) U[i] = HbyA.cells()[i] - rAU_cells[i] * gradp[i];
     U_.correct_boundary(bc_context());
+}
+
+void IncompressibleFlow::constrain_pressure(std::span<const scalar> phiHbyA, std::span<const scalar> rAUf) {
+    // fixedFluxPressure: the gradient that makes phi = phiHbyA - rAU_f snGrad(p) |S_f| equal the
+    // velocity condition's flux S_f . U_b (OpenFOAM's constrainPressure).
+    const PolyMesh& mesh = fv_.mesh();
+    for (std::size_t p = 0; p < p_.n_patches(); ++p) {
+        auto* ffp = dynamic_cast<FixedFluxPressure*>(&p_.boundary(p));
+        if (!ffp) continue;
+        const Patch& patch = mesh.patches()[p];
+        const auto Ub = U_.boundary(p).values();
+        std::vector<scalar> g(Ub.size());
+        for (std::size_t i = 0; i < g.size(); ++i) {
+            const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+            g[i] = (phiHbyA[f] - dot(mesh.face_areas()[f], Ub[i])) / (mesh.face_mag_areas()[f] * rAUf[f]);
+        }
+        ffp->set_gradient(std::move(g));
+    }
 }
 
 CourantNumber IncompressibleFlow::courant() const {

@@ -7,8 +7,13 @@ namespace froude {
 
 template <class T>
 InletOutlet<T>::InletOutlet(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
-    : BoundaryCondition<T>(mesh, patch, params) {
-    inlet_value_ = read_field_values<T>(params.at("inletValue"), this->size());
+    : InletOutlet(mesh, patch, params, cells, "inletValue", false) {}
+
+template <class T>
+InletOutlet<T>::InletOutlet(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells, const char* value_key,
+                            bool fixed_on_outflow)
+    : BoundaryCondition<T>(mesh, patch, params), fixed_on_outflow_(fixed_on_outflow) {
+    inlet_value_ = read_field_values<T>(params.at(value_key), this->size());
     if (const Entry* phi = params.find("phi")) phi->get<std::string>();  // flux name; the context supplies it
     fraction_.assign(this->size(), 0.0);  // as OpenFOAM: zero gradient until a flux is known
     this->init_values(params, cells, false);
@@ -18,7 +23,7 @@ template <class T>
 void InletOutlet<T>::evaluate(std::span<const T> cells, const BcContext& ctx) {
     const auto phi = ctx.patch_flux(this->patch());
     if (phi.size() == this->size()) {
-        for (std::size_t i = 0; i < this->size(); ++i) fraction_[i] = phi[i] < 0 ? 1.0 : 0.0;
+        for (std::size_t i = 0; i < this->size(); ++i) fraction_[i] = (fixed_on_outflow_ ? phi[i] > 0 : phi[i] < 0) ? 1.0 : 0.0;
     }
     const auto inside = this->patch_internal(cells);
     for (std::size_t i = 0; i < this->size(); ++i) {

@@ -2,6 +2,11 @@
 
 #include "froude/core/bc/calculated.hpp"
 #include "froude/core/bc/empty.hpp"
+#include "froude/core/bc/fixed_flux_pressure.hpp"
+#include "froude/core/bc/flow_rate_inlet_velocity.hpp"
+#include "froude/core/bc/outlet_inlet.hpp"
+#include "froude/core/bc/pressure_inlet_outlet_velocity.hpp"
+#include "froude/core/bc/total_pressure.hpp"
 #include "froude/core/bc/fixed_gradient.hpp"
 #include "froude/core/bc/fixed_value.hpp"
 #include "froude/core/bc/inlet_outlet.hpp"
@@ -43,6 +48,9 @@ void register_for(BcRegistry<T>& r) {
     add<InletOutlet, T>(r, "inletOutlet", with_value(ParamSchema("inletOutlet", "inletValue where the flux enters, zero gradient where it leaves")
                                                           .required("inletValue", ParamKind::field, "value on inflow faces")
                                                           .optional("phi", ParamKind::word, "phi", "name of the flux field")));
+    add<OutletInlet, T>(r, "outletInlet", with_value(ParamSchema("outletInlet", "outletValue where the flux leaves, zero gradient where it enters")
+                                                          .required("outletValue", ParamKind::field, "value on outflow faces")
+                                                          .optional("phi", ParamKind::word, "phi", "name of the flux field")));
     add<UniformFixedValue, T>(r, "uniformFixedValue", with_value(ParamSchema("uniformFixedValue", "uniform fixed value, a function of time")
                                                                       .required("uniformValue", ParamKind::function1, "the value at time t")));
 }
@@ -54,6 +62,43 @@ void register_bcs(BcRegistries& r) {
     register_for(r.vector_bcs);
     register_for(r.symm_tensor_bcs);
     register_for(r.tensor_bcs);
+    r.vector_bcs.add("movingWallVelocity",
+                     [](const PolyMesh& m, label p, const Dict& d, std::span<const Vec3> cells) -> std::unique_ptr<BoundaryCondition<Vec3>> {
+                         return std::make_unique<FixedValue<Vec3>>(m, p, d, cells);
+                     },
+                     ParamSchema("movingWallVelocity", "velocity of a moving wall (on a static mesh: the fixed value)")
+                         .required("value", ParamKind::field, "the wall velocity"));
+    r.vector_bcs.add("flowRateInletVelocity",
+                     [](const PolyMesh& m, label p, const Dict& d, std::span<const Vec3> cells) -> std::unique_ptr<BoundaryCondition<Vec3>> {
+                         return std::make_unique<FlowRateInletVelocity>(m, p, d, cells);
+                     },
+                     with_value(ParamSchema("flowRateInletVelocity", "uniform normal inflow carrying a volumetric flow rate")
+                                    .required("volumetricFlowRate", ParamKind::function1, "flow rate Q(t)", "m^3/s")
+                                    .optional("extrapolateProfile", ParamKind::switch_value, "no", "(not available yet)")));
+    r.vector_bcs.add("pressureInletOutletVelocity",
+                     [](const PolyMesh& m, label p, const Dict& d, std::span<const Vec3> cells) -> std::unique_ptr<BoundaryCondition<Vec3>> {
+                         return std::make_unique<PressureInletOutletVelocity>(m, p, d, cells);
+                     },
+                     with_value(ParamSchema("pressureInletOutletVelocity", "beside a pressure condition: zero gradient out, normal zero gradient in")
+                                    .optional("tangentialVelocity", ParamKind::field, "0", "tangential velocity on inflow", "m/s")
+                                    .optional("phi", ParamKind::word, "phi", "name of the flux field")));
+    r.scalar_bcs.add("totalPressure",
+                     [](const PolyMesh& m, label p, const Dict& d, std::span<const scalar> cells) -> std::unique_ptr<BoundaryCondition<scalar>> {
+                         return std::make_unique<TotalPressure>(m, p, d, cells);
+                     },
+                     with_value(ParamSchema("totalPressure", "p = p0 - |U|^2/2 where the flux enters, p0 where it leaves (kinematic)")
+                                    .required("p0", ParamKind::field, "total pressure", "m^2/s^2")
+                                    .optional("U", ParamKind::word, "U", "name of the velocity")
+                                    .optional("phi", ParamKind::word, "phi", "name of the flux")
+                                    .optional("rho", ParamKind::word, "none", "none (incompressible)")
+                                    .optional("psi", ParamKind::word, "none", "none (incompressible)")
+                                    .optional("gamma", ParamKind::number, "1", "(compressible only)")));
+    r.scalar_bcs.add("fixedFluxPressure",
+                     [](const PolyMesh& m, label p, const Dict& d, std::span<const scalar> cells) -> std::unique_ptr<BoundaryCondition<scalar>> {
+                         return std::make_unique<FixedFluxPressure>(m, p, d, cells);
+                     },
+                     with_value(ParamSchema("fixedFluxPressure", "pressure gradient that makes the flux match the velocity condition")
+                                    .optional("gradient", ParamKind::field, "0", "initial gradient (set by the solver)")));
     r.vector_bcs.add("noSlip",
                      [](const PolyMesh& m, label p, const Dict& d, std::span<const Vec3> cells) -> std::unique_ptr<BoundaryCondition<Vec3>> {
                          return std::make_unique<NoSlip>(m, p, d, cells);

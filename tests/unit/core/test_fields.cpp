@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "froude/core/bc/fixed_flux_pressure.hpp"
 #include "froude/core/bc/register_bcs.hpp"
 #include "froude/core/field/field_io.hpp"
 #include "froude/core/field/function1.hpp"
@@ -216,7 +217,7 @@ TEST(BoundaryConditions, UnknownTypeListsRegisteredOnes) {
                            mesh, "p");
     });
     EXPECT_NE(m.find("0/p:4:16: unknown boundary condition 'fixedValeu'"), std::string::npos) << m;
-    EXPECT_NE(m.find("valid choices: calculated, empty, fixedGradient, fixedValue,"), std::string::npos) << m;
+    EXPECT_NE(m.find("valid choices: calculated, empty, fixedFluxPressure, fixedGradient, fixedValue,"), std::string::npos) << m;
     EXPECT_NE(m.find("did you mean 'fixedValue'?"), std::string::npos) << m;
 }
 
@@ -372,4 +373,112 @@ TEST(BoundaryConditions, EveryConditionDeclaresItsParameters) {
         EXPECT_FALSE(r.vector_bcs.schema(name).summary().empty()) << name;
     }
     EXPECT_EQ(r.scalar_bcs.schema("fixedValue").help_text(), "fixedValue: prescribed face value\n  value           (field, required) the face values\n");
+}
+
+namespace {
+/// A flux on every face of the channel: `inflow` on the inlet's faces (negative), `outflow` on the
+/// outlet's, zero elsewhere.
+std::vector<scalar> channel_flux(const PolyMesh& mesh, scalar inflow, scalar outflow) {
+    std::vector<scalar> phi(static_cast<std::size_t>(mesh.n_faces()), 0.0);
+    for (const char* name : {"inlet", "outlet"}) {
+        const Patch& p = mesh.patches()[static_cast<std::size_t>(mesh.find_patch(name))];
+        for (label f = p.start; f < p.start + p.size; ++f) phi[static_cast<std::size_t>(f)] = name[0] == 'i' ? inflow : outflow;
+    }
+    return phi;
+}
+}  // namespace
+
+TEST(BoundaryConditions, OutletInletFixesTheValueOnlyWhereTheFluxLeaves) {
+    const PolyMesh mesh = channel();
+    auto k = field_from<scalar>(R"D(
+dimensions [0 2 -2 0 0 0 0];
+internalField uniform 5;
+boundaryField { ".*" { type outletInlet; outletValue uniform 1; } walls { type zeroGradient; } frontAndBack { type empty; } }
+)D", mesh, "k");
+    const auto phi = channel_flux(mesh, -1.0, 2.0);
+    k.correct_boundary(BcContext{0, 0, phi});
+    for (scalar v : k.boundary(static_cast<std::size_t>(mesh.find_patch("outlet"))).values()) EXPECT_DOUBLE_EQ(v, 1);
+    for (scalar v : k.boundary(static_cast<std::size_t>(mesh.find_patch("inlet"))).values()) EXPECT_DOUBLE_EQ(v, 5);
+    expect_consistent(k);
+}
+
+TEST(BoundaryConditions, FlowRateInletVelocityCarriesTheFlowRateNormalToThePatch) {
+    const PolyMesh mesh = channel();
+    auto U = field_from<Vec3>(R"D(
+dimensions [0 1 -1 0 0 0 0];
+internalField uniform (0 0 0);
+boundaryField { inlet { type flowRateInletVelocity; volumetricFlowRate table ((0 0) (1 4)); }
+                ".*" { type noSlip; } frontAndBack { type empty; } }
+)D", mesh, "U");
+    U.correct_boundary(BcContext{0.5, 0, {}});
+    const auto& inlet = U.boundary(static_cast<std::size_t>(mesh.find_patch("inlet")));
+    scalar Q = 0;
+    for (std::size_t i = 0; i < inlet.size(); ++i) {
+        const auto f = static_cast<std::size_t>(inlet.patch().start) + i;
+        Q -= dot(mesh.face_areas()[f], inlet.values()[i]);
+        EXPECT_NEAR(mag(cross(inlet.values()[i], mesh.face_areas()[f])), 0, 1e-14);  // normal to the face
+    }
+    EXPECT_NEAR(Q, 2.0, 1e-12);  // Q(0.5) from the table
+    expect_consistent(U);
+    EXPECT_NE(error_of([&] {
+                  field_from<Vec3>("dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 0); boundaryField { inlet { type "
+                                   "flowRateInletVelocity; massFlowRate constant 1; } \".*\" { type noSlip; } frontAndBack { type empty; } }",
+                                   mesh, "U");
+              }).find("volumetricFlowRate"),
+              std::string::npos);
+}
+
+TEST(BoundaryConditions, TotalPressureSubtractsTheDynamicHeadOnInflowOnly) {
+    const PolyMesh mesh = channel();
+    auto U = field_from<Vec3>(R"D(
+dimensions [0 1 -1 0 0 0 0];
+internalField uniform (3 4 0);
+boundaryField { ".*" { type zeroGradient; } frontAndBack { type empty; } }
+)D", mesh, "U");
+    auto p = field_from<scalar>(R"D(
+dimensions [0 2 -2 0 0 0 0];
+internalField uniform 0;
+boundaryField { "(inlet|outlet)" { type totalPressure; p0 uniform 10; } walls { type zeroGradient; } frontAndBack { type empty; } }
+)D", mesh, "p");
+    const auto phi = channel_flux(mesh, -1.0, 1.0);
+    p.correct_boundary(BcContext{0, 0, phi, &U});
+    for (scalar v : p.boundary(static_cast<std::size_t>(mesh.find_patch("inlet"))).values()) EXPECT_DOUBLE_EQ(v, 10 - 12.5);
+    for (scalar v : p.boundary(static_cast<std::size_t>(mesh.find_patch("outlet"))).values()) EXPECT_DOUBLE_EQ(v, 10);
+    expect_consistent(p);
+}
+
+TEST(BoundaryConditions, PressureInletOutletVelocityKeepsOnlyTheNormalPartOnInflow) {
+    const PolyMesh mesh = channel();
+    auto U = field_from<Vec3>(R"D(
+dimensions [0 1 -1 0 0 0 0];
+internalField uniform (2 1 0);
+boundaryField { "(inlet|outlet)" { type pressureInletOutletVelocity; value uniform (0 0 0); } walls { type noSlip; } frontAndBack { type empty; } }
+)D", mesh, "U");
+    const auto phi = channel_flux(mesh, -1.0, 1.0);
+    U.correct_boundary(BcContext{0, 0, phi});
+    const auto& in = U.boundary(static_cast<std::size_t>(mesh.find_patch("inlet")));
+    const auto& out = U.boundary(static_cast<std::size_t>(mesh.find_patch("outlet")));
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const auto f = static_cast<std::size_t>(in.patch().start) + i;
+        const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
+        const Vec3 expected = n * dot(n, Vec3{2, 1, 0});  // the inlet of the sheared channel is not axis-aligned
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(in.values()[i][c], expected[c], 1e-14);
+    }
+    for (const Vec3& v : out.values()) EXPECT_EQ(v, (Vec3{2, 1, 0}));
+    expect_consistent(U);
+}
+
+TEST(BoundaryConditions, FixedFluxPressureTakesTheGradientItIsGiven) {
+    const PolyMesh mesh = channel();
+    auto p = field_from<scalar>(R"D(
+dimensions [0 2 -2 0 0 0 0];
+internalField uniform 1;
+boundaryField { walls { type fixedFluxPressure; } ".*" { type zeroGradient; } frontAndBack { type empty; } }
+)D", mesh, "p");
+    auto& walls = dynamic_cast<FixedFluxPressure&>(p.boundary(static_cast<std::size_t>(mesh.find_patch("walls"))));
+    for (scalar v : walls.values()) EXPECT_DOUBLE_EQ(v, 1);  // gradient 0 by default
+    walls.set_gradient(std::vector<scalar>(walls.size(), 2.0));
+    p.correct_boundary();
+    expect_consistent(p);
+    EXPECT_NE(walls.write(6, false).find("gradient"), std::string::npos);
 }

@@ -60,7 +60,8 @@ private:
     SolverControls controls(const std::string& field, bool final) const;
     void declare_inputs();
     void record(const SolveReport& r);
-    /// Time and face flux for the boundary conditions.
+    void constrain_pressure(std::span<const scalar> phiHbyA, std::span<const scalar> rAUf);
+    /// Time, face flux and velocity for the boundary conditions.
     BcContext bc_context() const;
     Case& case_;
     const FvContext& fv_;

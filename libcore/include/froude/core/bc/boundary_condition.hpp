@@ -16,11 +16,15 @@
 
 namespace froude {
 
+template <class T>
+class VolField;
+
 /// What a boundary condition may look at when it updates.
 struct BcContext {
     double time = 0;
     double delta_t = 0;
     std::span<const scalar> flux;  ///< volumetric flux phi on every mesh face (outward on boundary faces); empty if none
+    const VolField<Vec3>* U = nullptr;  ///< the velocity, for pressure conditions that need it (totalPressure); may be null
     /// phi on the faces of patch `p` (empty if no flux was given).
     std::span<const scalar> patch_flux(const Patch& p) const {
         return flux.empty() ? flux : flux.subspan(static_cast<std::size_t>(p.start), static_cast<std::size_t>(p.size));

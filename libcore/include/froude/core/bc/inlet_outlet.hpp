@@ -15,8 +15,13 @@ public:
     bool assignable() const override { return false; }
 
 protected:
-    std::vector<T> inlet_value_;
-    std::vector<scalar> fraction_;  ///< 1 where inflow, 0 where outflow
+    /// The value `value_key` is fixed where the flux leaves (`fixed_on_outflow`) or enters.
+    InletOutlet(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells, const char* value_key,
+                bool fixed_on_outflow);
+
+    std::vector<T> inlet_value_;    ///< the fixed value (inletValue, or outletValue for outletInlet)
+    std::vector<scalar> fraction_;  ///< 1 where the value is fixed, 0 where zero gradient
+    bool fixed_on_outflow_ = false;
 };
 
 extern template class InletOutlet<scalar>;

@@ -26,7 +26,9 @@ private:
 };
 
 /// Adds fixedValue, zeroGradient, fixedGradient, calculated, noSlip, slip, symmetry,
-/// symmetryPlane, empty, inletOutlet and uniformFixedValue.
+/// symmetryPlane, empty, inletOutlet, outletInlet, uniformFixedValue; for vectors
+/// movingWallVelocity, flowRateInletVelocity, pressureInletOutletVelocity; for scalars
+/// totalPressure, fixedFluxPressure.
 void register_bcs(BcRegistries& r);
 
 }  // namespace froude
