@@ -44,18 +44,21 @@ int main(int argc, char** argv) {
         log.line("\nStarting time loop\n");
         while (true) {
             adjust_dt();
-            if (!time.advance()) break;
-            log.line("Time = " + time.name() + "\n");
-            flow.start_step();
-            if (!steady) {
+            // pimpleFoam reports the Courant number before advancing, icoFoam after.
+            auto courant = [&] {
                 const auto co = flow.courant();
                 log.line("Courant Number mean: " + froude::format_scalar(co.mean, 6) + " max: " + froude::format_scalar(co.max, 6));
                 if (co.max > 1e3) throw froude::NumericalError("Courant number " + froude::format_scalar(co.max, 6) + " at time " + time.name() + ": diverging");
-            }
+            };
+            if (pimple.mode() == froude::CouplingMode::pimple) courant();
+            if (!time.advance()) break;
+            log.line("Time = " + time.name() + "\n");
+            flow.start_step();
+            if (pimple.mode() == froude::CouplingMode::piso) courant();
             for (int outer = 1; outer <= pimple.n_outer(); ++outer) {
-                const bool final_outer = outer == pimple.n_outer();
-                flow.predict_momentum(final_outer);
-                for (int corr = 1; corr <= pimple.n_correctors(); ++corr) flow.correct_pressure(final_outer && corr == pimple.n_correctors());
+                if (pimple.n_outer() > 1) log.line("PIMPLE: iteration " + std::to_string(outer));
+                flow.predict_momentum(outer == pimple.n_outer());
+                for (int corr = 1; corr <= pimple.n_correctors(); ++corr) flow.correct_pressure(corr == pimple.n_correctors());
             }
             flow.check_finite();
             if (froude::RunContext::stop_requested()) {

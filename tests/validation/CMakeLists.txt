@@ -25,3 +25,8 @@ set_tests_properties(validation_ghia_re100_65 PROPERTIES LABELS "validation" TIM
 add_test(NAME validation_ghia_re100_129
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ghia/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/ghia129 129 100)
 set_tests_properties(validation_ghia_re100_129 PROPERTIES LABELS "validation-full" TIMEOUT 3600)
+
+# PIMPLE with inflow/outflow conditions against OpenFOAM's pimpleFoam.
+add_test(NAME validation_pimple_pimpleFoam
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pimple/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/pimple)
+set_tests_properties(validation_pimple_pimpleFoam PROPERTIES LABELS "validation" TIMEOUT 300)

@@ -152,15 +152,15 @@ BcContext IncompressibleFlow::bc_context() const {
 
 void IncompressibleFlow::start_step() {
     first_residuals_.clear();
-    // Boundary values at the new time (time-dependent values; inflow/outflow switches on phi).
-    U_.correct_boundary(bc_context());
-    p_.correct_boundary(bc_context());
     const int levels = std::max(1, fv_.ddt_scheme("ddt(U)").n_old_times());
     U_.store_old_time(levels);
     phi_.store_old_time(levels);
 }
 
 void IncompressibleFlow::predict_momentum(bool final_outer) {
+    // Boundary values from the current time, flux and fields before they enter the matrix (OpenFOAM's
+    // updateCoeffs at assembly): time-dependent values, inflow/outflow switches on phi.
+    U_.correct_boundary(bc_context());
     const bool piso = control_.mode() == CouplingMode::piso;
     UEqn_.clear();
     UEqn_.push_back(fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") -
@@ -173,6 +173,11 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
         UEqn.add_source(d);
     }
     const bool final = control_.mode() == CouplingMode::pimple && final_outer;
+    final_outer_ = final;
+    // For p's relaxation: p at the start of the outer iteration (OpenFOAM's prevIter), cells and patches.
+    p_prev_iter_.assign(p_.cells().begin(), p_.cells().end());
+    p_prev_iter_boundary_.clear();
+    for (std::size_t i = 0; i < p_.n_patches(); ++i) p_prev_iter_boundary_.emplace_back(p_.boundary(i).values().begin(), p_.boundary(i).values().end());
     if (const auto alpha = control_.equation_relaxation("U", final)) UEqn.relax(*alpha);
     if (control_.momentum_predictor()) {
         // solve(UEqn == -grad(p)), keeping UEqn itself free of the pressure gradient for A and H.
@@ -184,7 +189,9 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
 }
 
 void IncompressibleFlow::correct_pressure(bool final_corrector) {
-    const bool final = final_corrector && control_.mode() != CouplingMode::simple;  // simpleFoam never uses pFinal
+    // pFinal on the last corrector of every outer iteration (v1912's finalInnerIter); simpleFoam never.
+    const bool final = final_corrector && control_.mode() != CouplingMode::simple;
+    p_.correct_boundary(bc_context());  // e.g. totalPressure from the current U and phi
     const PolyMesh& mesh = fv_.mesh();
     const FvMatrix<Vec3>& UEqn = UEqn_.front();
     const auto n = static_cast<std::size_t>(mesh.n_cells());
@@ -208,7 +215,6 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     if (!level_fixed(p_)) adjust_phi(phiHbyA, U_);
     constrain_pressure(phiHbyA, rAUf);
 
-    const std::vector<scalar> p_prev(p_.cells().begin(), p_.cells().end());
     const auto div_phiHbyA = fvc::div(fv_, phiHbyA);
     for (int corr = 0; corr <= control_.n_non_orth(); ++corr) {
         const bool last = corr == control_.n_non_orth();
@@ -237,10 +243,16 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     log_.line("time step continuity errors : sum local = " + format_scalar(sum_local, 6) + ", global = " + format_scalar(global, 6) +
               ", cumulative = " + format_scalar(cumulative_cont_err_, 6));
 
-    if (const auto alpha = control_.field_relaxation("p", final)) {
+    if (const auto alpha = control_.field_relaxation("p", final_outer_)) {
+        // p = p_prev + alpha (p - p_prev), p_prev from the start of the outer iteration.
         auto p = p_.cells();
-        for (std::size_t i = 0; i < n; ++i) p[i] = p_prev[i] + *alpha * (p[i] - p_prev[i]);
-        p_.correct_boundary(bc_context());
+        for (std::size_t i = 0; i < n; ++i) p[i] = p_prev_iter_[i] + *alpha * (p[i] - p_prev_iter_[i]);
+        // The boundary values relax the same way; they are not re-evaluated (OpenFOAM's operator==).
+        for (std::size_t b = 0; b < p_.n_patches(); ++b) {
+            std::vector<scalar> v(p_.boundary(b).values().begin(), p_.boundary(b).values().end());
+            for (std::size_t i = 0; i < v.size(); ++i) v[i] = p_prev_iter_boundary_[b][i] + *alpha * (v[i] - p_prev_iter_boundary_[b][i]);
+            p_.boundary(b).restore_values(v);
+        }
     }
 
     // U = HbyA - rAU grad(p)

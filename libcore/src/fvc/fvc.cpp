@@ -122,21 +122,23 @@ std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const
     const auto Sf = mesh.face_areas();
     const auto own = mesh.owner(), nei = mesh.neighbour();
     const auto w = mesh.weights();
-    // phiCorr = c1 phi^n - c2 phi^{n-1} - S_f . (c1 U^n - c2 U^{n-1})_f, coupled by
-    // beta = 1 - min(|phiCorr| / (|phi^n| + small), 1).
-    auto coupled = [&](std::size_t f, scalar phi_corr) {
-        const scalar beta = 1 - std::min(std::abs(phi_corr) / (std::abs(phi0[f]) + 1e-15), 1.0);
+    // phiCorr = c1 phi^n - c2 phi^{n-1} - S_f . (c1 U^n - c2 U^{n-1})_f, weighted by the coupling
+    // beta = 1 - min(|phi^n - S_f . U^n_f| / (|phi^n| + small), 1) (the one-level difference for
+    // every scheme, as OpenFOAM's backward scheme does too).
+    auto coupled = [&](std::size_t f, scalar phi_corr, scalar one_level_corr) {
+        const scalar beta = 1 - std::min(std::abs(one_level_corr) / (std::abs(phi0[f]) + 1e-15), 1.0);
         corr[f] = beta * rdt * phi_corr;
     };
     const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
     for (std::size_t f = 0; f < n_int; ++f) {
         const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
-        scalar phic = c[1] * phi0[f] - dot(Sf[f], c[1] * (w[f] * U0[P] + (1 - w[f]) * U0[N]));
+        const scalar one_level = phi0[f] - dot(Sf[f], w[f] * U0[P] + (1 - w[f]) * U0[N]);
+        scalar phic = c[1] * one_level;
         if (two_levels) {
             const auto U00 = U.old_time(2);
             phic -= c[2] * (phi.old_time(2)[f] - dot(Sf[f], w[f] * U00[P] + (1 - w[f]) * U00[N]));
         }
-        coupled(f, phic);
+        coupled(f, phic, one_level);
     }
     for (std::size_t p = 0; p < U.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
@@ -144,9 +146,10 @@ std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const
         const auto Ub0 = U.old_boundary(1, p);
         for (std::size_t i = 0; i < Ub0.size(); ++i) {
             const std::size_t f = static_cast<std::size_t>(patch.start) + i;
-            scalar phic = c[1] * (phi0[f] - dot(Sf[f], Ub0[i]));
+            const scalar one_level = phi0[f] - dot(Sf[f], Ub0[i]);
+            scalar phic = c[1] * one_level;
             if (two_levels) phic -= c[2] * (phi.old_time(2)[f] - dot(Sf[f], U.old_boundary(2, p)[i]));
-            coupled(f, phic);
+            coupled(f, phic, one_level);
         }
     }
     return corr;

@@ -35,8 +35,9 @@ public:
     void start_step();
     /// Assembles (and, with momentumPredictor, solves) the momentum equation.
     void predict_momentum(bool final_outer);
-    /// One pressure corrector (with its non-orthogonal correctors); the final corrector of the
-    /// final outer iteration solves with pFinal (not in SIMPLE).
+    /// One pressure corrector (with its non-orthogonal correctors); the last corrector of each
+    /// outer iteration solves with pFinal, as OpenFOAM v1912 does (not in SIMPLE); p is relaxed
+    /// with the factor of the outer iteration (pFinal's on the final one).
     void correct_pressure(bool final_corrector);
     /// Initial residual of each field's first solve in the current step (U: largest component).
     std::map<std::string, scalar> initial_residuals() const;
@@ -75,6 +76,9 @@ private:
     scalar p_ref_value_ = 0;
     scalar cumulative_cont_err_ = 0;
     std::map<std::string, scalar> first_residuals_;
+    std::vector<scalar> p_prev_iter_;
+    std::vector<std::vector<scalar>> p_prev_iter_boundary_;
+    bool final_outer_ = false;
     std::vector<FvMatrix<Vec3>> UEqn_;  ///< the current momentum matrix (0 or 1 element)
 };
 

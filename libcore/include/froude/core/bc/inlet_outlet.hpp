@@ -12,7 +12,6 @@ public:
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
-    bool assignable() const override { return false; }
 
 protected:
     /// The value `value_key` is fixed where the flux leaves (`fixed_on_outflow`) or enters.

@@ -8,7 +8,7 @@
 //   sn_grad(vf)       face-normal gradient by the snGradSchemes entry `key`
 //   ddt_corr(U, phi)  the ddt flux correction of Rhie-Chow interpolation (OpenFOAM's ddtCorr):
 //                     beta (c1 phi^n - c2 phi^{n-1} - S_f . (c1 U^n - c2 U^{n-1})_f) / dt,
-//                     beta = 1 - min(|phiCorr| / |phi^n|, 1), zero where U is fixed
+//                     beta = 1 - min(|phi^n - S_f . U^n_f| / |phi^n|, 1), zero where U is fixed
 #include <string>
 #include <vector>
 
