@@ -11,9 +11,8 @@ std::vector<Vec3> div_dev2_transpose(const FvContext& fv, scalar nu, const VolFi
     const Entry& e = fv.schemes().lookup(SchemeSection::div, div_key);
     TokenCursor spec(e.tokens(), e);
     read_scheme_name(spec, {"Gauss"}, "divergence scheme");
-    const std::string interp = read_scheme_name(spec, {"linear"}, "interpolation scheme of a stress divergence");
+    read_scheme_name(spec, {"linear"}, "interpolation scheme of a stress divergence");
     spec.expect_end();
-    (void)interp;
 
     std::vector<Tensor> tau(gradU.size());
     for (std::size_t c = 0; c < tau.size(); ++c) tau[c] = dev2(transpose(gradU[c])) * nu;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the OpenFOAM reference of the channel comparison: OpenFOAM v1912 simpleFoam on the
 # channel tutorial (hexahedra) and on its triangular-prism variant (make_case.sh), converged by the
-# tutorial's residualControl. Writes reference/<kind>/<iteration>/{U,p} and log.simpleFoam.
+# tutorial's residualControl. Writes reference/<kind>/<iteration>/{U,p} and log.simpleFoam.gz.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 [ -f /usr/share/openfoam/etc/bashrc ] || { echo "OpenFOAM is not installed: scripts/install-deps --openfoam" >&2; exit 1; }
@@ -15,6 +15,6 @@ for kind in hex prism; do
     last=$(ls "$work/$kind" | grep -E '^[0-9]+$' | sort -n | tail -1)
     mkdir -p "$here/reference/$kind/$last"
     cp "$work/$kind/$last/U" "$work/$kind/$last/p" "$here/reference/$kind/$last/"
-    cp "$work/$kind/log.simpleFoam" "$here/reference/$kind/"
+    gzip -9c "$work/$kind/log.simpleFoam" > "$here/reference/$kind/log.simpleFoam.gz"
     echo "$kind: converged at $last ($(grep -m1 '^Build' "$work/$kind/log.simpleFoam"))"
 done
