@@ -60,7 +60,12 @@ int main(int argc, char** argv) {
                 flow.predict_momentum(outer == pimple.n_outer());
                 for (int corr = 1; corr <= pimple.n_correctors(); ++corr) flow.correct_pressure(corr == pimple.n_correctors());
             }
+            // Divergence is caught before anything of this step is written.
             flow.check_finite();
+            if (!steady && flow.courant().max > 1e3) {
+                throw froude::NumericalError("Courant number " + froude::format_scalar(flow.courant().max, 6) + " at the end of time " +
+                                             time.name() + ": the solution diverges (the last written time is kept; reduce deltaT or maxCo)");
+            }
             if (froude::RunContext::stop_requested()) {
                 log.line("Stop requested (signal): writing time " + time.name());
                 time.request_write_and_stop();

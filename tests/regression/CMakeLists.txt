@@ -47,3 +47,8 @@ set_tests_properties(readme_tutorial_command PROPERTIES LABELS "regression" TIME
 add_test(NAME flow_restart_and_signals
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart)
 set_tests_properties(flow_restart_and_signals PROPERTIES LABELS "regression" TIMEOUT 600)
+
+# A diverging run stops with an error naming field/cell/time and keeps the written times intact.
+add_test(NAME flow_divergence_stops
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/divergence.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/divergence)
+set_tests_properties(flow_divergence_stops PROPERTIES LABELS "regression" TIMEOUT 300)
