@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "froude/core/bc/fixed_flux_pressure.hpp"
+#include "froude/core/bc/inlet_outlet.hpp"
 #include "froude/core/field/calculated_field.hpp"
 #include "froude/core/field/field_io.hpp"
 #include "froude/core/fvc/fvc.hpp"
@@ -47,7 +48,8 @@ void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U) {
     for (std::size_t p = 0; p < U.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
         if (FvContext::is_empty(patch)) continue;
-        const bool fixed = U.boundary(p).fixes_value();
+        // inletOutlet fixes a value but its outflow is adjustable (as OpenFOAM's adjustPhi).
+        const bool fixed = U.boundary(p).fixes_value() && !dynamic_cast<const InletOutlet<Vec3>*>(&U.boundary(p));
         for (label f = patch.start; f < patch.start + patch.size; ++f) {
             const scalar v = phi[static_cast<std::size_t>(f)];
             if (v < 0) mass_in -= v;
@@ -60,7 +62,7 @@ void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U) {
         const scalar factor = (mass_in - fixed_out) / adjustable_out;
         for (std::size_t p = 0; p < U.n_patches(); ++p) {
             const Patch& patch = mesh.patches()[p];
-            if (FvContext::is_empty(patch) || U.boundary(p).fixes_value()) continue;
+            if (FvContext::is_empty(patch) || (U.boundary(p).fixes_value() && !dynamic_cast<const InletOutlet<Vec3>*>(&U.boundary(p)))) continue;
             for (label f = patch.start; f < patch.start + patch.size; ++f) {
                 if (phi[static_cast<std::size_t>(f)] > 0) phi[static_cast<std::size_t>(f)] *= factor;
             }

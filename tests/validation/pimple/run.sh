@@ -2,9 +2,8 @@
 # Validation: Froude `flow` (PIMPLE) against OpenFOAM v1912 pimpleFoam on make_case.sh's case
 # (backward, 2 outer and 2 pressure correctors, relaxation with Final factors, totalPressure /
 # pressureInletOutletVelocity inlet, inletOutlet outlet, fixedFluxPressure walls), U and p at
-# t = 0.4 (40 steps). Target: round-off agreement as for icoFoam and simpleFoam (1e-8); measured
-# 5e-7 in U and 4.7e-6 in p (see docs/VALIDATION.md: an open discrepancy with the inflow/outflow
-# velocity conditions), so this test guards that level: 1e-6 in U, 1e-5 in p.
+# t = 0.4 (40 steps), equal to 1e-8 (m/s, m^2/s^2): round-off agreement, as for icoFoam and
+# simpleFoam.
 #   run.sh <froude command> <scratch dir>
 set -euo pipefail
 froude=$1 work=$2
@@ -13,5 +12,5 @@ rm -rf "$work"
 mkdir -p "$work"
 "$here/make_case.sh" "$work/case" "$froude" blockMesh -case .
 "$froude" flow -case "$work/case" -strict > "$work/case/log.flow"
-python3 "$here/../compare_fields.py" "$here/reference/0.4/U" "$work/case/0.4/U" 1e-6
-python3 "$here/../compare_fields.py" "$here/reference/0.4/p" "$work/case/0.4/p" 1e-5
+python3 "$here/../compare_fields.py" "$here/reference/0.4/U" "$work/case/0.4/U" 1e-8
+python3 "$here/../compare_fields.py" "$here/reference/0.4/p" "$work/case/0.4/p" 1e-8

@@ -58,8 +58,9 @@ public:
     virtual BcCoeffs<T> value_coeffs() const = 0;
     virtual BcCoeffs<T> gradient_coeffs() const = 0;
 
-    /// True if the condition fixes the face value (fixedValue and its kin): the pressure level is
-    /// then set, the ddt flux correction vanishes on the patch.
+    /// True if the condition fixes the face value (fixedValue and its kin, and as in OpenFOAM the
+    /// mixed conditions inletOutlet, pressureInletOutletVelocity): the pressure level is then set,
+    /// the ddt flux correction vanishes on the patch.
     virtual bool fixes_value() const { return false; }
     /// False if the face values must not be overwritten by a derived field (OpenFOAM's
     /// assignable(): fixed-value and mixed conditions); HbyA takes U's values there.

@@ -12,6 +12,10 @@ public:
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
+    /// As OpenFOAM's mixed conditions: they fix the level (and zero the ddt flux correction) but
+    /// take assigned values (so HbyA is not forced to U here).
+    bool fixes_value() const override { return true; }
+    bool assignable() const override { return true; }
 
 protected:
     /// The value `value_key` is fixed where the flux leaves (`fixed_on_outflow`) or enters.

@@ -14,6 +14,9 @@ public:
     void evaluate(std::span<const Vec3> cells, const BcContext& ctx) override;
     BcCoeffs<Vec3> value_coeffs() const override;
     BcCoeffs<Vec3> gradient_coeffs() const override;
+    /// As OpenFOAM's directionMixed: fixes the level, yet assignable.
+    bool fixes_value() const override { return true; }
+    bool assignable() const override { return true; }
 
 private:
     std::vector<Vec3> tangential_;
