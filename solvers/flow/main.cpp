@@ -41,20 +41,27 @@ int main(int argc, char** argv) {
             time.set_delta_t(std::min(std::min(max_fact, 1.0 + 0.1 * max_fact), 1.2) * time.delta_t());
             log.line("deltaT = " + froude::format_scalar(time.delta_t(), 6));
         };
+        // Courant numbers: reported where OpenFOAM reports them (pimpleFoam before advancing,
+        // icoFoam after); above 1000 the run is diverging and stops.
+        auto report_courant = [&] {
+            const auto co = flow.courant();
+            log.line("Courant Number mean: " + froude::format_scalar(co.mean, 6) + " max: " + froude::format_scalar(co.max, 6));
+            return co.max;
+        };
+        auto diverging = [&](double co, const std::string& when) {
+            if (co > 1e3) {
+                throw froude::NumericalError("Courant number " + froude::format_scalar(co, 6) + " " + when + " " + time.name() +
+                                             ": the solution diverges (the last written time is kept; reduce deltaT or maxCo)");
+            }
+        };
         log.line("\nStarting time loop\n");
         while (true) {
             adjust_dt();
-            // pimpleFoam reports the Courant number before advancing, icoFoam after.
-            auto courant = [&] {
-                const auto co = flow.courant();
-                log.line("Courant Number mean: " + froude::format_scalar(co.mean, 6) + " max: " + froude::format_scalar(co.max, 6));
-                if (co.max > 1e3) throw froude::NumericalError("Courant number " + froude::format_scalar(co.max, 6) + " at time " + time.name() + ": diverging");
-            };
-            if (pimple.mode() == froude::CouplingMode::pimple) courant();
+            if (pimple.mode() == froude::CouplingMode::pimple) diverging(report_courant(), "at time");
             if (!time.advance()) break;
             log.line("Time = " + time.name() + "\n");
             flow.start_step();
-            if (pimple.mode() == froude::CouplingMode::piso) courant();
+            if (pimple.mode() == froude::CouplingMode::piso) diverging(report_courant(), "at time");
             for (int outer = 1; outer <= pimple.n_outer(); ++outer) {
                 if (pimple.n_outer() > 1) log.line("PIMPLE: iteration " + std::to_string(outer));
                 flow.predict_momentum(outer == pimple.n_outer());
@@ -62,10 +69,7 @@ int main(int argc, char** argv) {
             }
             // Divergence is caught before anything of this step is written.
             flow.check_finite();
-            if (!steady && flow.courant().max > 1e3) {
-                throw froude::NumericalError("Courant number " + froude::format_scalar(flow.courant().max, 6) + " at the end of time " +
-                                             time.name() + ": the solution diverges (the last written time is kept; reduce deltaT or maxCo)");
-            }
+            if (!steady) diverging(flow.courant().max, "at the end of time");
             if (froude::RunContext::stop_requested()) {
                 log.line("Stop requested (signal): writing time " + time.name());
                 time.request_write_and_stop();
