@@ -220,7 +220,7 @@ void register_grad_schemes(GradRegistry<T>& r) {
     r.add("Gauss", [](const FvContext& fv, TokenCursor& spec) -> Ptr { return std::make_unique<Gauss<T>>(fv, spec); },
           ParamSchema("Gauss", "Green-Gauss: sum of face values times face areas; then an interpolation scheme"));
     r.add("leastSquares", [](const FvContext& fv, TokenCursor&) -> Ptr { return std::make_unique<LeastSquares<T>>(fv); },
-          ParamSchema("leastSquares", "distance-weighted least squares (exact for linear fields)"));
+          ParamSchema("leastSquares", "distance-weighted least squares (exact for linear fields away from skewed boundary cells)"));
     r.add("cellLimited", [](const FvContext& fv, TokenCursor& spec) -> Ptr { return std::make_unique<CellLimited<T>>(fv, spec, false); },
           ParamSchema("cellLimited", "limits a gradient scheme to the neighbours' range; then the scheme and k"));
     r.add("cellMDLimited", [](const FvContext& fv, TokenCursor& spec) -> Ptr { return std::make_unique<CellLimited<T>>(fv, spec, true); },
