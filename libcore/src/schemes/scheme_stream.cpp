@@ -18,7 +18,7 @@ std::string read_scheme_name(TokenCursor& spec, const std::vector<std::string>& 
     info.found = found;
     info.choices = names;
     const std::string guess = did_you_mean(t.text, names);
-    if (!guess.empty()) info.hint = "did you mean '" + guess + "'?";
+    info.hint = (guess.empty() ? std::string() : "did you mean '" + guess + "'? ") + "(froude help schemes)";
     throw InputError(std::move(info));
 }
 
