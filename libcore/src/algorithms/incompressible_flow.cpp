@@ -123,6 +123,7 @@ void IncompressibleFlow::declare_inputs() {
     }
     if (control_.mode() != CouplingMode::simple) controls("p", true);
     for (const bool final : {false, true}) {
+        if (control_.mode() == CouplingMode::piso) break;  // icoFoam reads no relaxation factors
         control_.equation_relaxation("U", final);
         control_.field_relaxation("p", final);
     }
@@ -180,7 +181,9 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
     p_prev_iter_.assign(p_.cells().begin(), p_.cells().end());
     p_prev_iter_boundary_.clear();
     for (std::size_t i = 0; i < p_.n_patches(); ++i) p_prev_iter_boundary_.emplace_back(p_.boundary(i).values().begin(), p_.boundary(i).values().end());
-    if (const auto alpha = control_.equation_relaxation("U", final)) UEqn.relax(*alpha);
+    // icoFoam (PISO) never relaxes; pimpleFoam and simpleFoam do.
+    const bool relaxes = control_.mode() != CouplingMode::piso;
+    if (const auto alpha = relaxes ? control_.equation_relaxation("U", final) : std::nullopt) UEqn.relax(*alpha);
     if (control_.momentum_predictor()) {
         // solve(UEqn == -grad(p)), keeping UEqn itself free of the pressure gradient for A and H.
         const std::vector<Vec3> saved = UEqn.source();
@@ -245,7 +248,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     log_.line("time step continuity errors : sum local = " + format_scalar(sum_local, 6) + ", global = " + format_scalar(global, 6) +
               ", cumulative = " + format_scalar(cumulative_cont_err_, 6));
 
-    if (const auto alpha = control_.field_relaxation("p", final_outer_)) {
+    if (const auto alpha = control_.mode() != CouplingMode::piso ? control_.field_relaxation("p", final_outer_) : std::nullopt) {
         // p = p_prev + alpha (p - p_prev), p_prev from the start of the outer iteration.
         auto p = p_.cells();
         for (std::size_t i = 0; i < n; ++i) p[i] = p_prev_iter_[i] + *alpha * (p[i] - p_prev_iter_[i]);
