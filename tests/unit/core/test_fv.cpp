@@ -322,3 +322,44 @@ TEST(PimpleControl, ReadsOpenFoamKeysAndRequiresAPressureReferenceWhenTheLevelIs
     EXPECT_NE(e.find("pRefCell"), std::string::npos) << e;
     EXPECT_EQ(c.pressure_reference(false).first, -1);
 }
+
+TEST(FvMatrix, RelaxMakesTheDiagonalDominantDividesByAlphaAndCompensatesTheSource) {
+    // OpenFOAM's fvMatrix::relax: D' = max(|D|, sum|a_nb|) / alpha, source += (D' - D) psi, so
+    // the relaxed equation has the same solution at convergence (psi unchanged).
+    Discretisation s(square(3));
+    auto T = linear_field(s.mesh, {1, 2, 0}, 3);
+    auto eq = fvm::laplacian(s.fv, 1.0, T, "laplacian(T)");
+    eq.negate();  // positive diagonal, as a diffusion term on the left-hand side
+    const auto before_diag = [&] {
+        std::vector<scalar> d;
+        for (label c = 0; c < s.mesh.n_cells(); ++c) d.push_back(eq.matrix().diag(c));
+        return d;
+    }();
+    const std::vector<scalar> before_source = eq.source();
+    const auto r0 = residual_per_volume(eq);
+    eq.relax(0.5);
+    const auto r1 = residual_per_volume(eq);
+    for (label c = 0; c < s.mesh.n_cells(); ++c) {
+        const auto i = static_cast<std::size_t>(c);
+        EXPECT_GT(eq.matrix().diag(c), before_diag[i]);                       // strengthened
+        EXPECT_NEAR(r1[i], r0[i], 1e-9 * (1 + std::abs(r0[i])));                // same residual for the current psi
+        EXPECT_NE(eq.source()[i], before_source[i]);
+    }
+}
+
+TEST(Time, RestoreContinuesTheStepCounterAndStepSizes) {
+    RunControl rc;
+    rc.delta_t = 0.1;
+    rc.end_time = 10;
+    rc.write_control = WriteControl::timeStep;
+    rc.write_interval = 3;
+    Time t(rc, 1.0);
+    t.restore(7, 0.25, 0.2);
+    ASSERT_TRUE(t.advance());
+    EXPECT_DOUBLE_EQ(t.value(), 1.25);
+    EXPECT_DOUBLE_EQ(t.delta_t0(), 0.2);  // the step that led to the restored time
+    EXPECT_EQ(t.index(), 8);
+    ASSERT_TRUE(t.advance());
+    EXPECT_DOUBLE_EQ(t.delta_t0(), 0.25);
+    EXPECT_TRUE(t.is_write_time());       // index 9: every third step, as if never stopped
+}
