@@ -9,6 +9,7 @@
 #include "froude/core/io/time.hpp"
 #include "froude/core/io/writer.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/output/function_objects.hpp"
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
         log.line(pimple.dict_name() + ": Operating solver in " + pimple.dict_name() + " mode\n");
         froude::IncompressibleFlow flow(cs, fv, pimple, bcs, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
+        froude::FunctionObjects functions(cs.dict("system/controlDict"), mesh, cs.root(), t0_name,
+                                          froude::FieldSet{{&flow.p()}, {&flow.U()}});
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 
@@ -76,6 +79,7 @@ int main(int argc, char** argv) {
             }
             const bool converged = steady && pimple.residuals_converged(flow.initial_residuals());
             if (converged) log.line("\nSIMPLE solution converged in " + time.name() + " iterations\n");
+            functions.execute(time, log);
             if (time.is_write_time() || converged) flow.write(time, control.write_precision, control.write_binary);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
             log.line("ExecutionTime = " + froude::format_scalar(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6) +

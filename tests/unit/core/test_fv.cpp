@@ -15,6 +15,7 @@
 #include "froude/core/fvm/fvm.hpp"
 #include "froude/core/io/parser.hpp"
 #include "froude/core/mesh/block_mesh.hpp"
+#include "froude/core/output/function_objects.hpp"
 #include "test_helpers.hpp"
 
 using namespace froude;
@@ -362,4 +363,10 @@ TEST(Time, RestoreContinuesTheStepCounterAndStepSizes) {
     ASSERT_TRUE(t.advance());
     EXPECT_DOUBLE_EQ(t.delta_t0(), 0.25);
     EXPECT_TRUE(t.is_write_time());       // index 9: every third step, as if never stopped
+}
+
+TEST(FunctionObjects, FindCellOnDistortedCellsAndOutside) {
+    const PolyMesh m = distorted_square(6);
+    for (label c = 0; c < m.n_cells(); ++c) EXPECT_EQ(find_cell(m, m.cell_centres()[static_cast<std::size_t>(c)]), c);
+    EXPECT_EQ(find_cell(m, Vec3{1.5, 0.5, 0.05}), -1);
 }

@@ -1,0 +1,52 @@
+#pragma once
+// The function objects of controlDict's `functions` that Froude provides, with OpenFOAM's keys and
+// output layout, executed by the solver after every time step:
+//   probes       cell values of `fields` at `probeLocations` (the cell containing each point),
+//                postProcessing/<name>/<startTime>/<field>, one line per time
+//   fieldMinMax  min and max of `fields` over cells and boundary faces (values of scalars,
+//                magnitudes of vectors; `mode component` not yet) with their locations,
+//                postProcessing/<name>/<startTime>/fieldMinMax.dat, and two log lines per field
+// `writeControl timeStep` with `writeInterval N` (default every step). Other types are listed once
+// by RunControl as unsupported.
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "froude/core/field/vol_field.hpp"
+#include "froude/core/io/time.hpp"
+#include "froude/core/output/log.hpp"
+
+namespace froude {
+
+/// The fields a function object may look at, by name.
+struct FieldSet {
+    std::vector<const VolField<scalar>*> scalars;
+    std::vector<const VolField<Vec3>*> vectors;
+};
+
+class FunctionObject {
+public:
+    virtual ~FunctionObject() = default;
+    /// Called after every time step; the object decides from its write controls whether to write.
+    virtual void execute(const Time& time, Log& log) = 0;
+};
+
+class FunctionObjects {
+public:
+    /// Builds the probes and fieldMinMax entries of `control_dict`'s `functions` (InputError naming
+    /// the entry for unknown fields or bad keys). Output goes below `case_root`/postProcessing.
+    FunctionObjects(const Dict& control_dict, const PolyMesh& mesh, const std::filesystem::path& case_root,
+                    const std::string& start_time, const FieldSet& fields);
+    void execute(const Time& time, Log& log);
+    std::size_t size() const { return objects_.size(); }
+
+private:
+    std::vector<std::unique_ptr<FunctionObject>> objects_;
+};
+
+/// The cell containing `x` (convex-cell test on the face planes), or -1.
+label find_cell(const PolyMesh& mesh, const Vec3& x);
+
+}  // namespace froude

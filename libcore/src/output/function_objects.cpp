@@ -1,0 +1,217 @@
+#include "froude/core/output/function_objects.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "froude/core/io/token_cursor.hpp"
+#include "froude/core/io/writer.hpp"
+
+namespace froude {
+
+label find_cell(const PolyMesh& mesh, const Vec3& x) {
+    const auto offsets = mesh.cell_face_offsets();
+    const auto faces = mesh.cell_face_labels();
+    for (label c = 0; c < mesh.n_cells(); ++c) {
+        bool inside = true;
+        for (label k = offsets[static_cast<std::size_t>(c)]; k < offsets[static_cast<std::size_t>(c) + 1] && inside; ++k) {
+            const auto f = static_cast<std::size_t>(faces[static_cast<std::size_t>(k)]);
+            const Vec3 S = mesh.owner()[f] == c ? mesh.face_areas()[f] : -mesh.face_areas()[f];  // outward
+            inside = dot(x - mesh.face_centres()[f], S) <= 1e-12 * mesh.face_mag_areas()[f];
+        }
+        if (inside) return c;
+    }
+    return -1;
+}
+
+namespace {
+
+std::string value_text(scalar v, int precision) { return format_scalar(v, precision); }
+std::string value_text(const Vec3& v, int precision) {
+    return "(" + format_scalar(v[0], precision) + " " + format_scalar(v[1], precision) + " " + format_scalar(v[2], precision) + ")";
+}
+/// What fieldMinMax compares: a scalar's value, a vector's magnitude (OpenFOAM's `mode magnitude`).
+scalar magnitude(scalar v) { return v; }
+scalar magnitude(const Vec3& v) { return mag(v); }
+
+/// writeControl timeStep / writeInterval N (OpenFOAM's defaults: every step).
+struct WriteEvery {
+    long interval = 1;
+    explicit WriteEvery(const Dict& d) {
+        d.get_choice_or("writeControl", {"timeStep"}, "timeStep");
+        interval = d.get_or<label>("writeInterval", 1);
+        if (interval < 1) d.at("writeInterval").fail("writeInterval must be at least 1", "an integer >= 1");
+    }
+    bool due(const Time& t) const { return t.index() % interval == 0; }
+};
+
+/// The fields named in `fields (p U)`, in that order, each found in the solver's set (InputError
+/// otherwise); `visit(fn)` calls fn with each field (scalar or vector).
+struct Selected {
+    struct Item {
+        const VolField<scalar>* s = nullptr;
+        const VolField<Vec3>* v = nullptr;
+    };
+    std::vector<Item> items;
+    Selected(const Dict& d, const FieldSet& set) {
+        const Entry& e = d.at("fields");
+        TokenCursor c(e.tokens(), e);
+        for (const std::string& name : c.read_word_list()) {
+            Item item;
+            for (const auto* f : set.scalars)
+                if (f->name() == name) item.s = f;
+            for (const auto* f : set.vectors)
+                if (f->name() == name) item.v = f;
+            if (!item.s && !item.v) {
+                std::vector<std::string> names;
+                for (const auto* f : set.scalars) names.push_back(f->name());
+                for (const auto* f : set.vectors) names.push_back(f->name());
+                e.fail("no field '" + name + "' in this solver", "one of its fields", names);
+            }
+            items.push_back(item);
+        }
+    }
+    template <class Fn>
+    void visit(Fn&& fn) const {
+        for (const Item& i : items) {
+            if (i.s) fn(*i.s);
+            else fn(*i.v);
+        }
+    }
+};
+
+class Probes final : public FunctionObject {
+public:
+    Probes(const std::string& name, const Dict& d, const PolyMesh& mesh, const std::filesystem::path& dir, const FieldSet& set, int precision)
+        : every_(d), fields_(d, set), precision_(precision) {
+        const Entry& e = d.at("probeLocations");
+        TokenCursor c(e.tokens(), e);
+        points_ = c.read_list<Vec3>();
+        for (const Vec3& x : points_) {
+            const label cell = find_cell(mesh, x);
+            if (cell < 0) e.fail("probe location " + value_text(x, 6) + " is outside the mesh", "points inside the mesh");
+            cells_.push_back(cell);
+        }
+        std::filesystem::create_directories(dir);
+        auto open = [&](const std::string& field) {
+            auto out = std::make_unique<std::ofstream>(dir / field);
+            for (std::size_t i = 0; i < points_.size(); ++i) *out << "# Probe " << i << " " << value_text(points_[i], 6) << "\n";
+            *out << "#" << std::string(8, ' ') << "Probe";
+            for (std::size_t i = 0; i < points_.size(); ++i) *out << "\t" << i;
+            *out << "\n#" << std::string(9, ' ') << "Time\n";
+            files_.push_back(std::move(out));
+        };
+        fields_.visit([&](const auto& f) { open(f.name()); });
+        (void)name;
+    }
+    void execute(const Time& time, Log&) override {
+        if (!every_.due(time)) return;
+        std::size_t k = 0;
+        auto row = [&](const auto& field) {
+            std::ofstream& out = *files_[k++];
+            out << time.name();
+            for (label c : cells_) out << "\t" << value_text(field.cells()[static_cast<std::size_t>(c)], precision_);
+            out << "\n" << std::flush;
+        };
+        fields_.visit(row);
+    }
+
+private:
+    WriteEvery every_;
+    Selected fields_;
+    int precision_;
+    std::vector<Vec3> points_;
+    std::vector<label> cells_;
+    std::vector<std::unique_ptr<std::ofstream>> files_;
+};
+
+class FieldMinMax final : public FunctionObject {
+public:
+    FieldMinMax(const std::string& name, const Dict& d, const PolyMesh& mesh, const std::filesystem::path& dir, const FieldSet& set,
+                int precision)
+        : name_(name), mesh_(mesh), every_(d), fields_(d, set), precision_(precision), log_(d.get_or<bool>("log", true)) {
+        d.get_choice_or("mode", {"magnitude"}, "magnitude");
+        d.get_or<bool>("location", true);
+        std::filesystem::create_directories(dir);
+        out_.open(dir / "fieldMinMax.dat");
+        out_ << "# Field minima and maxima\n# Time\tfield\tmin\tlocation(min)\tmax\tlocation(max)\n";
+    }
+    void execute(const Time& time, Log& log) override {
+        if (!every_.due(time)) return;
+        if (log_) log.line("fieldMinMax " + name_ + " write:");
+        // Over cells and the faces of every non-empty patch (as OpenFOAM's fieldMinMax); a face
+        // is reported with its owner cell and its own centre.
+        auto one = [&](const auto& field) {
+            const auto cells = field.cells();
+            struct Extreme {
+                scalar value;
+                std::size_t cell;
+                Vec3 at;
+            };
+            Extreme lo{magnitude(cells[0]), 0, mesh_.cell_centres()[0]}, hi = lo;
+            auto consider = [&](scalar v, std::size_t cell, const Vec3& at) {
+                if (v < lo.value) lo = {v, cell, at};
+                if (v > hi.value) hi = {v, cell, at};
+            };
+            for (std::size_t c = 1; c < cells.size(); ++c) consider(magnitude(cells[c]), c, mesh_.cell_centres()[c]);
+            for (std::size_t p = 0; p < field.n_patches(); ++p) {
+                const Patch& patch = mesh_.patches()[p];
+                if (patch.type == "empty") continue;
+                const auto v = field.boundary(p).values();
+                for (std::size_t i = 0; i < v.size(); ++i) {
+                    const auto f = static_cast<std::size_t>(patch.start) + i;
+                    consider(magnitude(v[i]), static_cast<std::size_t>(mesh_.owner()[f]), mesh_.face_centres()[f]);
+                }
+            }
+            const bool vector = !std::is_same_v<std::decay_t<decltype(cells[0])>, scalar>;
+            const std::string label = vector ? "mag(" + field.name() + ")" : field.name();
+            const std::string vmin = format_scalar(lo.value, precision_), vmax = format_scalar(hi.value, precision_);
+            const std::string xmin = value_text(lo.at, precision_), xmax = value_text(hi.at, precision_);
+            out_ << time.name() << "\t" << label << "\t" << vmin << "\t" << xmin << "\t" << vmax << "\t" << xmax << "\n";
+            if (log_) {
+                log.line("    min(" + label + ") = " + vmin + " in cell " + std::to_string(lo.cell) + " at location " + xmin);
+                log.line("    max(" + label + ") = " + vmax + " in cell " + std::to_string(hi.cell) + " at location " + xmax);
+            }
+        };
+        fields_.visit(one);
+        out_ << std::flush;
+    }
+
+private:
+    std::string name_;
+    const PolyMesh& mesh_;
+    WriteEvery every_;
+    Selected fields_;
+    int precision_;
+    bool log_;
+    std::ofstream out_;
+};
+
+}  // namespace
+
+FunctionObjects::FunctionObjects(const Dict& control_dict, const PolyMesh& mesh, const std::filesystem::path& case_root,
+                                 const std::string& start_time, const FieldSet& fields) {
+    const Dict* functions = control_dict.sub_or_null("functions");
+    if (!functions) return;
+    const int precision = control_dict.get_or<label>("writePrecision", 6);
+    for (std::size_t i = 0; i < functions->size(); ++i) {
+        const Entry& e = functions->entry(i);
+        if (!e.raw_dict()) continue;
+        const Dict& d = *e.raw_dict();
+        const Entry* t = d.find("type");
+        if (!t) continue;
+        const std::string type = t->get<std::string>();
+        const auto dir = case_root / "postProcessing" / e.key() / start_time;
+        if (type == "probes") objects_.push_back(std::make_unique<Probes>(e.key(), d, mesh, dir, fields, precision));
+        if (type == "fieldMinMax") objects_.push_back(std::make_unique<FieldMinMax>(e.key(), d, mesh, dir, fields, precision));
+        if (type == "probes" || type == "fieldMinMax") {
+            e.mark_read();
+            if (const Entry* libs = d.find("libs")) libs->mark_read();
+        }
+    }
+}
+
+void FunctionObjects::execute(const Time& time, Log& log) {
+    for (auto& f : objects_) f->execute(time, log);
+}
+
+}  // namespace froude
