@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
         froude::Case& cs = run.case_dir();
         froude::Log& log = run.log();
         const auto control = froude::RunControl::from_dict(cs.dict("system/controlDict"));
+        log.set_precision(control.write_precision);  // as OpenFOAM's log
         const auto [t0, t0_name] = cs.start_time(control);
         const froude::PolyMesh mesh = froude::read_poly_mesh(cs.root() / "constant" / "polyMesh");
         froude::Time time(control, t0);
@@ -42,13 +43,14 @@ int main(int argc, char** argv) {
             const double co = flow.courant().max;
             const double max_fact = control.max_co / (co + 1e-15);
             time.set_delta_t(std::min(std::min(max_fact, 1.0 + 0.1 * max_fact), 1.2) * time.delta_t());
-            log.line("deltaT = " + froude::format_scalar(time.delta_t(), 6));
+            log.line("deltaT = " + froude::format_scalar(time.delta_t(), log.precision()));
         };
         // Courant numbers: reported where OpenFOAM reports them (pimpleFoam before advancing,
         // icoFoam after); above 1000 the run is diverging and stops.
         auto report_courant = [&] {
             const auto co = flow.courant();
-            log.line("Courant Number mean: " + froude::format_scalar(co.mean, 6) + " max: " + froude::format_scalar(co.max, 6));
+            log.line("Courant Number mean: " + froude::format_scalar(co.mean, log.precision()) + " max: " +
+                     froude::format_scalar(co.max, log.precision()));
             return co.max;
         };
         auto diverging = [&](double co, const std::string& when) {

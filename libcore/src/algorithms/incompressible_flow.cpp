@@ -245,8 +245,9 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     sum_local *= dt / total_volume;
     global *= dt / total_volume;
     cumulative_cont_err_ += global;
-    log_.line("time step continuity errors : sum local = " + format_scalar(sum_local, 6) + ", global = " + format_scalar(global, 6) +
-              ", cumulative = " + format_scalar(cumulative_cont_err_, 6));
+    const int digits = log_.precision();
+    log_.line("time step continuity errors : sum local = " + format_scalar(sum_local, digits) + ", global = " +
+              format_scalar(global, digits) + ", cumulative = " + format_scalar(cumulative_cont_err_, digits));
 
     if (const auto alpha = control_.mode() != CouplingMode::piso ? control_.field_relaxation("p", final_outer_) : std::nullopt) {
         // p = p_prev + alpha (p - p_prev), p_prev from the start of the outer iteration.

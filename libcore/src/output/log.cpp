@@ -10,9 +10,9 @@
 
 namespace froude {
 
-std::string format_solve_line(const SolveReport& r) {
-    return r.solver + ":  Solving for " + r.field + ", Initial residual = " + format_scalar(r.initial_residual, 6) +
-           ", Final residual = " + format_scalar(r.final_residual, 6) + ", No Iterations " + std::to_string(r.iterations);
+std::string format_solve_line(const SolveReport& r, int precision) {
+    return r.solver + ":  Solving for " + r.field + ", Initial residual = " + format_scalar(r.initial_residual, precision) +
+           ", Final residual = " + format_scalar(r.final_residual, precision) + ", No Iterations " + std::to_string(r.iterations);
 }
 
 std::string format_duration(double seconds) {

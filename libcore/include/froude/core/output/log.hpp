@@ -19,7 +19,8 @@ struct SolveReport {
 };
 
 /// "DICPCG:  Solving for p, Initial residual = 1, Final residual = 7.1e-07, No Iterations 35"
-std::string format_solve_line(const SolveReport& r);
+/// (`precision` significant digits for the residuals: OpenFOAM logs with controlDict's writePrecision.)
+std::string format_solve_line(const SolveReport& r, int precision = 6);
 /// "12 s", "3 min 05 s", "2 h 07 min"
 std::string format_duration(double seconds);
 /// "t = 0.25 / 0.5 (50%)  wall 12 s  ETA 12 s": ETA from the wall time per simulated second so far.
@@ -34,7 +35,10 @@ public:
 
     /// A plain line (the progress line, if shown, is cleared first and redrawn by the next update).
     void line(const std::string& text);
-    void solve(const SolveReport& r) { line(format_solve_line(r)); }
+    void solve(const SolveReport& r) { line(format_solve_line(r, precision_)); }
+    /// Significant digits of the numbers in log lines (OpenFOAM: controlDict's writePrecision).
+    int precision() const { return precision_; }
+    void set_precision(int digits) { precision_ = digits; }
     /// Redraws the progress line (terminal only).
     void progress(double time, double start_time, double end_time, double wall_seconds);
     /// Ends the progress line so that later output starts on a fresh line.
@@ -44,6 +48,7 @@ public:
 private:
     std::ostream& out_;
     bool terminal_;
+    int precision_ = 6;
     bool progress_shown_ = false;
 };
 
