@@ -80,12 +80,13 @@ int main(int argc, char** argv) {
                 time.request_write_and_stop();
             }
             const bool converged = steady && pimple.residuals_converged(flow.initial_residuals());
-            if (converged) log.line("\nSIMPLE solution converged in " + time.name() + " iterations\n");
             functions.execute(time, log);
             if (time.is_write_time() || converged) flow.write(time, control.write_precision, control.write_binary);
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
             log.line("ExecutionTime = " + froude::format_scalar(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6) +
                      " s  ClockTime = " + std::to_string(std::lround(wall)) + " s\n");
+            // simpleFoam reports convergence after the step's timings.
+            if (converged) log.line("\nSIMPLE solution converged in " + time.name() + " iterations\n");
             log.progress(time.value(), t0, control.end_time, wall);
             if (time.finished() || converged) break;
         }
