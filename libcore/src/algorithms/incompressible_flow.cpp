@@ -33,13 +33,6 @@ scalar read_nu(const Dict& tp) {
     return nu;
 }
 
-bool level_fixed(const VolField<scalar>& p) {
-    for (std::size_t i = 0; i < p.n_patches(); ++i) {
-        if (!FvContext::is_empty(p.mesh().patches()[i]) && p.boundary(i).fixes_value()) return true;
-    }
-    return false;
-}
-
 /// OpenFOAM's adjustPhi: with the pressure level free, scales the adjustable outflow so that the
 /// boundary fluxes balance (closed domains: nothing to do).
 void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U) {
@@ -99,7 +92,7 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
         auto flux = fvc::flux(fv_, U_, "flux(U)");
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
-    std::tie(p_ref_cell_, p_ref_value_) = control_.pressure_reference(!level_fixed(p_));
+    std::tie(p_ref_cell_, p_ref_value_) = control_.pressure_reference(!p_.has_fixed_level());
     declare_inputs();
 }
 
@@ -217,7 +210,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     const auto rAUf = fvc::interpolate(fv_, rAU, "interpolate((1|A(U)))");
     const auto ddtCorr = fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
     for (std::size_t f = 0; f < phiHbyA.size(); ++f) phiHbyA[f] += rAUf[f] * ddtCorr[f];
-    if (!level_fixed(p_)) adjust_phi(phiHbyA, U_);
+    if (!p_.has_fixed_level()) adjust_phi(phiHbyA, U_);
     constrain_pressure(phiHbyA, rAUf);
 
     const auto div_phiHbyA = fvc::div(fv_, phiHbyA);
@@ -374,21 +367,9 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     const NamedArray* state = d.find_restart("state");
     const NamedArray* phi = d.find_restart("phi");
     if (!state || !phi || state->values.size() != 4) return false;
-    auto patch_values = [&](const FieldData& f, std::size_t n_comp) {
-        return [&f, n_comp](std::size_t p) {
-            std::vector<double> v = f.patches[p].values;
-            if (v.size() < n_comp) v.clear();
-            return v;
-        };
-    };
     for (const FieldData& f : d.fields) {
-        if (f.name == "U") {
-            const auto pv = patch_values(f, 3);
-            assign<Vec3>(U_, unflat<Vec3>(f.values), [&](std::size_t p) { return unflat<Vec3>(pv(p)); });
-        } else if (f.name == "p") {
-            const auto pv = patch_values(f, 1);
-            assign<scalar>(p_, f.values, [&](std::size_t p) { return pv(p); });
-        }
+        if (f.name == "U") assign<Vec3>(U_, unflat<Vec3>(f.values), [&](std::size_t p) { return unflat<Vec3>(f.patches[p].values); });
+        if (f.name == "p") assign<scalar>(p_, f.values, [&](std::size_t p) { return f.patches[p].values; });
     }
     FROUDE_REQUIRE(phi->values.size() == phi_.faces().size(), file.string() + ": phi of another mesh");
     std::copy(phi->values.begin(), phi->values.end(), phi_.faces().begin());

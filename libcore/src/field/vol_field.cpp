@@ -13,6 +13,13 @@ VolField<T>::VolField(std::string name, const PolyMesh& mesh, DimensionSet dims,
 }
 
 template <class T>
+bool VolField<T>::has_fixed_level() const {
+    for (const auto& bc : boundary_)
+        if (bc->fixes_value()) return true;  // empty patches never do
+    return false;
+}
+
+template <class T>
 void VolField<T>::correct_boundary(const BcContext& ctx) {
     for (auto& bc : boundary_) bc->evaluate(cells_, ctx);
 }

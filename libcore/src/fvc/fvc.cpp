@@ -77,21 +77,8 @@ std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::st
     const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
     for (std::size_t f = 0; f < n_int; ++f) s[f] = dc[f] * (c[static_cast<std::size_t>(nei[f])] - c[static_cast<std::size_t>(own[f])]);
     if (sn.corrected()) {
-        const auto g = grad(fv, vf, "grad(" + vf.name() + ")");
-        const auto k = fv.non_orth_correction_vectors();
-        const auto w = mesh.weights();
-        for (std::size_t f = 0; f < n_int; ++f) {
-            const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
-            T corr = dot(k[f], w[f] * g[P] + (1 - w[f]) * g[N]);
-            if (sn.kind == SnGradScheme::Kind::limited) {
-                auto mag_of = [](const auto& v) {
-                    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, scalar>) return std::abs(v);
-                    else return mag(v);
-                };
-                corr *= std::min(sn.psi * mag_of(s[f]) / ((1 - sn.psi) * mag_of(corr) + 1e-15), 1.0);
-            }
-            s[f] += corr;
-        }
+        const auto corr = sn_grad_correction(fv, vf, sn, dc);
+        for (std::size_t f = 0; f < n_int; ++f) s[f] += corr[f];
     }
     for (std::size_t p = 0; p < vf.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
@@ -108,6 +95,27 @@ std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::st
     return s;
 }
 
+template <class T>
+std::vector<T> sn_grad_correction(const FvContext& fv, const VolField<T>& vf, const SnGradScheme& scheme,
+                                  std::span<const scalar> delta_coeffs) {
+    const PolyMesh& mesh = fv.mesh();
+    const auto own = mesh.owner(), nei = mesh.neighbour();
+    const auto g = grad(fv, vf, "grad(" + vf.name() + ")");
+    const auto k = fv.non_orth_correction_vectors();
+    const auto w = mesh.weights();
+    const auto c = vf.cells();
+    std::vector<T> corr(static_cast<std::size_t>(mesh.n_internal_faces()));
+    for (std::size_t f = 0; f < corr.size(); ++f) {
+        const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
+        corr[f] = dot(k[f], w[f] * g[P] + (1 - w[f]) * g[N]);
+        if (scheme.kind == SnGradScheme::Kind::limited) {
+            const scalar uncorrected = mag(delta_coeffs[f] * (c[N] - c[P]));
+            corr[f] *= std::min(scheme.psi * uncorrected / ((1 - scheme.psi) * mag(corr[f]) + 1e-15), 1.0);
+        }
+    }
+    return corr;
+}
+
 std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<scalar>& phi, const std::string& key) {
     const PolyMesh& mesh = fv.mesh();
     std::vector<scalar> corr(static_cast<std::size_t>(mesh.n_faces()), 0.0);
@@ -119,6 +127,8 @@ std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const
     const scalar rdt = 1.0 / fv.time().delta_t();
     const auto U0 = U.old_time(1);
     const auto phi0 = phi.old_time(1);
+    const auto U00 = two_levels ? U.old_time(2) : U0;
+    const auto phi00 = two_levels ? phi.old_time(2) : phi0;
     const auto Sf = mesh.face_areas();
     const auto own = mesh.owner(), nei = mesh.neighbour();
     const auto w = mesh.weights();
@@ -134,21 +144,19 @@ std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const
         const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
         const scalar one_level = phi0[f] - dot(Sf[f], w[f] * U0[P] + (1 - w[f]) * U0[N]);
         scalar phic = c[1] * one_level;
-        if (two_levels) {
-            const auto U00 = U.old_time(2);
-            phic -= c[2] * (phi.old_time(2)[f] - dot(Sf[f], w[f] * U00[P] + (1 - w[f]) * U00[N]));
-        }
+        if (two_levels) phic -= c[2] * (phi00[f] - dot(Sf[f], w[f] * U00[P] + (1 - w[f]) * U00[N]));
         coupled(f, phic, one_level);
     }
     for (std::size_t p = 0; p < U.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
         if (FvContext::is_empty(patch) || U.boundary(p).fixes_value()) continue;
         const auto Ub0 = U.old_boundary(1, p);
+        const auto Ub00 = two_levels ? U.old_boundary(2, p) : Ub0;
         for (std::size_t i = 0; i < Ub0.size(); ++i) {
             const std::size_t f = static_cast<std::size_t>(patch.start) + i;
             const scalar one_level = phi0[f] - dot(Sf[f], Ub0[i]);
             scalar phic = c[1] * one_level;
-            if (two_levels) phic -= c[2] * (phi.old_time(2)[f] - dot(Sf[f], U.old_boundary(2, p)[i]));
+            if (two_levels) phic -= c[2] * (phi00[f] - dot(Sf[f], Ub00[i]));
             coupled(f, phic, one_level);
         }
     }
@@ -161,5 +169,7 @@ template std::vector<Vec3> grad<scalar>(const FvContext&, const VolField<scalar>
 template std::vector<Tensor> grad<Vec3>(const FvContext&, const VolField<Vec3>&, const std::string&);
 template std::vector<scalar> sn_grad<scalar>(const FvContext&, const VolField<scalar>&, const std::string&);
 template std::vector<Vec3> sn_grad<Vec3>(const FvContext&, const VolField<Vec3>&, const std::string&);
+template std::vector<scalar> sn_grad_correction<scalar>(const FvContext&, const VolField<scalar>&, const SnGradScheme&, std::span<const scalar>);
+template std::vector<Vec3> sn_grad_correction<Vec3>(const FvContext&, const VolField<Vec3>&, const SnGradScheme&, std::span<const scalar>);
 
 }  // namespace froude::fvc

@@ -129,11 +129,7 @@ void FvMatrix<T>::relax(scalar alpha) {
 
 template <class T>
 bool FvMatrix<T>::needs_reference() const {
-    for (std::size_t p = 0; p < psi_->n_patches(); ++p) {
-        if (FvContext::is_empty(fv_->mesh().patches()[p])) continue;
-        if (psi_->boundary(p).fixes_value()) return false;
-    }
-    return true;
+    return !psi_->has_fixed_level();
 }
 
 template <class T>

@@ -8,13 +8,6 @@
 
 namespace froude::fvm {
 
-namespace {
-
-scalar mag_of(scalar v) { return std::abs(v); }
-scalar mag_of(const Vec3& v) { return mag(v); }
-
-}  // namespace
-
 template <class T>
 FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key) {
     const DdtScheme& scheme = fv.ddt_scheme(key);
@@ -26,10 +19,11 @@ FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key) {
     const auto V = fv.mesh().cell_volumes();
     const auto psi0 = n_old >= 1 ? psi.old_time(1) : std::span<const T>(psi.cells());
     const bool has_00 = n_old >= 2 && c[2] != 0;
+    const auto psi00 = has_00 ? psi.old_time(2) : psi0;
     for (std::size_t i = 0; i < V.size(); ++i) {
         m.matrix().diag(static_cast<label>(i)) += c[0] * rdt * V[i];
         T rhs = c[1] * psi0[i];
-        if (has_00) rhs -= c[2] * psi.old_time(2)[i];
+        if (has_00) rhs -= c[2] * psi00[i];
         m.source()[i] += rdt * V[i] * rhs;
     }
     return m;
@@ -111,24 +105,13 @@ FvMatrix<T> laplacian(const FvContext& fv, std::span<const scalar> gamma_faces, 
         }
     }
     if (sn.corrected()) {
-        // Explicit non-orthogonal correction k . (grad psi)_f, limited for `limited psi`.
-        const auto g = fvc::grad(fv, psi, "grad(" + psi.name() + ")");
-        const auto k = fv.non_orth_correction_vectors();
-        const auto w = mesh.weights();
-        const auto cells = psi.cells();
+        // Explicit non-orthogonal correction in the source, kept for flux().
+        const auto corr = fvc::sn_grad_correction(fv, psi, sn, dc);
         std::vector<T> corr_flux(own.size());
         for (std::size_t f = 0; f < own.size(); ++f) {
-            const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
-            const auto gf = w[f] * g[P] + (1 - w[f]) * g[N];
-            T corr = dot(k[f], gf);
-            if (sn.kind == SnGradScheme::Kind::limited) {
-                const scalar uncorrected = mag_of(dc[f] * (cells[N] - cells[P]));
-                const scalar limiter = std::min(sn.psi * uncorrected / ((1 - sn.psi) * mag_of(corr) + 1e-15), 1.0);
-                corr *= limiter;
-            }
-            corr_flux[f] = gamma_faces[f] * magSf[f] * corr;
-            m.source()[P] -= corr_flux[f];
-            m.source()[N] += corr_flux[f];
+            corr_flux[f] = gamma_faces[f] * magSf[f] * corr[f];
+            m.source()[static_cast<std::size_t>(own[f])] -= corr_flux[f];
+            m.source()[static_cast<std::size_t>(nei[f])] += corr_flux[f];
         }
         m.set_face_flux_correction(std::move(corr_flux));
     }

@@ -57,8 +57,9 @@ std::string FvSchemes::requested_report() const {
         std::string k = key;
         if (k.size() < 28) k.resize(28, ' ');
         line += k + " ";
-        const Entry* e = dict_.sub_or_null(section_name(section)) ? dict_.sub(section_name(section)).find(key) : nullptr;
-        if (!e) e = dict_.sub(section_name(section)).find("default");
+        const Dict* d = dict_.sub_or_null(section_name(section));
+        const Entry* e = d ? d->find(key) : nullptr;
+        if (d && !e) e = d->find("default");
         if (e) {
             for (std::size_t i = 0; i < e->tokens().size(); ++i) line += (i ? " " : "") + e->tokens()[i].spelling();
         }

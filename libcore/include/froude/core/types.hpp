@@ -69,6 +69,7 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
     return {a.c[1] * b.c[2] - a.c[2] * b.c[1], a.c[2] * b.c[0] - a.c[0] * b.c[2],
             a.c[0] * b.c[1] - a.c[1] * b.c[0]};
 }
+inline scalar mag(scalar a) { return std::abs(a); }
 inline scalar mag(const Vec3& a) { return std::sqrt(dot(a, a)); }
 constexpr scalar mag_sqr(const Vec3& a) { return dot(a, a); }
 

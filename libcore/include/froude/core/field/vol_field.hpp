@@ -32,6 +32,10 @@ public:
     const BoundaryCondition<T>& boundary(std::size_t patch) const { return *boundary_[patch]; }
     BoundaryCondition<T>& boundary(std::size_t patch) { return *boundary_[patch]; }
 
+    /// True if some boundary condition fixes the value, so the field's level is set (a pressure
+    /// needs no reference then).
+    bool has_fixed_level() const;
+
     /// Re-evaluates every boundary condition from the cell values.
     void correct_boundary(const BcContext& ctx = {});
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "froude/core/schemes/fv_context.hpp"
+#include "froude/core/schemes/sn_grad_scheme.hpp"
 
 namespace froude::fvc {
 
@@ -28,6 +29,13 @@ std::vector<grad_t<T>> grad(const FvContext& fv, const VolField<T>& vf, const st
 
 template <class T>
 std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::string& key);
+
+/// The explicit non-orthogonal part of `scheme`'s snGrad on every internal face,
+/// k . (grad vf)_f (gradient by gradSchemes' `grad(<name>)`, linearly interpolated), limited to
+/// psi/(1-psi) of the uncorrected part for `limited psi`; `delta_coeffs` are the scheme's.
+template <class T>
+std::vector<T> sn_grad_correction(const FvContext& fv, const VolField<T>& vf, const SnGradScheme& scheme,
+                                  std::span<const scalar> delta_coeffs);
 
 std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<scalar>& phi, const std::string& key);
 
