@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 #include "froude/core/mesh/poly_mesh_io.hpp"
@@ -24,18 +26,35 @@ std::filesystem::path scratch() {
     return dir;
 }
 
+/// The seed mesh's files, read once: copying them per input with std::filesystem::copy_file can
+/// fail with EINTR when libFuzzer's timer signal arrives (a harness failure, not a finding).
+const std::string& seed_file(const char* name) {
+    static const auto contents = [] {
+        std::vector<std::string> c;
+        for (const char* f : files) {
+            std::ifstream in(std::filesystem::path(FROUDE_FUZZ_SEED_MESH) / f, std::ios::binary);
+            c.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        }
+        return c;
+    }();
+    for (std::size_t i = 0; i < std::size(files); ++i)
+        if (files[i] == name) return contents[i];
+    return contents[0];
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size < 1) return 0;
     const char which = static_cast<char>(data[0]);
     const std::filesystem::path dir = scratch();
-    const std::filesystem::path seed = FROUDE_FUZZ_SEED_MESH;
     for (const char* f : files) {
+        std::ofstream out(dir / f, std::ios::binary | std::ios::trunc);
         if (f[0] == which) {
-            std::ofstream(dir / f, std::ios::binary).write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+            out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
         } else {
-            std::filesystem::copy_file(seed / f, dir / f, std::filesystem::copy_options::overwrite_existing);
+            const std::string& seed = seed_file(f);
+            out.write(seed.data(), static_cast<std::streamsize>(seed.size()));
         }
     }
     try {
