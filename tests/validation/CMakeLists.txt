@@ -53,17 +53,21 @@ add_test(NAME validation_cavity_function_objects
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cavity/functions.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/cavity-functions)
 set_tests_properties(validation_cavity_function_objects PROPERTIES LABELS "validation" TIMEOUT 300)
 
-# Taylor-Green vortex: observed order in space (CI: uniform and smoothly distorted meshes; the
-# randomly perturbed mesh on demand, its target is not met: docs/VALIDATION.md) and in time with
-# backward (on demand, N = 64).
+# Taylor-Green vortex: observed order in space (CI: uniform, smoothly distorted and randomly
+# perturbed meshes) and in time with backward (on demand; N = 64, the random mesh N = 128, where
+# the Rhie-Chow cross term no longer hides the order: see taylor_green.cpp).
 add_executable(validation_taylor_green taylor_green/taylor_green.cpp)
 target_link_libraries(validation_taylor_green PRIVATE froude::core froude_warnings)
 foreach(kind uniform smooth random)
+    if(kind STREQUAL "random")
+        set(time_mesh 128)
+    else()
+        set(time_mesh 64)
+    endif()
     add_test(NAME validation_taylor_green_space_${kind}
         COMMAND validation_taylor_green ${CMAKE_CURRENT_BINARY_DIR}/taylor-green-space-${kind} ${kind} space)
+    set_tests_properties(validation_taylor_green_space_${kind} PROPERTIES LABELS "validation" TIMEOUT 900)
     add_test(NAME validation_taylor_green_time_${kind}
-        COMMAND validation_taylor_green ${CMAKE_CURRENT_BINARY_DIR}/taylor-green-time-${kind} ${kind} time 64)
+        COMMAND validation_taylor_green ${CMAKE_CURRENT_BINARY_DIR}/taylor-green-time-${kind} ${kind} time ${time_mesh})
     set_tests_properties(validation_taylor_green_time_${kind} PROPERTIES LABELS "validation-full" TIMEOUT 3600)
 endforeach()
-set_tests_properties(validation_taylor_green_space_uniform validation_taylor_green_space_smooth PROPERTIES LABELS "validation" TIMEOUT 900)
-set_tests_properties(validation_taylor_green_space_random PROPERTIES LABELS "validation-full" TIMEOUT 900)

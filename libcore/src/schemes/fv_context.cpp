@@ -21,6 +21,7 @@ FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& t
     delta_coeffs_.resize(n_int);
     non_orth_delta_coeffs_.resize(n_int);
     non_orth_correction_.resize(n_int);
+    skew_correction_.resize(n_int);
     const auto own = mesh.owner();
     const auto nei = mesh.neighbour();
     const auto C = mesh.cell_centres();
@@ -30,6 +31,8 @@ FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& t
         delta_coeffs_[f] = 1.0 / mag(d);
         non_orth_delta_coeffs_[f] = 1.0 / std::max(dot(n, d), 0.05 * mag(d));
         non_orth_correction_[f] = n - d * non_orth_delta_coeffs_[f];
+        const scalar w = mesh.weights()[f];
+        skew_correction_[f] = mesh.face_centres()[f] - (w * C[static_cast<std::size_t>(own[f])] + (1 - w) * C[static_cast<std::size_t>(nei[f])]);
     }
     // As OpenFOAM's polyMesh::solutionD: a direction with area on empty patches is not solved.
     Vec3 empty_dir{};
@@ -104,6 +107,19 @@ const GradScheme<T>& FvContext::grad_scheme(const std::string& key) const {
     }
 }
 
+template <class T>
+const GradScheme<T>& FvContext::least_squares_grad() const {
+    auto& slot = [this]() -> auto& {
+        if constexpr (std::is_same_v<T, scalar>) {
+            return least_squares_scalar_;
+        } else {
+            return least_squares_vector_;
+        }
+    }();
+    if (!slot) slot = make_least_squares_grad<T>(*this);
+    return *slot;
+}
+
 const DdtScheme& FvContext::ddt_scheme(const std::string& key) const {
     return cached(ddt_cache_, key, [&] {
         const Entry& e = schemes_.lookup(SchemeSection::ddt, key);
@@ -145,5 +161,7 @@ template std::unique_ptr<InterpolationScheme<scalar>> FvContext::convection_sche
 template std::unique_ptr<InterpolationScheme<Vec3>> FvContext::convection_scheme<Vec3>(const std::string&, std::span<const scalar>, bool*) const;
 template const GradScheme<scalar>& FvContext::grad_scheme<scalar>(const std::string&) const;
 template const GradScheme<Vec3>& FvContext::grad_scheme<Vec3>(const std::string&) const;
+template const GradScheme<scalar>& FvContext::least_squares_grad<scalar>() const;
+template const GradScheme<Vec3>& FvContext::least_squares_grad<Vec3>() const;
 
 }  // namespace froude

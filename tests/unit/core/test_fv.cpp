@@ -192,6 +192,30 @@ TEST(Interpolation, LinearAndUpwindWeights) {
     EXPECT_EQ(w[1], 0.0);
 }
 
+TEST(Interpolation, SkewCorrectedLinearIsExactForLinearFieldsOnADistortedMeshLinearIsNot) {
+    // Linear interpolation is exact where the line between the centres crosses the face; on a
+    // skewed mesh that is not the face centre. The skew correction moves the value there.
+    std::string schemes_text = kLinearSchemes;
+    const std::string plain_entry = "interpolationSchemes { default linear; }";
+    schemes_text.replace(schemes_text.find(plain_entry), plain_entry.size(), "interpolationSchemes { default linear; skew skewCorrected linear; }");
+    Discretisation s(distorted_square(8), schemes_text);
+    const Vec3 a{2, -1, 0};
+    const auto T = linear_field(s.mesh, a, 3);
+    const auto plain = fvc::interpolate(s.fv, T, "interpolate(T)");
+    const auto skew = fvc::interpolate(s.fv, T, "skew");
+    scalar plain_error = 0, skew_error = 0;
+    for (label f = 0; f < s.mesh.n_internal_faces(); ++f) {
+        const scalar exact = dot(a, s.mesh.face_centres()[static_cast<std::size_t>(f)]) + 3;
+        plain_error = std::max(plain_error, std::abs(plain[static_cast<std::size_t>(f)] - exact));
+        skew_error = std::max(skew_error, std::abs(skew[static_cast<std::size_t>(f)] - exact));
+    }
+    EXPECT_GT(plain_error, 1e-3);
+    EXPECT_LT(skew_error, 1e-12);
+    // On the uniform mesh the correction vectors vanish.
+    Discretisation u(square(4));
+    for (const Vec3& k : u.fv.skew_correction_vectors()) EXPECT_LT(mag(k), 1e-15);
+}
+
 TEST(Grad, GaussLinearIsExactForLinearFieldsOnAUniformMesh) {
     Discretisation s(square(4));
     const auto T = linear_field(s.mesh, {2, 3, 0}, 1);

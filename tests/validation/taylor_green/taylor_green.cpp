@@ -4,24 +4,40 @@
 // an exact solution of the incompressible Navier-Stokes equations, on the box [0, pi]^2. The walls
 // carry the exact velocity at every time step (fixedValue, set after the old time level is kept);
 // p is zeroGradient there, which the exact p satisfies (dp/dn = 0 on x, y = 0, pi); p is compared
-// after removing its volume-weighted mean. Schemes: backward in time, Gauss linear, corrected
-// Laplacian; PIMPLE with 8 outer correctors (the splitting error below the time error); GAMG for
-// p, PBiCGStab for U, both to 1e-12.
+// after removing its volume-weighted mean. Time: backward. Schemes for distorted meshes (the
+// default): leastSquares gradients, `skewCorrected linear` interpolation (convection, the Rhie-Chow
+// flux and the old flux of ddtCorr alike), Gauss linear corrected Laplacian; `--gauss-linear`
+// takes Gauss linear gradients and plain linear interpolation instead (OpenFOAM's usual set).
+// PIMPLE with 8 outer correctors (the splitting error below the time error), 2 pressure correctors,
+// on the distorted meshes 6 non-orthogonal correctors (with 2 the outer iterations diverge on the
+// smooth mesh at dt = T/40, diffusion number nu dt / h^2 ~ 5); GAMG for p, PBiCGStab for U, both to
+// 1e-12. (SIMPLEC, consistent yes, converges with fewer, but its Rhie-Chow term scales with dt
+// and would pollute the time study.)
 //
 //   space: N = 16, 32, 64, nu = 0.05, dt = T/200 (time error negligible), T = 1; error against the
 //          exact solution, observed order log2(e_N / e_2N).
 //   time:  one mesh of N cells a side (default 64), nu = 0.5 (the solution falls by e over T, so
 //          the time error is large enough to measure), dt = T/40 ... T/320 (Courant number 0.5
 //          and below); the order from successive differences
-//          log2(|u_dt - u_dt/2| / |u_dt/2 - u_dt/4|), in which the spatial error cancels.
+//          log2(|u_dt - u_dt/2| / |u_dt/2 - u_dt/4|), in which the spatial error cancels except
+//          the collocated scheme's cross term: the Rhie-Chow pressure term scales with 1/A(U),
+//          which depends on dt, by an amount that shrinks with the mesh. On the random mesh it
+//          hides the order of backward at N = 32 (U 1.07, p 0.99 on the finest pair) and N = 64
+//          (1.90, 1.62); CTest runs that study at N = 128.
 // Meshes: `uniform` squares; `smooth`: the squares mapped by x' = x + 0.2 sin^2 x cos 2y,
-// y' = y + 0.2 cos 2x sin^2 y (faces up to ~22 degrees non-orthogonal inside, smoothly varying;
+// y' = y + 0.2 cos 2x sin^2 y (faces up to ~32 degrees non-orthogonal inside, smoothly varying;
 // the mesh lines meet the walls at right angles, where zeroGradient p is exact only then);
 // `random`: interior points moved at random by up to 20 % of the spacing in x and y, a fresh draw
-// on each mesh (non-orthogonal and skewed, the skewness not shrinking relative to the spacing).
+// on each mesh (non-orthogonal and skewed, the skewness not shrinking relative to the spacing),
+// the move scaled by min(1, d / 0.2) with d the distance to the nearest wall, so that the cells at
+// the walls tend to rectangles as the mesh is refined (`--no-taper`: full moves up to the first
+// row inside; a wall cell's centre then sits off its face's normal by a fixed fraction of the
+// spacing, and the boundary conditions, as OpenFOAM's, are first order there).
 // The observed order is that of the two finest meshes (smallest steps), >= 1.9 to pass (issue 3's
 // target); every pair is printed.
 //   taylor_green <scratch dir> uniform|smooth|random space|time [N for time] [ddt scheme for time]
+//                [--gauss-linear] [--no-taper]
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +63,8 @@ namespace {
 constexpr double pi = std::numbers::pi;
 double nu = 0.05;  // per study (see the file comment)
 std::string ddt_scheme = "backward";  // the time study's scheme (argument 5)
+bool gauss_linear = false;  // --gauss-linear
+double taper_length = 0.2;  // --no-taper: 0
 constexpr double end_time = 1.0;
 
 double decay(double t) { return std::exp(-2 * nu * t); }
@@ -93,7 +111,11 @@ void make_case(const fs::path& dir, int n, double dt, MeshKind kind, unsigned se
             const long i = std::lround(p.x() / h), j = std::lround(p.y() / h);
             if (i == 0 || j == 0 || i == n || j == n) continue;
             auto [it, fresh] = moves.try_emplace({i, j}, Vec3(0, 0, 0));
-            if (fresh) it->second = Vec3(r(rng), r(rng), 0);
+            if (fresh) {
+                const double wall_distance = std::min({p.x(), pi - p.x(), p.y(), pi - p.y()});
+                const double taper = taper_length > 0 ? std::min(1.0, wall_distance / taper_length) : 1.0;
+                it->second = Vec3(r(rng), r(rng), 0) * taper;
+            }
             p += it->second;
         }
     }
@@ -133,17 +155,20 @@ void make_case(const fs::path& dir, int n, double dt, MeshKind kind, unsigned se
     cd << header("dictionary", "controlDict") << "application flow;\nstartFrom startTime;\nstartTime 0;\nstopAt endTime;\nendTime "
        << end_time << ";\ndeltaT " << dt << ";\nwriteControl timeStep;\nwriteInterval 100000;\nwritePrecision 10;\n";
     write_file(dir / "system" / "controlDict", cd.str());
-    write_file(dir / "system" / "fvSchemes", std::string(header("dictionary", "fvSchemes")) +
-                                                 "ddtSchemes { default " + ddt_scheme + "; }\ngradSchemes { default Gauss linear; }\n"
-                                                 "divSchemes { default none; div(phi,U) Gauss linear; div((nuEff*dev2(T(grad(U))))) Gauss linear; }\n"
+    const std::string grad = gauss_linear ? "Gauss linear" : "leastSquares";
+    const std::string interp = gauss_linear ? "linear" : "skewCorrected linear";
+    write_file(dir / "system" / "fvSchemes", std::string(header("dictionary", "fvSchemes")) + "ddtSchemes { default " + ddt_scheme +
+                                                 "; }\ngradSchemes { default " + grad + "; }\n"
+                                                 "divSchemes { default none; div(phi,U) Gauss " + interp +
+                                                 "; div((nuEff*dev2(T(grad(U))))) Gauss linear; }\n"
                                                  "laplacianSchemes { default Gauss linear corrected; }\n"
-                                                 "interpolationSchemes { default linear; }\nsnGradSchemes { default corrected; }\n");
+                                                 "interpolationSchemes { default " + interp + "; }\nsnGradSchemes { default corrected; }\n");
     write_file(dir / "system" / "fvSolution",
                std::string(header("dictionary", "fvSolution")) +
                    "solvers {\n p { solver GAMG; tolerance 1e-12; relTol 0; }\n pFinal { $p; }\n"
                    " \"(U|UFinal)\" { solver PBiCGStab; preconditioner DILU; tolerance 1e-13; relTol 0; }\n}\n"
-                   "PIMPLE { nOuterCorrectors 8; nCorrectors 2; nNonOrthogonalCorrectors " + std::string(kind == MeshKind::uniform ? "0" : "2") +
-                   "; pRefCell 0; pRefValue 0; }\n");
+                   "PIMPLE { nOuterCorrectors 8; nCorrectors 2; nNonOrthogonalCorrectors " +
+                   std::string(kind == MeshKind::uniform ? "0" : "6") + "; pRefCell 0; pRefValue 0; }\n");
 }
 
 struct Solution {
@@ -221,15 +246,28 @@ bool report_orders(const std::string& what, const std::vector<std::string>& labe
 
 int main(int argc, char** argv) {
     const std::map<std::string, MeshKind> kinds{{"uniform", MeshKind::uniform}, {"smooth", MeshKind::smooth}, {"random", MeshKind::random}};
-    if (argc < 4 || !kinds.contains(argv[2]) || (std::string(argv[3]) != "space" && std::string(argv[3]) != "time")) {
-        std::cerr << "usage: taylor_green <scratch dir> uniform|smooth|random space|time [N for time] [ddt scheme]\n";
+    std::vector<std::string> args;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--gauss-linear") {
+            gauss_linear = true;
+        } else if (a == "--no-taper") {
+            taper_length = 0;
+        } else {
+            args.push_back(a);
+        }
+    }
+    if (args.size() < 3 || !kinds.contains(args[1]) || (args[2] != "space" && args[2] != "time")) {
+        std::cerr << "usage: taylor_green <scratch dir> uniform|smooth|random space|time [N for time] [ddt scheme] [--gauss-linear] [--no-taper]\n";
         return 2;
     }
-    const fs::path work = argv[1];
-    const MeshKind kind = kinds.at(argv[2]);
-    const std::string study = argv[3];
-    const int time_mesh = argc > 4 ? std::stoi(argv[4]) : 64;
-    if (argc > 5) ddt_scheme = argv[5];
+    const fs::path work = args[0];
+    const MeshKind kind = kinds.at(args[1]);
+    const std::string study = args[2];
+    const int time_mesh = args.size() > 3 ? std::stoi(args[3]) : 64;
+    if (args.size() > 4) ddt_scheme = args[4];
+    const std::string mesh_label = args[1] + (kind == MeshKind::random && taper_length == 0 ? ", untapered" : "") + " mesh, " +
+                                   (gauss_linear ? "Gauss linear" : "skewCorrected") + " schemes";
     bool ok = true;
     std::cout.precision(4);
     try {
@@ -255,7 +293,7 @@ int main(int argc, char** argv) {
                 ep.push_back(rms(s, U, false, p));
                 labels.push_back("N = " + std::to_string(n));
             }
-            ok = report_orders(std::string("space (") + argv[2] + " mesh, nu = 0.05, dt = T/200, T = 1):", labels, eU, ep);
+            ok = report_orders("space (" + mesh_label + ", nu = 0.05, dt = T/200, T = 1):", labels, eU, ep);
         } else {
             nu = 0.5;
             std::vector<Solution> s;
@@ -271,7 +309,7 @@ int main(int argc, char** argv) {
                 ep.push_back(rms(s[k], s[k + 1].U, false, s[k + 1].p));
                 labels.push_back("dt = T/" + std::to_string(40 << k) + " - T/" + std::to_string(80 << k));
             }
-            ok = report_orders(std::string("time (") + argv[2] + " mesh, N = " + std::to_string(time_mesh) + ", nu = 0.5, " + ddt_scheme + "):", labels, eU, ep);
+            ok = report_orders("time (" + mesh_label + ", N = " + std::to_string(time_mesh) + ", nu = 0.5, " + ddt_scheme + "):", labels, eU, ep);
         }
     } catch (const std::exception& e) {
         std::cerr << "taylor_green: " << e.what() << "\n";

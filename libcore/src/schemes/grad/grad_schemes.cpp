@@ -215,6 +215,11 @@ std::unique_ptr<GradScheme<T>> make_grad(const FvContext& fv, TokenCursor& spec)
 }
 
 template <class T>
+std::unique_ptr<GradScheme<T>> make_least_squares_grad(const FvContext& fv) {
+    return std::make_unique<LeastSquares<T>>(fv);
+}
+
+template <class T>
 void register_grad_schemes(GradRegistry<T>& r) {
     using Ptr = std::unique_ptr<GradScheme<T>>;
     r.add("Gauss", [](const FvContext& fv, TokenCursor& spec) -> Ptr { return std::make_unique<Gauss<T>>(fv, spec); },
@@ -229,6 +234,8 @@ void register_grad_schemes(GradRegistry<T>& r) {
 
 template std::unique_ptr<GradScheme<scalar>> make_grad<scalar>(const FvContext&, TokenCursor&);
 template std::unique_ptr<GradScheme<Vec3>> make_grad<Vec3>(const FvContext&, TokenCursor&);
+template std::unique_ptr<GradScheme<scalar>> make_least_squares_grad<scalar>(const FvContext&);
+template std::unique_ptr<GradScheme<Vec3>> make_least_squares_grad<Vec3>(const FvContext&);
 template void register_grad_schemes<scalar>(GradRegistry<scalar>&);
 template void register_grad_schemes<Vec3>(GradRegistry<Vec3>&);
 

@@ -53,6 +53,7 @@ void register_interpolation_schemes(InterpolationRegistry<T>& r) {
     detail::register_upwind(r);
     detail::register_linear_upwind(r);
     detail::register_limited(r);
+    detail::register_skew_corrected(r);
 }
 
 #define FROUDE_INSTANTIATE(T)                                                                                          \

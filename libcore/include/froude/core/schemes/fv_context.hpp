@@ -4,7 +4,9 @@
 // linear solvers, and the geometry of finite-volume discretisation computed once per mesh:
 //     delta coefficients 1/|d| (d = C_N - C_P, internal faces),
 //     non-orthogonal delta coefficients 1/max(n . d, 0.05 |d|),
-//     non-orthogonal correction vectors k = n - d / max(n . d, 0.05 |d|)   (OpenFOAM's).
+//     non-orthogonal correction vectors k = n - d / max(n . d, 0.05 |d|)   (OpenFOAM's),
+//     skew correction vectors C_f - C_i, C_i = w C_P + (1 - w) C_N where the line P-N crosses the
+//     face (w the linear weight).
 // Holds the mesh, dictionary and time by reference: they must outlive it.
 #include <array>
 #include <map>
@@ -43,6 +45,7 @@ public:
     std::span<const scalar> delta_coeffs() const { return delta_coeffs_; }
     std::span<const scalar> non_orth_delta_coeffs() const { return non_orth_delta_coeffs_; }
     std::span<const Vec3> non_orth_correction_vectors() const { return non_orth_correction_; }
+    std::span<const Vec3> skew_correction_vectors() const { return skew_correction_; }
     /// Directions the equations are solved in: false for the normal of empty patches (2-D, 1-D).
     const std::array<bool, 3>& solution_directions() const { return solution_directions_; }
     /// Empty patches hold no faces for the discretisation (as OpenFOAM's emptyFvPatch).
@@ -57,6 +60,10 @@ public:
     /// The gradient scheme `key` of gradSchemes (built once, then cached).
     template <class T>
     const GradScheme<T>& grad_scheme(const std::string& key) const;
+    /// The least-squares gradient (built once): exact for linear fields in the interior of any
+    /// mesh, the gradient skew corrections take.
+    template <class T>
+    const GradScheme<T>& least_squares_grad() const;
     /// The time scheme `key` of ddtSchemes (built once, then cached).
     const DdtScheme& ddt_scheme(const std::string& key) const;
 
@@ -77,10 +84,12 @@ private:
     GradRegistry<Vec3> grad_vector_{"gradient scheme"};
     DdtRegistry ddt_{"ddt scheme"};
     std::vector<scalar> delta_coeffs_, non_orth_delta_coeffs_;
-    std::vector<Vec3> non_orth_correction_;
+    std::vector<Vec3> non_orth_correction_, skew_correction_;
     std::array<bool, 3> solution_directions_{true, true, true};
     mutable std::map<std::string, std::unique_ptr<GradScheme<scalar>>> grad_scalar_cache_;
     mutable std::map<std::string, std::unique_ptr<GradScheme<Vec3>>> grad_vector_cache_;
+    mutable std::unique_ptr<GradScheme<scalar>> least_squares_scalar_;
+    mutable std::unique_ptr<GradScheme<Vec3>> least_squares_vector_;
     mutable std::map<std::string, std::unique_ptr<DdtScheme>> ddt_cache_;
     mutable std::map<std::string, std::unique_ptr<LinearSolver>> solver_cache_;
 };

@@ -30,6 +30,10 @@ using GradRegistry = Registry<GradScheme<T>, const FvContext&, TokenCursor&>;
 template <class T>
 std::unique_ptr<GradScheme<T>> make_grad(const FvContext& fv, TokenCursor& spec);
 
+/// The leastSquares scheme itself (for corrections that need a gradient exact for linear fields).
+template <class T>
+std::unique_ptr<GradScheme<T>> make_least_squares_grad(const FvContext& fv);
+
 /// Registers Gauss, leastSquares, cellLimited, cellMDLimited.
 template <class T>
 void register_grad_schemes(GradRegistry<T>& r);

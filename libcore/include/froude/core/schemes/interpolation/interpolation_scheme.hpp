@@ -42,7 +42,7 @@ std::unique_ptr<InterpolationScheme<T>> make_interpolation(const FvContext& fv, 
 template <class T>
 std::vector<T> interpolate(const VolField<T>& vf, const InterpolationScheme<T>& scheme);
 
-/// Registers linear, upwind, linearUpwind, limitedLinear, limitedLinear01, vanLeer.
+/// Registers linear, upwind, linearUpwind, limitedLinear, limitedLinear01, vanLeer, skewCorrected.
 template <class T>
 void register_interpolation_schemes(InterpolationRegistry<T>& r);
 
