@@ -8,7 +8,8 @@
 // default): leastSquares gradients, `skewCorrected linear` interpolation (convection, the Rhie-Chow
 // flux and the old flux of ddtCorr alike), Gauss linear corrected Laplacian; `--gauss-linear`
 // takes Gauss linear gradients and plain linear interpolation instead (OpenFOAM's usual set).
-// PIMPLE with 8 outer correctors (the splitting error below the time error), 2 pressure correctors,
+// PIMPLE with 8 outer correctors in space, 16 in time (the splitting error below the time error: at
+// N = 128 and dt = T/40 the diffusion number is 20 and 8 leave it visible), 2 pressure correctors,
 // on the distorted meshes 6 non-orthogonal correctors (with 2 the outer iterations diverge on the
 // smooth mesh at dt = T/40, diffusion number nu dt / h^2 ~ 5); GAMG for p, PBiCGStab for U, both to
 // 1e-12. (SIMPLEC, consistent yes, converges with fewer, but its Rhie-Chow term scales with dt
@@ -65,6 +66,7 @@ double nu = 0.05;  // per study (see the file comment)
 std::string ddt_scheme = "backward";  // the time study's scheme (argument 5)
 bool gauss_linear = false;  // --gauss-linear
 double taper_length = 0.2;  // --no-taper: 0
+int outer_correctors = 8;  // per study (see the file comment)
 constexpr double end_time = 1.0;
 
 double decay(double t) { return std::exp(-2 * nu * t); }
@@ -167,7 +169,7 @@ void make_case(const fs::path& dir, int n, double dt, MeshKind kind, unsigned se
                std::string(header("dictionary", "fvSolution")) +
                    "solvers {\n p { solver GAMG; tolerance 1e-12; relTol 0; }\n pFinal { $p; }\n"
                    " \"(U|UFinal)\" { solver PBiCGStab; preconditioner DILU; tolerance 1e-13; relTol 0; }\n}\n"
-                   "PIMPLE { nOuterCorrectors 8; nCorrectors 2; nNonOrthogonalCorrectors " +
+                   "PIMPLE { nOuterCorrectors " + std::to_string(outer_correctors) + "; nCorrectors 2; nNonOrthogonalCorrectors " +
                    std::string(kind == MeshKind::uniform ? "0" : "6") + "; pRefCell 0; pRefValue 0; }\n");
 }
 
@@ -296,6 +298,7 @@ int main(int argc, char** argv) {
             ok = report_orders("space (" + mesh_label + ", nu = 0.05, dt = T/200, T = 1):", labels, eU, ep);
         } else {
             nu = 0.5;
+            outer_correctors = 16;
             std::vector<Solution> s;
             for (int steps : {40, 80, 160, 320}) {
                 const fs::path dir = work / ("time-" + std::to_string(steps));
