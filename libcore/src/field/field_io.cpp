@@ -19,20 +19,19 @@ std::string vol_field_class() {
     else return "volTensorField";
 }
 
+const Entry* find_patch_entry(const Dict& bf, const Patch& p) {
+    if (const Entry* e = bf.find(p.name)) return e;
+    for (const auto& g : p.in_groups)
+        if (const Entry* e = bf.find(g)) return e;
+    return nullptr;
+}
+
 namespace {
 
 std::string dimensions_text(const DimensionSet& d) {
     std::string s = "[";
     for (std::size_t i = 0; i < d.exponents.size(); ++i) s += (i ? " " : "") + format_scalar(d.exponents[i], 6);
     return s + "]";
-}
-
-/// The boundaryField entry for a patch: by name (exact, then pattern), then by its groups.
-const Entry* find_patch_entry(const Dict& bf, const Patch& p) {
-    if (const Entry* e = bf.find(p.name)) return e;
-    for (const auto& g : p.in_groups)
-        if (const Entry* e = bf.find(g)) return e;
-    return nullptr;
 }
 
 std::string pad_key(const std::string& k) {

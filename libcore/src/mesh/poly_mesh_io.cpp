@@ -270,3 +270,14 @@ void write_poly_mesh(const PolyMesh& mesh, const fs::path& dir, const MeshWriteO
 }
 
 }  // namespace froude
+
+namespace froude {
+
+std::vector<label> read_label_list_file(const std::filesystem::path& file) { return read_label_file(file); }
+
+void write_label_list_file(const std::filesystem::path& file, std::span<const label> values) {
+    const std::string object = file.filename().string();
+    write_file_atomic(file, write_header("labelList", object.c_str(), false) + label_list_body(values, false) + foam_footer());
+}
+
+}  // namespace froude

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <string>
 
+#include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/util/error.hpp"
 
 namespace froude {
@@ -142,10 +143,7 @@ std::vector<SubMesh> split_mesh(const PolyMesh& mesh, std::span<const label> cel
     }
     for (label p = 0; p < n_processors; ++p) {
         if (count[static_cast<std::size_t>(p)] == 0) {
-            InputErrorInfo info;
-            info.message = "the decomposition leaves processor " + std::to_string(p) + " without cells";
-            info.hint = "use fewer subdomains";
-            throw InputError(info);
+            throw_file_error("", "the decomposition leaves processor " + std::to_string(p) + " without cells", "use fewer subdomains");
         }
     }
     const auto own = mesh.owner(), nei = mesh.neighbour();
@@ -235,6 +233,34 @@ std::vector<SubMesh> split_mesh(const PolyMesh& mesh, std::span<const label> cel
         subs.push_back(std::move(s));
     }
     return subs;
+}
+
+void write_sub_mesh(const SubMesh& sub, const std::filesystem::path& dir, int precision) {
+    MeshWriteOptions opts;
+    opts.precision = precision;
+    write_poly_mesh(sub.mesh, dir, opts);
+    write_label_list_file(dir / "pointProcAddressing", sub.point_addressing);
+    write_label_list_file(dir / "faceProcAddressing", sub.face_addressing);
+    write_label_list_file(dir / "cellProcAddressing", sub.cell_addressing);
+    write_label_list_file(dir / "boundaryProcAddressing", sub.boundary_addressing);
+}
+
+SubMesh read_sub_mesh(const std::filesystem::path& dir) {
+    SubMesh s;
+    s.mesh = read_poly_mesh(dir);
+    auto read = [&](const char* name, std::size_t expected, std::vector<label>& out) {
+        const auto file = dir / name;
+        if (!std::filesystem::exists(file)) throw_file_error(file.string(), "missing " + std::string(name) + " (the processor directory was not written by decomposePar)");
+        out = read_label_list_file(file);
+        if (out.size() != expected) {
+            throw_file_error(file.string(), std::string(name) + " has " + std::to_string(out.size()) + " entries, the mesh beside it " + std::to_string(expected));
+        }
+    };
+    read("pointProcAddressing", static_cast<std::size_t>(s.mesh.n_points()), s.point_addressing);
+    read("faceProcAddressing", static_cast<std::size_t>(s.mesh.n_faces()), s.face_addressing);
+    read("cellProcAddressing", static_cast<std::size_t>(s.mesh.n_cells()), s.cell_addressing);
+    read("boundaryProcAddressing", s.mesh.patches().size(), s.boundary_addressing);
+    return s;
 }
 
 }  // namespace froude

@@ -36,6 +36,14 @@ std::string format_input_error(const InputErrorInfo& info) {
     return os.str();
 }
 
+void throw_file_error(const std::string& path, const std::string& message, const std::string& hint) {
+    InputErrorInfo info;
+    info.pos.file = path;
+    info.message = message;
+    info.hint = hint;
+    throw InputError(info);
+}
+
 InputError::InputError(InputErrorInfo info, SourceLocation where)
     : std::runtime_error(format_input_error(info)), info_(std::move(info)), where_(where) {}
 

@@ -17,6 +17,10 @@ struct FieldReadOptions {
     bool keep_unknown_bcs = false;
 };
 
+/// The boundaryField entry for a patch: by name (exact, then pattern), then by its groups; null
+/// if none.
+const Entry* find_patch_entry(const Dict& boundary_field, const Patch& p);
+
 /// OpenFOAM's class name of a volume field of T: volScalarField, volVectorField, ...
 template <class T>
 std::string vol_field_class();

@@ -19,4 +19,9 @@ PolyMesh read_poly_mesh(const std::filesystem::path& dir);
 /// Writes the mesh into `dir` (created), each file atomically.
 void write_poly_mesh(const PolyMesh& mesh, const std::filesystem::path& dir, const MeshWriteOptions& opts = {});
 
+/// A labelList file of constant/polyMesh (owner, cellProcAddressing, ...).
+std::vector<label> read_label_list_file(const std::filesystem::path& file);
+/// Writes one (ASCII, atomically), its object named after the file.
+void write_label_list_file(const std::filesystem::path& file, std::span<const label> values);
+
 }  // namespace froude

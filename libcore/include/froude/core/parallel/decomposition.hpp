@@ -21,6 +21,7 @@
 // Addressing (OpenFOAM's files): pointProcAddressing, faceProcAddressing (whole-mesh face + 1,
 // negated for a flipped face), cellProcAddressing, boundaryProcAddressing (whole-mesh patch, -1
 // for processor patches).
+#include <filesystem>
 #include <span>
 #include <vector>
 
@@ -43,6 +44,11 @@ struct SubMesh {
 
 /// The sub-mesh of every processor 0 ... n_processors - 1 (a processor without cells is an error).
 std::vector<SubMesh> split_mesh(const PolyMesh& mesh, std::span<const label> cell_processor, label n_processors);
+
+/// Writes the sub-mesh into a polyMesh directory (the mesh files and the four addressing files).
+void write_sub_mesh(const SubMesh& sub, const std::filesystem::path& dir, int precision);
+/// Reads one back (InputError naming a missing or inconsistent addressing file).
+SubMesh read_sub_mesh(const std::filesystem::path& dir);
 
 /// The processor patch name OpenFOAM uses: procBoundary<me>to<neighbour>.
 std::string processor_patch_name(label me, label neighbour);

@@ -51,6 +51,9 @@ private:
 };
 
 /// Several input errors found in one validation pass, reported together.
+/// An InputError about a file or directory as a whole (no line): `message`, and what to do.
+[[noreturn]] void throw_file_error(const std::string& path, const std::string& message, const std::string& hint = {});
+
 class InputErrors : public std::runtime_error {
 public:
     explicit InputErrors(std::vector<InputError> errors);

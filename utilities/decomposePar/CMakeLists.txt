@@ -1,0 +1,1 @@
+froude_add_tool(decomposePar SOURCES main.cpp LIBS froude::core)

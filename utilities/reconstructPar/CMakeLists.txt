@@ -1,0 +1,1 @@
+froude_add_tool(reconstructPar SOURCES main.cpp LIBS froude::core)
