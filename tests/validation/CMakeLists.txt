@@ -71,3 +71,9 @@ foreach(kind uniform smooth random)
         COMMAND validation_taylor_green ${CMAKE_CURRENT_BINARY_DIR}/taylor-green-time-${kind} ${kind} time ${time_mesh})
     set_tests_properties(validation_taylor_green_time_${kind} PROPERTIES LABELS "validation-full" TIMEOUT 3600)
 endforeach()
+
+# decomposePar / reconstructPar on the cavity: processor meshes against OpenFOAM v1912's, and the
+# field round trip.
+add_test(NAME validation_decompose_cavity
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decompose/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/decompose)
+set_tests_properties(validation_decompose_cavity PROPERTIES LABELS "validation" TIMEOUT 300)

@@ -13,30 +13,36 @@ namespace froude {
 
 namespace {
 
-/// Cell centres turned by `delta` about z, then about x (OpenFOAM's simpleGeomDecomp turns its
-/// points the same way, so that the cuts of a regular mesh fall between cell layers).
+/// Cell centres turned by -delta about z, then about x: the small rotation OpenFOAM's geometric
+/// methods apply, so that a cut through a regular mesh's cell layer takes the same cells as
+/// OpenFOAM's (the top of a column first when x is cut).
 std::vector<Vec3> turned_centres(const PolyMesh& mesh, scalar delta) {
     const scalar c = std::cos(delta), s = std::sin(delta);
     std::vector<Vec3> out(mesh.cell_centres().begin(), mesh.cell_centres().end());
     for (Vec3& p : out) {
-        const Vec3 z(c * p.x() + s * p.y(), -s * p.x() + c * p.y(), p.z());
-        p = Vec3(z.x(), c * z.y() + s * z.z(), -s * z.y() + c * z.z());
+        const Vec3 z(c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z());
+        p = Vec3(z.x(), c * z.y() - s * z.z(), s * z.y() + c * z.z());
     }
     return out;
 }
 
-/// Splits `cells` (sorted by component `dir` of `points`, stably) into n groups of equal count
-/// (the first count % n groups one larger); group index of each cell into `group`.
-void cut(std::vector<label>& cells, const std::vector<Vec3>& points, int dir, label n, std::vector<label>& group) {
+/// How the cells left over by count / n are shared: OpenFOAM's simple gives one each to the first
+/// groups, hierarchical ends group g at floor((g + 1) count / n).
+enum class Remainder { first_groups, proportional };
+
+/// Splits `cells` (sorted by component `dir` of `points`, stably) into n groups of (nearly) equal
+/// count; group index of each cell into `group`.
+void cut(std::vector<label>& cells, const std::vector<Vec3>& points, int dir, label n, Remainder remainder, std::vector<label>& group) {
     std::stable_sort(cells.begin(), cells.end(), [&](label a, label b) {
         return points[static_cast<std::size_t>(a)][dir] < points[static_cast<std::size_t>(b)][dir];
     });
-    const auto total = static_cast<label>(cells.size());
-    const label base = total / n, extra = total % n;
-    label k = 0;
+    const auto total = static_cast<long long>(cells.size());
+    const label base = static_cast<label>(total / n), extra = static_cast<label>(total % n);
+    std::size_t k = 0;
     for (label g = 0; g < n; ++g) {
-        const label size = base + (g < extra ? 1 : 0);
-        for (label i = 0; i < size; ++i) group[static_cast<std::size_t>(cells[static_cast<std::size_t>(k++)])] = g;
+        const auto end = remainder == Remainder::first_groups ? static_cast<std::size_t>(k + static_cast<std::size_t>(base + (g < extra ? 1 : 0)))
+                                                              : static_cast<std::size_t>((g + 1) * total / n);
+        for (; k < end; ++k) group[static_cast<std::size_t>(cells[k])] = g;
     }
 }
 
@@ -77,7 +83,7 @@ std::vector<label> simple(const PolyMesh& mesh, const Cuts& c) {
     label stride = 1;
     for (int d = 0; d < 3; ++d) {
         std::iota(cells.begin(), cells.end(), 0);
-        cut(cells, points, d, c.n[static_cast<std::size_t>(d)], group);
+        cut(cells, points, d, c.n[static_cast<std::size_t>(d)], Remainder::first_groups, group);
         for (std::size_t i = 0; i < n_cells; ++i) proc[i] += stride * group[i];
         stride *= c.n[static_cast<std::size_t>(d)];
     }
@@ -95,7 +101,7 @@ std::vector<label> hierarchical(const PolyMesh& mesh, const Cuts& c) {
         std::vector<std::vector<label>> members(static_cast<std::size_t>(n_parts));
         for (std::size_t i = 0; i < n_cells; ++i) members[static_cast<std::size_t>(part[i])].push_back(static_cast<label>(i));
         for (auto& m : members) {
-            cut(m, points, d, n, group);
+            cut(m, points, d, n, Remainder::proportional, group);
             for (label cell : m) part[static_cast<std::size_t>(cell)] = part[static_cast<std::size_t>(cell)] * n + group[static_cast<std::size_t>(cell)];
         }
         n_parts *= n;
