@@ -13,3 +13,15 @@ add_executable(test_core_amg core_amg/test_amg.cpp)
 target_include_directories(test_core_amg PRIVATE core)
 target_link_libraries(test_core_amg PRIVATE froude::core GTest::gtest_main froude_warnings)
 gtest_discover_tests(test_core_amg DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "fast" ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
+# MPI tests: one executable run by mpirun on 2 and 3 ranks (3 on a 2-core machine oversubscribes;
+# as root OpenMPI needs its permission flags). Leak detection off as for the AMG tests.
+find_program(FROUDE_MPIRUN NAMES mpirun)
+add_executable(test_core_mpi core_mpi/test_halo.cpp)
+target_link_libraries(test_core_mpi PRIVATE froude::core GTest::gtest_main froude_warnings)
+if(FROUDE_MPIRUN)
+    foreach(np 2 3)
+        add_test(NAME core_mpi_np${np} COMMAND ${FROUDE_MPIRUN} --allow-run-as-root --oversubscribe -np ${np} $<TARGET_FILE:test_core_mpi>)
+        set_tests_properties(core_mpi_np${np} PROPERTIES LABELS "fast" TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endforeach()
+endif()

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "froude/core/parallel/communicator.hpp"
 #include "froude/core/util/error.hpp"
 
 namespace froude {
@@ -24,20 +25,10 @@ void check(HYPRE_Int status, const char* call) {
     }
 }
 
-/// hypre is built with MPI: a serial run initialises MPI itself (a singleton process) the first
-/// time AMG is used, and finalises it at exit. Parallel runs initialise MPI in main.
+/// hypre is built with MPI: MPI is started once (ensure_mpi), then hypre.
 void ensure_mpi_and_hypre() {
     static const bool done = [] {
-        int initialised = 0;
-        MPI_Initialized(&initialised);
-        if (!initialised) {
-            MPI_Init(nullptr, nullptr);
-            std::atexit([] {
-                int finalised = 0;
-                MPI_Finalized(&finalised);
-                if (!finalised) MPI_Finalize();
-            });
-        }
+        ensure_mpi();
         HYPRE_Init();
         return true;
     }();

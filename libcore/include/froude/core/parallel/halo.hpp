@@ -1,0 +1,34 @@
+#pragma once
+// Halo exchange across processor patches: for every processor patch of this rank's mesh (as
+// decomposePar writes it: type processor, myProcNo, neighbProcNo), the values of the cells on the
+// other side of its faces. The partner patch lists the same faces in the same order, so each side
+// sends its own cells' values face by face and receives the other side's.
+#include <span>
+#include <vector>
+
+#include "froude/core/mesh/poly_mesh.hpp"
+#include "froude/core/parallel/communicator.hpp"
+
+namespace froude {
+
+class Halo {
+public:
+    /// InputError if a processor patch's myProcNo is not this rank (the mesh of another processor).
+    Halo(const PolyMesh& mesh, const Communicator& comm);
+
+    /// Indices (into mesh.patches()) of the processor patches, and the rank across each.
+    const std::vector<label>& patches() const { return patches_; }
+    const std::vector<int>& neighbours() const { return neighbours_; }
+
+    /// The neighbouring cells' values across each processor patch (in patches() order, face by face).
+    template <class T>
+    std::vector<std::vector<T>> exchange(std::span<const T> cells) const;
+
+private:
+    const PolyMesh& mesh_;
+    const Communicator& comm_;
+    std::vector<label> patches_;
+    std::vector<int> neighbours_;
+};
+
+}  // namespace froude

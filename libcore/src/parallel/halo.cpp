@@ -1,0 +1,66 @@
+#include "froude/core/parallel/halo.hpp"
+
+#include <string>
+
+#include "froude/core/util/error.hpp"
+
+namespace froude {
+
+namespace {
+int extra_int(const Patch& p, const std::string& key) {
+    for (const auto& [k, v] : p.extra) {
+        if (k == key) return std::stoi(v);
+    }
+    throw_file_error("", "processor patch " + p.name + " has no " + key, "a mesh written by decomposePar");
+}
+}  // namespace
+
+Halo::Halo(const PolyMesh& mesh, const Communicator& comm) : mesh_(mesh), comm_(comm) {
+    for (std::size_t i = 0; i < mesh.patches().size(); ++i) {
+        const Patch& p = mesh.patches()[i];
+        if (p.type != "processor") continue;
+        const int me = extra_int(p, "myProcNo");
+        if (me != comm.rank()) {
+            throw_file_error("", "processor patch " + p.name + " belongs to processor " + std::to_string(me) + ", read by rank " + std::to_string(comm.rank()),
+                             "each rank reads its own processorN directory");
+        }
+        const int other = extra_int(p, "neighbProcNo");
+        if (other < 0 || other >= comm.size()) {
+            throw_file_error("", "processor patch " + p.name + " faces processor " + std::to_string(other) + ", but the run has " + std::to_string(comm.size()) + " ranks",
+                             "mpirun -np as many ranks as numberOfSubdomains");
+        }
+        patches_.push_back(static_cast<label>(i));
+        neighbours_.push_back(other);
+    }
+}
+
+template <class T>
+std::vector<std::vector<T>> Halo::exchange(std::span<const T> cells) const {
+    constexpr int n = n_components_v<T>;
+    std::vector<std::vector<scalar>> send(patches_.size()), recv(patches_.size());
+    for (std::size_t k = 0; k < patches_.size(); ++k) {
+        const Patch& p = mesh_.patches()[static_cast<std::size_t>(patches_[k])];
+        send[k].reserve(static_cast<std::size_t>(p.size * n));
+        for (label f = p.start; f < p.start + p.size; ++f) {
+            const T& v = cells[static_cast<std::size_t>(mesh_.owner()[static_cast<std::size_t>(f)])];
+            for (int c = 0; c < n; ++c) send[k].push_back(component(v, c));
+        }
+        recv[k].resize(send[k].size());
+    }
+    comm_.exchange(neighbours_, send, recv);
+    std::vector<std::vector<T>> out(patches_.size());
+    for (std::size_t k = 0; k < patches_.size(); ++k) {
+        out[k].resize(recv[k].size() / static_cast<std::size_t>(n));
+        for (std::size_t i = 0; i < out[k].size(); ++i) {
+            for (int c = 0; c < n; ++c) component(out[k][i], c) = recv[k][i * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
+        }
+    }
+    return out;
+}
+
+template std::vector<std::vector<scalar>> Halo::exchange<scalar>(std::span<const scalar>) const;
+template std::vector<std::vector<Vec3>> Halo::exchange<Vec3>(std::span<const Vec3>) const;
+template std::vector<std::vector<SymmTensor>> Halo::exchange<SymmTensor>(std::span<const SymmTensor>) const;
+template std::vector<std::vector<Tensor>> Halo::exchange<Tensor>(std::span<const Tensor>) const;
+
+}  // namespace froude
