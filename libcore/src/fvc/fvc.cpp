@@ -120,12 +120,14 @@ std::vector<T> sn_grad_correction(const FvContext& fv, const VolField<T>& vf, co
 
 namespace {
 
-/// Internal-face values of a field laid out as an old time level of U (cell values; boundary values
-/// per patch from `boundary`), interpolated by the scheme `dotInterpolate(S,U_0)` as OpenFOAM's
-/// ddtCorr does (so that a skew-corrected flux(HbyA) meets a skew-corrected old flux).
+/// Internal-face values of a field laid out as old time level `old_level` of U (cell values; boundary
+/// values per patch from `boundary`), interpolated by the scheme `dotInterpolate(S,U_0)` (level 2:
+/// U_0_0) as OpenFOAM's ddtCorr does (so that a skew-corrected flux(HbyA) meets a skew-corrected
+/// old flux).
 template <class Boundary>
-std::vector<Vec3> old_level_faces(const FvContext& fv, const VolField<Vec3>& U, std::span<const Vec3> cells, Boundary&& boundary) {
-    const std::string name = U.name() + "_0";
+std::vector<Vec3> old_level_faces(const FvContext& fv, const VolField<Vec3>& U, int old_level, std::span<const Vec3> cells, Boundary&& boundary) {
+    std::string name = U.name();
+    for (int l = 0; l < old_level; ++l) name += "_0";
     VolField<Vec3> level = calculated_field<Vec3>(name, fv.mesh(), std::vector<Vec3>(cells.begin(), cells.end()));
     for (std::size_t p = 0; p < U.n_patches(); ++p) {
         if (!FvContext::is_empty(fv.mesh().patches()[p])) level.boundary(p).restore_values(boundary(p));
@@ -157,13 +159,13 @@ std::vector<scalar> ddt_corr_crank_nicolson(const FvContext& fv, const CrankNico
     const auto Sf = mesh.face_areas();
     auto coupled = [&](std::size_t f, scalar phi_corr, scalar one_level_corr) { corr[f] = ddt_coupling(phi0[f], one_level_corr) * phi_corr; };
     const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
-    const auto U0f = old_level_faces(fv, U, U0, [&](std::size_t p) { return U.old_boundary(1, p); });
+    const auto U0f = old_level_faces(fv, U, 1, U0, [&](std::size_t p) { return U.old_boundary(1, p); });
     std::vector<Vec3> ddt0_cells(U0.size());
     for (std::size_t k = 0; k < U0.size(); ++k) ddt0_cells[k] = d0(k);
     std::vector<std::size_t> patch_offsets(U.n_patches());
     for (std::size_t p = 0, o = U0.size(); p < U.n_patches(); o += U.old_boundary(1, p).size(), ++p) patch_offsets[p] = o;
     std::vector<Vec3> ddt0_patch;
-    const auto ddt0f = old_level_faces(fv, U, ddt0_cells, [&](std::size_t p) {
+    const auto ddt0f = old_level_faces(fv, U, 1, ddt0_cells, [&](std::size_t p) {
         ddt0_patch.resize(U.old_boundary(1, p).size());
         for (std::size_t i = 0; i < ddt0_patch.size(); ++i) ddt0_patch[i] = d0(patch_offsets[p] + i);
         return std::span<const Vec3>(ddt0_patch);
@@ -204,8 +206,8 @@ std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const
     const auto U00 = two_levels ? U.old_time(2) : U0;
     const auto phi00 = two_levels ? phi.old_time(2) : phi0;
     const auto Sf = mesh.face_areas();
-    const auto U0f = old_level_faces(fv, U, U0, [&](std::size_t p) { return U.old_boundary(1, p); });
-    const auto U00f = two_levels ? old_level_faces(fv, U, U00, [&](std::size_t p) { return U.old_boundary(2, p); }) : std::vector<Vec3>{};
+    const auto U0f = old_level_faces(fv, U, 1, U0, [&](std::size_t p) { return U.old_boundary(1, p); });
+    const auto U00f = two_levels ? old_level_faces(fv, U, 2, U00, [&](std::size_t p) { return U.old_boundary(2, p); }) : std::vector<Vec3>{};
     // phiCorr = c1 phi^n - c2 phi^{n-1} - S_f . (c1 U^n - c2 U^{n-1})_f, weighted by the coupling
     // beta = 1 - min(|phi^n - S_f . U^n_f| / (|phi^n| + small), 1) (the one-level difference for
     // every scheme, as OpenFOAM's backward scheme does too).

@@ -253,11 +253,16 @@ void write_poly_mesh(const PolyMesh& mesh, const fs::path& dir, const MeshWriteO
         if (zones.empty()) return;
         std::string s = foam_header({"regIOobject", file, "constant/polyMesh", false, ""});
         s += std::to_string(zones.size()) + "\n(\n";
+        // As OpenFOAM writes them: an empty list as 0(), a face zone always with its flipMap.
+        auto list = [](const std::string& k, const char* list_type, std::span<const label> items) {
+            return k + " " + (items.empty() ? std::string("0()\n") : std::string(list_type) + " " + label_list_body(items, false));
+        };
+        const bool face_zone = std::string(type) == "faceZone";
         for (const Zone& z : zones) {
-            s += z.name + "\n{\n    type " + type + ";\n" + key + " List<label> " + label_list_body(z.items, false);
-            if (!z.flip_map.empty()) {
+            s += z.name + "\n{\n    type " + type + ";\n" + list(key, "List<label>", z.items);
+            if (face_zone || !z.flip_map.empty()) {
                 std::vector<label> flips(z.flip_map.begin(), z.flip_map.end());
-                s += ";\nflipMap List<bool> " + label_list_body(flips, false);
+                s += ";\n" + list("flipMap", "List<bool>", flips);
             }
             s += ";\n}\n";
         }

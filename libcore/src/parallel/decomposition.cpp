@@ -116,6 +116,54 @@ std::vector<label> flipped(std::span<const label> f) {
     return r;
 }
 
+/// The zones of the whole mesh restricted to processor p, each in increasing local order (face
+/// zones: a face reversed on this processor has its flip toggled).
+void split_zones(const PolyMesh& mesh, std::span<const label> cell_processor, label p, const std::vector<label>& local_cell,
+                 const std::vector<label>& point_local, SubMesh& s) {
+    for (const Zone& z : mesh.cell_zones()) {
+        Zone part{z.name, {}, {}};
+        for (label c : z.items) {
+            if (cell_processor[static_cast<std::size_t>(c)] == p) part.items.push_back(local_cell[static_cast<std::size_t>(c)]);
+        }
+        std::sort(part.items.begin(), part.items.end());
+        s.mesh.cell_zones().push_back(std::move(part));
+    }
+    if (!mesh.face_zones().empty()) {
+        // Local faces of each whole face on this processor (with their orientation).
+        std::vector<label> local_face(static_cast<std::size_t>(mesh.n_faces()), -1);
+        std::vector<char> reversed(static_cast<std::size_t>(mesh.n_faces()), 0);
+        for (std::size_t f = 0; f < s.face_addressing.size(); ++f) {
+            const label a = s.face_addressing[f];
+            local_face[static_cast<std::size_t>(std::abs(a) - 1)] = static_cast<label>(f);
+            reversed[static_cast<std::size_t>(std::abs(a) - 1)] = a < 0;
+        }
+        for (const Zone& z : mesh.face_zones()) {
+            std::vector<std::pair<label, char>> items;
+            for (std::size_t i = 0; i < z.items.size(); ++i) {
+                const auto w = static_cast<std::size_t>(z.items[i]);
+                if (local_face[w] < 0) continue;
+                const char flip = i < z.flip_map.size() ? z.flip_map[i] : 0;
+                items.emplace_back(local_face[w], static_cast<char>(flip != reversed[w]));
+            }
+            std::sort(items.begin(), items.end());
+            Zone part{z.name, {}, {}};
+            for (const auto& [f, flip] : items) {
+                part.items.push_back(f);
+                part.flip_map.push_back(flip);
+            }
+            s.mesh.face_zones().push_back(std::move(part));
+        }
+    }
+    for (const Zone& z : mesh.point_zones()) {
+        Zone part{z.name, {}, {}};
+        for (label v : z.items) {
+            if (point_local[static_cast<std::size_t>(v)] >= 0) part.items.push_back(point_local[static_cast<std::size_t>(v)]);
+        }
+        std::sort(part.items.begin(), part.items.end());
+        s.mesh.point_zones().push_back(std::move(part));
+    }
+}
+
 }  // namespace
 
 std::string processor_patch_name(label me, label neighbour) {
@@ -236,6 +284,7 @@ std::vector<SubMesh> split_mesh(const PolyMesh& mesh, std::span<const label> cel
             offsets.push_back(static_cast<label>(labels.size()));
         }
         s.mesh = PolyMesh(std::move(points), std::move(offsets), std::move(labels), std::move(owner), std::move(neighbour), std::move(patches));
+        split_zones(mesh, cell_processor, p, local, point_local, s);
         subs.push_back(std::move(s));
     }
     return subs;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates reference/<method>/processorN/constant/polyMesh: OpenFOAM v1912's decomposePar of
-# the cavity tutorial with the decomposeParDict files beside this script (needs OpenFOAM:
+# the cavity tutorial with the decomposeParDict files beside this script, and reference/twoBlocks
+# (tests/data/blockMesh/twoBlocks, cell zones) (needs OpenFOAM:
 # scripts/install-deps --openfoam). Only the mesh and addressing files are kept.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,5 +18,17 @@ for method in simple hierarchical; do
         mkdir -p "$here/reference/$method/$(basename "$p")/constant"
         cp -r "$p/constant/polyMesh" "$here/reference/$method/$(basename "$p")/constant/"
     done
+done
+# A two-block mesh with cell zones (OpenFOAM's own blockMesh output, tests/data): hierarchical (2 1 1).
+case_dir=$work/twoBlocks
+cp -r "$here/../../data/blockMesh/twoBlocks" "$case_dir"
+cp "$here/../../../tutorials/cavity/system/controlDict" "$case_dir/system/"
+cp "$here/decomposeParDict.twoBlocks" "$case_dir/system/decomposeParDict"
+mkdir -p "$case_dir/0"
+decomposePar -case "$case_dir" > /dev/null
+rm -rf "$here/reference/twoBlocks"
+for p in "$case_dir"/processor*; do
+    mkdir -p "$here/reference/twoBlocks/$(basename "$p")/constant"
+    cp -r "$p/constant/polyMesh" "$here/reference/twoBlocks/$(basename "$p")/constant/"
 done
 echo "wrote $here/reference"

@@ -2,7 +2,7 @@
 # Validation: froude decomposePar and reconstructPar on the cavity tutorial.
 #  1. The processor meshes and addressing files equal OpenFOAM v1912 decomposePar's (committed in
 #     reference/, generate-reference.sh) for simple (2 2 1, 4 subdomains) and hierarchical
-#     (3 1 1, 3 subdomains).
+#     (3 1 1, 3 subdomains), and for a two-block mesh with cell zones (hierarchical 2 1 1).
 #  2. decomposePar then reconstructPar gives back the fields of t = 0 and of a run's t = 0.5
 #     exactly (every value and boundary entry).
 #   run.sh <froude command> <scratch dir>
@@ -30,5 +30,15 @@ for method in simple hierarchical; do
     cp -r "$case_dir/constant" "$case_dir/system" "$case_dir"/processor* "$back/"
     "$froude" reconstructPar -case "$back" > "$back/log.reconstructPar"
     for t in 0 0.5; do python3 "$here/compare.py" fields "$back" "$case_dir" "$t" || status=1; done
+done
+# Cell zones: the two-block mesh of tests/data (hierarchical 2 1 1).
+case_dir=$work/twoBlocks
+cp -r "$here/../../data/blockMesh/twoBlocks" "$case_dir"
+cp "$root/tutorials/cavity/system/controlDict" "$case_dir/system/"
+cp "$here/decomposeParDict.twoBlocks" "$case_dir/system/decomposeParDict"
+mkdir -p "$case_dir/0"
+"$froude" decomposePar -case "$case_dir" > "$case_dir/log.decomposePar"
+for p in "$here/reference/twoBlocks"/processor*; do
+    python3 "$here/compare.py" mesh "$case_dir/$(basename "$p")/constant/polyMesh" "$p/constant/polyMesh" || status=1
 done
 exit $status

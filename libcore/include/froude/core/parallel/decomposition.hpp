@@ -17,7 +17,8 @@
 // patch per neighbouring processor, in increasing processor order, named procBoundary<me>to<it>,
 // its faces in the whole mesh's face order (the same order on both sides). A face whose whole-mesh
 // owner is on the other processor is flipped (first point kept, the rest reversed). Points: those
-// the sub-mesh uses, in the whole mesh's order.
+// the sub-mesh uses, in the whole mesh's order. Cell, face and point zones keep the members on the
+// processor, in increasing local order (a face zone member reversed here has its flip toggled).
 // Addressing (OpenFOAM's files): pointProcAddressing, faceProcAddressing (whole-mesh face + 1,
 // negated for a flipped face), cellProcAddressing, boundaryProcAddressing (whole-mesh patch, -1
 // for processor patches).
