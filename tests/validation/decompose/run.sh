@@ -41,4 +41,18 @@ mkdir -p "$case_dir/0"
 for p in "$here/reference/twoBlocks"/processor*; do
     python3 "$here/compare.py" mesh "$case_dir/$(basename "$p")/constant/polyMesh" "$p/constant/polyMesh" || status=1
 done
+# Bad input: processor directories already there; numberOfSubdomains not matching them.
+case_dir=$work/hierarchical
+if "$froude" decomposePar -case "$case_dir" > "$work/log.exists" 2>&1; then
+    echo "FAIL: decomposePar over existing processor directories did not stop"; status=1
+elif ! grep -q "processor directories exist already" "$work/log.exists"; then
+    echo "FAIL: decomposePar's error does not say why:"; cat "$work/log.exists"; status=1
+fi
+sed -i "s/^numberOfSubdomains .*/numberOfSubdomains 5;/" "$case_dir/system/decomposeParDict"
+if "$froude" reconstructPar -case "$case_dir" > "$work/log.count" 2>&1; then
+    echo "FAIL: reconstructPar with numberOfSubdomains 5 over 3 processor directories did not stop"; status=1
+elif ! grep -q "numberOfSubdomains is 5 but the case has 3 processor directories" "$work/log.count"; then
+    echo "FAIL: reconstructPar's error does not say why:"; cat "$work/log.count"; status=1
+fi
+[ $status = 0 ] && echo "PASS bad input"
 exit $status
