@@ -207,7 +207,8 @@ std::vector<SubMesh> split_mesh(const PolyMesh& mesh, std::span<const label> cel
     for (std::size_t f = 0; f < n_int; ++f) {
         const label a = cell_processor[static_cast<std::size_t>(own[f])], b = cell_processor[static_cast<std::size_t>(nei[f])];
         if (a == b) continue;
-        for (const auto& [me, other] : {std::pair{a, b}, std::pair{b, a}}) {
+        for (const auto& side : {std::pair{a, b}, std::pair{b, a}}) {
+            const label me = side.first, other = side.second;  // (no structured binding: clang 14 cannot capture one)
             auto& list = shared[static_cast<std::size_t>(me)];
             auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == other; });
             if (it == list.end()) it = list.insert(list.end(), {other, {}});
