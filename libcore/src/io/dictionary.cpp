@@ -1,23 +1,55 @@
 #include "froude/core/io/dictionary.hpp"
 
+#include <regex.h>
+
 #include <algorithm>
+#include <memory>
 
 namespace froude {
+
+// ---------------------------------------------------------------- CompiledPattern
+
+/// The whole name must match, as OpenFOAM's regExp::match: the expression is anchored. glibc's
+/// POSIX matcher does not backtrack exponentially on nested repetitions (std::regex does: the
+/// dictionary fuzzer found keys like "d.****...*" that took minutes).
+struct CompiledPattern {
+    CompiledPattern(const std::string& key, std::string& error) {
+        const std::string anchored = "^(" + key + ")$";
+        const int status = regcomp(&re, anchored.c_str(), REG_EXTENDED | REG_NOSUB);
+        if (status != 0) {
+            char buf[256];
+            regerror(status, &re, buf, sizeof buf);
+            error = buf;
+            return;
+        }
+        compiled = true;
+    }
+    ~CompiledPattern() {
+        if (compiled) regfree(&re);
+    }
+    CompiledPattern(const CompiledPattern&) = delete;
+    CompiledPattern& operator=(const CompiledPattern&) = delete;
+    bool matches(std::string_view name) const { return regexec(&re, std::string(name).c_str(), 0, nullptr, 0) == 0; }
+
+    regex_t re{};
+    bool compiled = false;
+};
 
 // ---------------------------------------------------------------- Entry
 
 Entry::Entry(std::string key, bool is_pattern, SourcePos pos, Tokens tokens)
     : key_(std::move(key)), is_pattern_(is_pattern), pos_(std::move(pos)), tokens_(std::move(tokens)) {
     if (is_pattern_) {
-        try {
-            regex_.emplace(key_, std::regex::ECMAScript);
-        } catch (const std::regex_error& e) {
+        std::string error;
+        auto pattern = std::make_shared<CompiledPattern>(key_, error);
+        if (!error.empty()) {
             InputErrorInfo info;
             info.pos = pos_;
-            info.message = "invalid regular expression key \"" + key_ + "\": " + e.what();
-            info.expected = "a valid regular expression (ECMAScript syntax)";
+            info.message = "invalid regular expression key \"" + key_ + "\": " + error;
+            info.expected = "a valid regular expression (POSIX extended syntax, as OpenFOAM's)";
             throw InputError(std::move(info));
         }
+        regex_ = std::move(pattern);
     }
 }
 
@@ -28,7 +60,7 @@ Entry::Entry(std::string key, bool is_pattern, SourcePos pos, std::unique_ptr<Di
 
 bool Entry::matches(std::string_view name) const {
     if (!is_pattern_) return key_ == name;
-    return std::regex_match(name.begin(), name.end(), *regex_);
+    return regex_->matches(name);
 }
 
 const Dict& Entry::dict() const {

@@ -5,7 +5,6 @@
 // entry as read, so keys that were never read can be reported with file:line.
 #include <memory>
 #include <optional>
-#include <regex>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -17,6 +16,9 @@
 namespace froude {
 
 class Dict;
+
+/// A key's POSIX extended regular expression (OpenFOAM's regExp), compiled once (private).
+struct CompiledPattern;
 
 class Entry {
 public:
@@ -59,7 +61,7 @@ private:
     friend class Dict;
     std::string key_;
     bool is_pattern_ = false;
-    std::optional<std::regex> regex_;
+    std::shared_ptr<const CompiledPattern> regex_;  ///< for a pattern key
     SourcePos pos_;
     Tokens tokens_;
     std::unique_ptr<Dict> dict_;
