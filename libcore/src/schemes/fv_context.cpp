@@ -21,7 +21,6 @@ FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& t
     delta_coeffs_.resize(n_int);
     non_orth_delta_coeffs_.resize(n_int);
     non_orth_correction_.resize(n_int);
-    skew_correction_.resize(n_int);
     const auto own = mesh.owner();
     const auto nei = mesh.neighbour();
     const auto C = mesh.cell_centres();
@@ -31,8 +30,6 @@ FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& t
         delta_coeffs_[f] = 1.0 / mag(d);
         non_orth_delta_coeffs_[f] = 1.0 / std::max(dot(n, d), 0.05 * mag(d));
         non_orth_correction_[f] = n - d * non_orth_delta_coeffs_[f];
-        const scalar w = mesh.weights()[f];
-        skew_correction_[f] = mesh.face_centres()[f] - (w * C[static_cast<std::size_t>(own[f])] + (1 - w) * C[static_cast<std::size_t>(nei[f])]);
     }
     // As OpenFOAM's polyMesh::solutionD: a direction with area on empty patches is not solved.
     Vec3 empty_dir{};
@@ -105,6 +102,20 @@ const GradScheme<T>& FvContext::grad_scheme(const std::string& key) const {
     } else {
         return cached(grad_vector_cache_, key, make);
     }
+}
+
+std::span<const Vec3> FvContext::skew_correction_vectors() const {
+    if (skew_correction_.empty() && mesh_.n_internal_faces() > 0) {
+        const auto n_int = static_cast<std::size_t>(mesh_.n_internal_faces());
+        const auto own = mesh_.owner(), nei = mesh_.neighbour();
+        const auto C = mesh_.cell_centres();
+        skew_correction_.resize(n_int);
+        for (std::size_t f = 0; f < n_int; ++f) {
+            const scalar w = mesh_.weights()[f];
+            skew_correction_[f] = mesh_.face_centres()[f] - (w * C[static_cast<std::size_t>(own[f])] + (1 - w) * C[static_cast<std::size_t>(nei[f])]);
+        }
+    }
+    return skew_correction_;
 }
 
 template <class T>

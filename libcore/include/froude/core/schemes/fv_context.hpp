@@ -45,7 +45,8 @@ public:
     std::span<const scalar> delta_coeffs() const { return delta_coeffs_; }
     std::span<const scalar> non_orth_delta_coeffs() const { return non_orth_delta_coeffs_; }
     std::span<const Vec3> non_orth_correction_vectors() const { return non_orth_correction_; }
-    std::span<const Vec3> skew_correction_vectors() const { return skew_correction_; }
+    /// Built on first use (only skewCorrected schemes need them).
+    std::span<const Vec3> skew_correction_vectors() const;
     /// Directions the equations are solved in: false for the normal of empty patches (2-D, 1-D).
     const std::array<bool, 3>& solution_directions() const { return solution_directions_; }
     /// Empty patches hold no faces for the discretisation (as OpenFOAM's emptyFvPatch).
@@ -84,7 +85,8 @@ private:
     GradRegistry<Vec3> grad_vector_{"gradient scheme"};
     DdtRegistry ddt_{"ddt scheme"};
     std::vector<scalar> delta_coeffs_, non_orth_delta_coeffs_;
-    std::vector<Vec3> non_orth_correction_, skew_correction_;
+    std::vector<Vec3> non_orth_correction_;
+    mutable std::vector<Vec3> skew_correction_;
     std::array<bool, 3> solution_directions_{true, true, true};
     mutable std::map<std::string, std::unique_ptr<GradScheme<scalar>>> grad_scalar_cache_;
     mutable std::map<std::string, std::unique_ptr<GradScheme<Vec3>>> grad_vector_cache_;
