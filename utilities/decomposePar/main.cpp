@@ -44,8 +44,6 @@ int main(int argc, char** argv) {
         const froude::PolyMesh mesh = froude::read_poly_mesh(root / "constant" / "polyMesh");
         const auto cell_proc = froude::decompose(mesh, dict);
         const auto subs = froude::split_mesh(mesh, cell_proc, n);
-        int precision = 6;
-        if (run.has_file("system/controlDict")) precision = run.dict("system/controlDict").get_or<froude::label>("writePrecision", 6);
         std::cout << "\nDecomposing with method " << dict.get<std::string>("method") << " into " << n << " subdomains\n";
         for (froude::label p = 0; p < n; ++p) {
             const auto& s = subs[static_cast<std::size_t>(p)];
@@ -57,7 +55,7 @@ int main(int argc, char** argv) {
             }
             std::cout << "\nProcessor " << p << "\n    Number of cells = " << s.mesh.n_cells() << "\n    Number of processor patches = " << n_interfaces
                       << "\n    Number of processor faces = " << shared << "\n";
-            froude::write_sub_mesh(s, root / ("processor" + std::to_string(p)) / "constant" / "polyMesh", std::max(precision, 17));
+            froude::write_sub_mesh(s, root / ("processor" + std::to_string(p)) / "constant" / "polyMesh");
         }
         // As OpenFOAM's decomposePar: the start time unless -time or -latestTime says otherwise.
         std::vector<std::pair<double, std::string>> times;

@@ -1,12 +1,10 @@
 // froude reconstructPar: puts the fields of processorN/<time>/ back into <time>/ of the whole
 // case (OpenFOAM's reconstructPar), through the addressing decomposePar wrote.
 #include <iostream>
-#include <map>
 
 #include "froude/core/field/field_io.hpp"
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/run_context.hpp"
-#include "froude/core/io/time_name.hpp"
 #include "froude/core/io/time_selection.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/parallel/decomposition.hpp"

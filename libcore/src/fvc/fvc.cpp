@@ -162,6 +162,7 @@ std::vector<scalar> ddt_corr_crank_nicolson(const FvContext& fv, const CrankNico
     const auto U0f = old_level_faces(fv, U, 1, U0, [&](std::size_t p) { return U.old_boundary(1, p); });
     std::vector<Vec3> ddt0_cells(U0.size());
     for (std::size_t k = 0; k < U0.size(); ++k) ddt0_cells[k] = d0(k);
+    // Boundary values follow the cells in the kept derivative, patch by patch.
     std::vector<std::size_t> patch_offsets(U.n_patches());
     for (std::size_t p = 0, o = U0.size(); p < U.n_patches(); o += U.old_boundary(1, p).size(), ++p) patch_offsets[p] = o;
     std::vector<Vec3> ddt0_patch;
@@ -173,18 +174,15 @@ std::vector<scalar> ddt_corr_crank_nicolson(const FvContext& fv, const CrankNico
     for (std::size_t f = 0; f < n_int; ++f) {
         coupled(f, r * phi0[f] + psi * dphidt0[f] - dot(Sf[f], r * U0f[f] + psi * ddt0f[f]), phi0[f] - dot(Sf[f], U0f[f]));
     }
-    std::size_t offset = U0.size();  // boundary values follow the cells in the kept derivative
     for (std::size_t p = 0; p < U.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
+        if (FvContext::is_empty(patch) || U.boundary(p).fixes_value()) continue;
         const auto Ub0 = U.old_boundary(1, p);
-        if (!FvContext::is_empty(patch) && !U.boundary(p).fixes_value()) {
-            for (std::size_t i = 0; i < Ub0.size(); ++i) {
-                const std::size_t f = static_cast<std::size_t>(patch.start) + i;
-                const Vec3 rhs_b = r * Ub0[i] + psi * d0(offset + i);
-                coupled(f, r * phi0[f] + psi * dphidt0[f] - dot(Sf[f], rhs_b), phi0[f] - dot(Sf[f], Ub0[i]));
-            }
+        for (std::size_t i = 0; i < Ub0.size(); ++i) {
+            const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+            const Vec3 rhs_b = r * Ub0[i] + psi * d0(patch_offsets[p] + i);
+            coupled(f, r * phi0[f] + psi * dphidt0[f] - dot(Sf[f], rhs_b), phi0[f] - dot(Sf[f], Ub0[i]));
         }
-        offset += Ub0.size();
     }
     return corr;
 }

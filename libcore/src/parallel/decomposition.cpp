@@ -291,9 +291,9 @@ std::vector<SubMesh> split_mesh(const PolyMesh& mesh, std::span<const label> cel
     return subs;
 }
 
-void write_sub_mesh(const SubMesh& sub, const std::filesystem::path& dir, int precision) {
+void write_sub_mesh(const SubMesh& sub, const std::filesystem::path& dir) {
     MeshWriteOptions opts;
-    opts.precision = precision;
+    opts.precision = 17;
     write_poly_mesh(sub.mesh, dir, opts);
     write_label_list_file(dir / "pointProcAddressing", sub.point_addressing);
     write_label_list_file(dir / "faceProcAddressing", sub.face_addressing);

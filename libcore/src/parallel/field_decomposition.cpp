@@ -156,21 +156,25 @@ std::string reconstruct_as(const std::vector<const Dict*>& files, const std::str
     std::string out = header(field_class, name, time_name) + preamble(*files[0]);
     const std::string first_internal = write_tokens(files[0]->at("internalField").tokens());
     bool same = true;
+    std::vector<Values<T>> parts_cells;  // each processor's internalField, parsed once
     for (const Dict* f : files) {
-        const auto v = read_values<T>(f->at("internalField"));
-        same = same && v && v->uniform && write_tokens(f->at("internalField").tokens()) == first_internal;
+        const Entry& e = f->at("internalField");
+        auto v = read_values<T>(e);
+        if (!v) e.fail("internalField must be uniform or nonuniform values");
+        same = same && v->uniform && write_tokens(e.tokens()) == first_internal;
+        parts_cells.push_back(std::move(*v));
     }
     if (same) {
         out += entry_line("internalField", first_internal, 0);
     } else {
         std::vector<T> cells(static_cast<std::size_t>(whole.n_cells()));
         for (std::size_t p = 0; p < files.size(); ++p) {
-            const Entry& e = files[p]->at("internalField");
-            const auto v = read_values<T>(e);
-            if (!v) e.fail("internalField must be uniform or nonuniform values");
+            const Values<T>& v = parts_cells[p];
             const auto& ca = subs[p].cell_addressing;
-            if (!v->uniform && v->list.size() != ca.size()) e.fail("internalField has " + std::to_string(v->list.size()) + " values, the processor mesh " + std::to_string(ca.size()) + " cells");
-            for (std::size_t c = 0; c < ca.size(); ++c) cells[static_cast<std::size_t>(ca[c])] = v->list[v->uniform ? 0 : c];
+            if (!v.uniform && v.list.size() != ca.size()) {
+                files[p]->at("internalField").fail("internalField has " + std::to_string(v.list.size()) + " values, the processor mesh " + std::to_string(ca.size()) + " cells");
+            }
+            for (std::size_t c = 0; c < ca.size(); ++c) cells[static_cast<std::size_t>(ca[c])] = v.list[v.uniform ? 0 : c];
         }
         out += entry_line("internalField", nonuniform(cells), 0);
     }
@@ -190,14 +194,19 @@ std::string reconstruct_as(const std::vector<const Dict*>& files, const std::str
         for (std::size_t k = 0; k < first.size(); ++k) {
             const Entry& e = first.entry(k);
             const std::string text = write_tokens(e.tokens());
+            // The entry on every processor, its values parsed once (parts[0] is `first`).
             bool all_same = !e.is_dict();
-            bool values = read_values<T>(e).has_value();
+            bool values = true;
+            std::vector<const Entry*> entries;
+            std::vector<std::optional<Values<T>>> parsed;
             for (const Dict* d : parts) {
                 const Entry* o = d->find(e.key());
                 all_same = all_same && o && !o->is_dict() && write_tokens(o->tokens()) == text;
-                values = values && o && read_values<T>(*o).has_value();
+                parsed.push_back(o ? read_values<T>(*o) : std::nullopt);
+                values = values && parsed.back().has_value();
+                entries.push_back(o);
             }
-            if (e.is_dict() || (all_same && (!values || read_values<T>(e)->uniform))) {
+            if (e.is_dict() || (all_same && (!values || parsed[0]->uniform))) {
                 out += verbatim(e, 8);
                 continue;
             }
@@ -205,12 +214,13 @@ std::string reconstruct_as(const std::vector<const Dict*>& files, const std::str
             std::vector<T> faces(static_cast<std::size_t>(patch.size));
             for (std::size_t p = 0; p < parts.size(); ++p) {
                 const Patch& sp = subs[p].mesh.patches()[wp];
-                const Entry& pe = *parts[p]->find(e.key());
-                const auto v = read_values<T>(pe);
-                if (!v->uniform && v->list.size() != static_cast<std::size_t>(sp.size)) pe.fail("has " + std::to_string(v->list.size()) + " values, the processor patch " + std::to_string(sp.size) + " faces");
+                const Values<T>& v = *parsed[p];
+                if (!v.uniform && v.list.size() != static_cast<std::size_t>(sp.size)) {
+                    entries[p]->fail("has " + std::to_string(v.list.size()) + " values, the processor patch " + std::to_string(sp.size) + " faces");
+                }
                 for (label i = 0; i < sp.size; ++i) {
                     const label w = std::abs(subs[p].face_addressing[static_cast<std::size_t>(sp.start + i)]) - 1;
-                    faces[static_cast<std::size_t>(w - patch.start)] = v->list[v->uniform ? 0 : static_cast<std::size_t>(i)];
+                    faces[static_cast<std::size_t>(w - patch.start)] = v.list[v.uniform ? 0 : static_cast<std::size_t>(i)];
                 }
             }
             out += entry_line(e.key(), nonuniform(faces), 8);

@@ -7,17 +7,22 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 # shellcheck source=../openfoam-env.sh
 . "$here/../openfoam-env.sh"
+
+# keep_processor_meshes <case> <name>: reference/<name>/processorN/constant/polyMesh from the case.
+keep_processor_meshes() {
+    rm -rf "$here/reference/$2"
+    for p in "$1"/processor*; do
+        mkdir -p "$here/reference/$2/$(basename "$p")/constant"
+        cp -r "$p/constant/polyMesh" "$here/reference/$2/$(basename "$p")/constant/"
+    done
+}
 for method in simple hierarchical; do
     case_dir=$work/$method
     cp -r "$here/../../../tutorials/cavity" "$case_dir"
     cp "$here/decomposeParDict.$method" "$case_dir/system/decomposeParDict"
     blockMesh -case "$case_dir" > /dev/null
     decomposePar -case "$case_dir" > /dev/null
-    rm -rf "$here/reference/$method"
-    for p in "$case_dir"/processor*; do
-        mkdir -p "$here/reference/$method/$(basename "$p")/constant"
-        cp -r "$p/constant/polyMesh" "$here/reference/$method/$(basename "$p")/constant/"
-    done
+    keep_processor_meshes "$case_dir" "$method"
 done
 # A two-block mesh with cell zones (OpenFOAM's own blockMesh output, tests/data): hierarchical (2 1 1).
 case_dir=$work/twoBlocks
@@ -26,9 +31,5 @@ cp "$here/../../../tutorials/cavity/system/controlDict" "$case_dir/system/"
 cp "$here/decomposeParDict.twoBlocks" "$case_dir/system/decomposeParDict"
 mkdir -p "$case_dir/0"
 decomposePar -case "$case_dir" > /dev/null
-rm -rf "$here/reference/twoBlocks"
-for p in "$case_dir"/processor*; do
-    mkdir -p "$here/reference/twoBlocks/$(basename "$p")/constant"
-    cp -r "$p/constant/polyMesh" "$here/reference/twoBlocks/$(basename "$p")/constant/"
-done
+keep_processor_meshes "$case_dir" twoBlocks
 echo "wrote $here/reference"

@@ -46,8 +46,9 @@ struct SubMesh {
 /// The sub-mesh of every processor 0 ... n_processors - 1 (a processor without cells is an error).
 std::vector<SubMesh> split_mesh(const PolyMesh& mesh, std::span<const label> cell_processor, label n_processors);
 
-/// Writes the sub-mesh into a polyMesh directory (the mesh files and the four addressing files).
-void write_sub_mesh(const SubMesh& sub, const std::filesystem::path& dir, int precision);
+/// Writes the sub-mesh into a polyMesh directory (the mesh files and the four addressing files),
+/// points with 17 digits so that the processor mesh is the serial mesh bit for bit.
+void write_sub_mesh(const SubMesh& sub, const std::filesystem::path& dir);
 /// Reads one back (InputError naming a missing or inconsistent addressing file).
 SubMesh read_sub_mesh(const std::filesystem::path& dir);
 
