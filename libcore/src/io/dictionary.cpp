@@ -14,6 +14,12 @@ namespace froude {
 /// dictionary fuzzer found keys like "d.****...*" that took minutes).
 struct CompiledPattern {
     CompiledPattern(const std::string& key, std::string& error) {
+        if (has_quantifier_run(key)) {
+            // POSIX leaves "a**" undefined; glibc nests the repetitions, and long runs of them
+            // take minutes to compile (found by the dictionary fuzzer).
+            error = "two repetition operators in a row (*, +, ?)";
+            return;
+        }
         const std::string anchored = "^(" + key + ")$";
         const int status = regcomp(&re, anchored.c_str(), REG_EXTENDED | REG_NOSUB);
         if (status != 0) {
@@ -30,6 +36,24 @@ struct CompiledPattern {
     CompiledPattern(const CompiledPattern&) = delete;
     CompiledPattern& operator=(const CompiledPattern&) = delete;
     bool matches(std::string_view name) const { return regexec(&re, std::string(name).c_str(), 0, nullptr, 0) == 0; }
+
+    /// True if an unescaped *, + or ? (outside a bracket expression) follows another one.
+    static bool has_quantifier_run(const std::string& key) {
+        bool after_quantifier = false, in_bracket = false;
+        for (std::size_t i = 0; i < key.size(); ++i) {
+            const char c = key[i];
+            if (in_bracket) {
+                in_bracket = c != ']';
+                continue;
+            }
+            const bool quantifier = c == '*' || c == '+' || c == '?';
+            if (quantifier && after_quantifier) return true;
+            after_quantifier = quantifier;
+            if (c == '\\') ++i;
+            if (c == '[') in_bracket = true;
+        }
+        return false;
+    }
 
     regex_t re{};
     bool compiled = false;

@@ -278,6 +278,7 @@ TEST(ParserErrors, MissingKeySuggests) {
 }
 TEST(ParserErrors, BadRegexKey) {
     EXPECT_NE(error_of("\"(unclosed\" 1;").find("invalid regular expression key"), std::string::npos);
+    EXPECT_NE(error_of("\"d.**\" 1;").find("two repetition operators in a row"), std::string::npos);
 }
 
 TEST(Parser, RemoveLeavesPatternsThatMatch) {
