@@ -10,21 +10,26 @@
 #include "froude/core/io/writer.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/function_objects.hpp"
+#include "froude/core/parallel/parallel_run.hpp"
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
         auto run = froude::RunContext::from_command_line(
             argc, argv, "flow", "Laminar incompressible flow (icoFoam, pimpleFoam and simpleFoam cases).",
-            [](froude::CommandLine& cl) { cl.flag("listSchemes", "print the fvSchemes keys the run used, at the end"); });
+            [](froude::CommandLine& cl) {
+                cl.flag("listSchemes", "print the fvSchemes keys the run used, at the end");
+                froude::add_parallel_option(cl);
+            });
         if (run.help_requested()) return 0;
+        const froude::Communicator& comm = froude::start_parallel(run);
         froude::Case& cs = run.case_dir();
         froude::Log& log = run.log();
         const auto control = froude::RunControl::from_dict(cs.dict("system/controlDict"));
         log.set_precision(control.write_precision);  // as OpenFOAM's log
         const auto [t0, t0_name] = cs.start_time(control);
-        const froude::PolyMesh mesh = froude::read_poly_mesh(cs.root() / "constant" / "polyMesh");
+        const froude::PolyMesh mesh = froude::read_poly_mesh(cs.time_root() / "constant" / "polyMesh");
         froude::Time time(control, t0);
-        froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time);
+        froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time, comm);
         froude::BcRegistries bcs;
         froude::register_bcs(bcs);
         const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
@@ -34,6 +39,10 @@ int main(int argc, char** argv) {
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FunctionObjects functions(cs.dict("system/controlDict"), mesh, cs.root(), t0_name,
                                           froude::FieldSet{{&flow.p()}, {&flow.U()}});
+        if (comm.parallel() && functions.size() > 0) {
+            cs.dict("system/controlDict").at("functions").fail("probes and fieldMinMax do not run in parallel yet",
+                                                                "no probes or fieldMinMax in a parallel run (run them serially)");
+        }
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 
@@ -75,7 +84,7 @@ int main(int argc, char** argv) {
             // Divergence is caught before anything of this step is written.
             flow.check_finite();
             if (!steady) diverging(flow.courant().max, "at the end of time");
-            if (froude::RunContext::stop_requested()) {
+            if (froude::stop_requested(comm)) {
                 log.line("Stop requested (signal): writing time " + time.name());
                 time.request_write_and_stop();
             }

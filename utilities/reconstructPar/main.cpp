@@ -8,7 +8,7 @@
 #include "froude/core/io/time_selection.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/parallel/decomposition.hpp"
-#include "froude/core/parallel/field_decomposition.hpp"
+#include "froude/core/field/field_decomposition.hpp"
 #include "froude/core/util/command_line.hpp"
 
 namespace fs = std::filesystem;

@@ -13,6 +13,7 @@
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/token_cursor.hpp"
 #include "froude/core/io/writer.hpp"
+#include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/xdmf_writer.hpp"
 
 namespace froude {
@@ -36,12 +37,12 @@ scalar read_nu(const Dict& tp) {
 
 /// OpenFOAM's adjustPhi: with the pressure level free, scales the adjustable outflow so that the
 /// boundary fluxes balance (closed domains: nothing to do).
-void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U) {
+void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U, const Communicator& comm) {
     const PolyMesh& mesh = U.mesh();
     scalar mass_in = 0, fixed_out = 0, adjustable_out = 0;
     for (std::size_t p = 0; p < U.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
-        if (FvContext::is_empty(patch)) continue;
+        if (FvContext::is_empty(patch) || U.boundary(p).coupled()) continue;
         // inletOutlet fixes a value but its outflow is adjustable (as OpenFOAM's adjustPhi).
         const bool fixed = U.boundary(p).fixes_value() && !dynamic_cast<const InletOutlet<Vec3>*>(&U.boundary(p));
         for (label f = patch.start; f < patch.start + patch.size; ++f) {
@@ -50,13 +51,19 @@ void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U) {
             else (fixed ? fixed_out : adjustable_out) += v;
         }
     }
+    mass_in = comm.sum(mass_in);
+    fixed_out = comm.sum(fixed_out);
+    adjustable_out = comm.sum(adjustable_out);
     const scalar total = mass_in + fixed_out + adjustable_out;
     if (total <= 0) return;
     if (adjustable_out > 1e-300 && adjustable_out / total > 1e-15) {
         const scalar factor = (mass_in - fixed_out) / adjustable_out;
         for (std::size_t p = 0; p < U.n_patches(); ++p) {
             const Patch& patch = mesh.patches()[p];
-            if (FvContext::is_empty(patch) || (U.boundary(p).fixes_value() && !dynamic_cast<const InletOutlet<Vec3>*>(&U.boundary(p)))) continue;
+            if (FvContext::is_empty(patch) || U.boundary(p).coupled() ||
+                (U.boundary(p).fixes_value() && !dynamic_cast<const InletOutlet<Vec3>*>(&U.boundary(p)))) {
+                continue;
+            }
             for (label f = patch.start; f < patch.start + patch.size; ++f) {
                 if (phi[static_cast<std::size_t>(f)] > 0) phi[static_cast<std::size_t>(f)] *= factor;
             }
@@ -93,7 +100,11 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
         auto flux = fvc::flux(fv_, U_, "flux(U)");
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
-    std::tie(p_ref_cell_, p_ref_value_) = control_.pressure_reference(!p_.has_fixed_level());
+    p_fixed_level_ = fv.comm().any(p_.has_fixed_level());
+    // pRefCell numbers the whole mesh's cells: a processor mesh maps its own through cellProcAddressing.
+    std::vector<label> global_cells;
+    if (fv.comm().parallel()) global_cells = read_label_list_file(cs.time_root() / "constant" / "polyMesh" / "cellProcAddressing");
+    std::tie(p_ref_cell_, p_ref_value_) = control_.pressure_reference(!p_fixed_level_, fv.comm(), global_cells);
     declare_inputs();
 }
 
@@ -212,7 +223,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     const auto rAUf = fvc::interpolate(fv_, rAU, "interpolate((1|A(U)))");
     const auto ddtCorr = fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
     for (std::size_t f = 0; f < phiHbyA.size(); ++f) phiHbyA[f] += rAUf[f] * ddtCorr[f];
-    if (!p_.has_fixed_level()) adjust_phi(phiHbyA, U_);
+    if (!p_fixed_level_) adjust_phi(phiHbyA, U_, fv_.comm());
 
     // SIMPLEC (consistent yes): rAtU = 1/(1/rAU - H1) replaces rAU in the pressure equation, with
     // the flux and HbyA corrected by the difference (OpenFOAM's pEqn.H). Plain SIMPLE/PIMPLE: rAtU = rAU.
@@ -264,6 +275,10 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
         global += contErr[i] * V[i];
         total_volume += V[i];
     }
+    const Communicator& comm = fv_.comm();
+    sum_local = comm.sum(sum_local);
+    global = comm.sum(global);
+    total_volume = comm.sum(total_volume);
     const scalar dt = fv_.time().delta_t();
     sum_local *= dt / total_volume;
     global *= dt / total_volume;
@@ -319,6 +334,10 @@ CourantNumber IncompressibleFlow::courant() const {
         total_phi += sum_phi[i];
         total_v += V[i];
     }
+    const Communicator& comm = fv_.comm();
+    co.max = comm.max(co.max);
+    total_phi = comm.sum(total_phi);
+    total_v = comm.sum(total_v);
     const scalar dt = fv_.time().delta_t();
     co.max *= 0.5 * dt;
     co.mean = 0.5 * total_phi / total_v * dt;
@@ -369,7 +388,7 @@ void assign(VolField<T>& f, std::span<const T> cells, const std::function<std::v
 
 void IncompressibleFlow::write(const Time& time, int precision, bool binary) const {
     const std::string name = time.name();
-    const auto dir = case_.root() / name;
+    const auto dir = case_.time_root() / name;
     std::filesystem::create_directories(dir);
     write_file_atomic(dir / "U", write_vol_field(U_, name, precision, binary));
     write_file_atomic(dir / "p", write_vol_field(p_, name, precision, binary));
@@ -390,11 +409,11 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     for (auto& a : d.restart) {
         if (a.values.empty()) a.values.push_back(0);  // HDF5 keeps no empty datasets; sizes are checked on reading
     }
-    write_time_h5(fv_.mesh(), case_.root(), d);
+    write_time_h5(fv_.mesh(), case_.time_root(), d);
 }
 
 bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
-    const auto file = output_dir(case_.root()) / (time_name + ".h5");
+    const auto file = output_dir(case_.time_root()) / (time_name + ".h5");
     if (!std::filesystem::exists(file)) return false;
     const TimeData d = read_time_h5(file);
     const NamedArray* state = d.find_restart("state");

@@ -1,5 +1,6 @@
 #include "froude/core/algorithms/pimple_control.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "froude/core/io/token_cursor.hpp"
@@ -41,20 +42,22 @@ PimpleControl::PimpleControl(const Dict& fv_solution, const PolyMesh& mesh) : fv
     if (n_non_orth_ < 0) d.at("nNonOrthogonalCorrectors").fail("nNonOrthogonalCorrectors must not be negative", "an integer >= 0");
 }
 
-std::pair<label, scalar> PimpleControl::pressure_reference(bool needed) const {
+std::pair<label, scalar> PimpleControl::pressure_reference(bool needed, const Communicator& comm, std::span<const label> global_cells) const {
     const Dict& d = *dict_;
     const scalar value = d.get_or<scalar>("pRefValue", 0.0);
     if (const Entry* e = d.find("pRefCell")) {
         const label cell = e->get<label>();
-        if (cell < 0 || cell >= mesh_.n_cells()) {
-            e->fail("pRefCell " + std::to_string(cell) + " is not a cell of the mesh",
-                    "a cell index in [0, " + std::to_string(mesh_.n_cells() - 1) + "]");
+        const long long n_total = comm.sum(static_cast<long long>(mesh_.n_cells()));
+        if (cell < 0 || cell >= n_total) {
+            e->fail("pRefCell " + std::to_string(cell) + " is not a cell of the mesh", "a cell index in [0, " + std::to_string(n_total - 1) + "]");
         }
-        return {cell, value};
+        if (global_cells.empty()) return {comm.parallel() && comm.size() > 1 && !comm.master() ? -1 : cell, value};
+        const auto it = std::find(global_cells.begin(), global_cells.end(), cell);
+        return {it == global_cells.end() ? -1 : static_cast<label>(it - global_cells.begin()), value};
     }
     if (const Entry* e = d.find("pRefPoint")) {
         const Vec3 x = e->get<Vec3>();
-        // The cell whose centre is nearest to the point.
+        // The cell whose centre is nearest to the point (the lowest rank's on a tie).
         label best = -1;
         scalar best_d = std::numeric_limits<scalar>::max();
         const auto C = mesh_.cell_centres();
@@ -65,7 +68,9 @@ std::pair<label, scalar> PimpleControl::pressure_reference(bool needed) const {
                 best = static_cast<label>(c);
             }
         }
-        return {best, value};
+        const scalar nearest = comm.min(best_d);
+        const scalar owner = comm.min(best_d == nearest ? static_cast<scalar>(comm.rank()) : std::numeric_limits<scalar>::max());
+        return {static_cast<scalar>(comm.rank()) == owner ? best : -1, value};
     }
     if (needed) {
         InputErrorInfo info;

@@ -6,6 +6,7 @@
 #include "froude/core/bc/flow_rate_inlet_velocity.hpp"
 #include "froude/core/bc/outlet_inlet.hpp"
 #include "froude/core/bc/pressure_inlet_outlet_velocity.hpp"
+#include "froude/core/bc/processor.hpp"
 #include "froude/core/bc/total_pressure.hpp"
 #include "froude/core/bc/fixed_gradient.hpp"
 #include "froude/core/bc/fixed_value.hpp"
@@ -51,6 +52,7 @@ void register_for(BcRegistry<T>& r) {
     add<OutletInlet, T>(r, "outletInlet", with_value(ParamSchema("outletInlet", "outletValue where the flux leaves, zero gradient where it enters")
                                                           .required("outletValue", ParamKind::field, "value on outflow faces")
                                                           .optional("phi", ParamKind::word, "phi", "name of the flux field")));
+    add<Processor, T>(r, "processor", with_value(ParamSchema("processor", "faces shared with another process (decomposePar); values exchanged each evaluation")));
     add<UniformFixedValue, T>(r, "uniformFixedValue", with_value(ParamSchema("uniformFixedValue", "uniform fixed value, a function of time")
                                                                       .required("uniformValue", ParamKind::function1, "the value at time t")));
 }

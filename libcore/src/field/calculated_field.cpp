@@ -2,6 +2,7 @@
 
 #include "froude/core/bc/calculated.hpp"
 #include "froude/core/bc/empty.hpp"
+#include "froude/core/bc/processor.hpp"
 
 namespace froude {
 
@@ -20,10 +21,13 @@ template <class T>
 VolField<T> calculated_field(std::string name, const PolyMesh& mesh, std::vector<T> cells, DimensionSet dims) {
     static const Dict calculated = type_dict("calculated");
     static const Dict empty = type_dict("empty");
+    static const Dict processor = type_dict("processor");
     typename VolField<T>::Boundary bcs;
     for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
         if (mesh.patches()[p].type == "empty") {
             bcs.push_back(std::make_unique<Empty<T>>(mesh, static_cast<label>(p), empty, cells));
+        } else if (mesh.patches()[p].type == "processor") {
+            bcs.push_back(std::make_unique<Processor<T>>(mesh, static_cast<label>(p), processor, cells));
         } else {
             bcs.push_back(std::make_unique<Calculated<T>>(mesh, static_cast<label>(p), calculated, cells));
         }

@@ -1,4 +1,6 @@
 #include "froude/core/fvc/fvc.hpp"
+
+#include "froude/core/bc/coupled.hpp"
 #include "froude/core/schemes/scheme_stream.hpp"
 
 namespace froude::fvc {
@@ -30,6 +32,17 @@ std::vector<Vec3> div_dev2_transpose(const FvContext& fv, scalar nu, const VolFi
     for (std::size_t p = 0; p < U.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
         if (FvContext::is_empty(patch)) continue;
+        if (const CoupledBoundary<Vec3>* cb = U.boundary(p).coupled()) {
+            // As an internal face, with the stress of the cell across.
+            const auto tauN = cb->across(std::span<const Tensor>(tau));
+            const auto wc = cb->weights();
+            for (std::size_t i = 0; i < tauN.size(); ++i) {
+                const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+                const auto P = static_cast<std::size_t>(own[f]);
+                div[P] += dot(Sf[f], wc[i] * tau[P] + (1 - wc[i]) * tauN[i]);
+            }
+            continue;
+        }
         const auto gc = U.boundary(p).gradient_coeffs();
         for (std::size_t i = 0; i < gc.internal.size(); ++i) {
             const std::size_t f = static_cast<std::size_t>(patch.start) + i;

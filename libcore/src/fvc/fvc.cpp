@@ -10,6 +10,15 @@
 
 namespace froude::fvc {
 
+namespace {
+template <class T>
+bool has_coupled_patches(const VolField<T>& vf) {
+    for (std::size_t p = 0; p < vf.n_patches(); ++p)
+        if (vf.boundary(p).coupled()) return true;
+    return false;
+}
+}  // namespace
+
 template <class T>
 std::vector<T> interpolate(const FvContext& fv, const VolField<T>& vf, const std::string& key) {
     return froude::interpolate(vf, *fv.interpolation_scheme<T>(key));
@@ -78,13 +87,14 @@ std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::st
     const auto c = vf.cells();
     const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
     for (std::size_t f = 0; f < n_int; ++f) s[f] = dc[f] * (c[static_cast<std::size_t>(nei[f])] - c[static_cast<std::size_t>(own[f])]);
-    if (sn.corrected()) {
-        const auto corr = sn_grad_correction(fv, vf, sn, dc);
-        for (std::size_t f = 0; f < n_int; ++f) s[f] += corr[f];
-    }
     for (std::size_t p = 0; p < vf.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
         if (FvContext::is_empty(patch)) continue;
+        if (const CoupledBoundary<T>* cb = vf.boundary(p).coupled()) {
+            const auto v = cb->sn_grad(c, sn.uses_non_orthogonal_deltas());
+            std::copy(v.begin(), v.end(), s.begin() + patch.start);
+            continue;
+        }
         const auto gc = vf.boundary(p).gradient_coeffs();
         for (std::size_t i = 0; i < gc.internal.size(); ++i) {
             const std::size_t f = static_cast<std::size_t>(patch.start) + i;
@@ -93,6 +103,10 @@ std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::st
             for (int k = 0; k < n_components_v<T>; ++k) component(v, k) = component(gc.internal[i], k) * component(P, k) + component(gc.boundary[i], k);
             s[f] = v;
         }
+    }
+    if (sn.corrected()) {
+        const auto corr = sn_grad_correction(fv, vf, sn, dc);  // internal faces, and coupled ones if any
+        for (std::size_t f = 0; f < corr.size(); ++f) s[f] += corr[f];
     }
     return s;
 }
@@ -106,13 +120,34 @@ std::vector<T> sn_grad_correction(const FvContext& fv, const VolField<T>& vf, co
     const auto k = fv.non_orth_correction_vectors();
     const auto w = mesh.weights();
     const auto c = vf.cells();
-    std::vector<T> corr(static_cast<std::size_t>(mesh.n_internal_faces()));
-    for (std::size_t f = 0; f < corr.size(); ++f) {
+    const bool coupled = has_coupled_patches(vf);
+    std::vector<T> corr(static_cast<std::size_t>(coupled ? mesh.n_faces() : mesh.n_internal_faces()));
+    auto limit = [&](T& cf, const T& uncorrected_sn_grad) {
+        if (scheme.kind != SnGradScheme::Kind::limited) return;
+        const scalar uncorrected = mag(uncorrected_sn_grad);
+        cf *= std::min(scheme.psi * uncorrected / ((1 - scheme.psi) * mag(cf) + 1e-15), 1.0);
+    };
+    const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+    for (std::size_t f = 0; f < n_int; ++f) {
         const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
         corr[f] = dot(k[f], w[f] * g[P] + (1 - w[f]) * g[N]);
-        if (scheme.kind == SnGradScheme::Kind::limited) {
-            const scalar uncorrected = mag(delta_coeffs[f] * (c[N] - c[P]));
-            corr[f] *= std::min(scheme.psi * uncorrected / ((1 - scheme.psi) * mag(corr[f]) + 1e-15), 1.0);
+        limit(corr[f], delta_coeffs[f] * (c[N] - c[P]));
+    }
+    if (!coupled) return corr;
+    // Coupled faces as internal ones, with the gradient and value across them.
+    const bool non_orth = scheme.uses_non_orthogonal_deltas();
+    for (std::size_t p = 0; p < vf.n_patches(); ++p) {
+        const CoupledBoundary<T>* cb = vf.boundary(p).coupled();
+        if (!cb) continue;
+        const auto gN = cb->across(std::span<const grad_t<T>>(g));
+        const auto sn = cb->sn_grad(c, non_orth);
+        const auto kc = cb->correction_vectors();
+        const auto wc = cb->weights();
+        const auto start = static_cast<std::size_t>(cb->patch().start);
+        for (std::size_t i = 0; i < gN.size(); ++i) {
+            const std::size_t f = start + i;
+            corr[f] = dot(kc[i], wc[i] * g[static_cast<std::size_t>(own[f])] + (1 - wc[i]) * gN[i]);
+            limit(corr[f], sn[i]);
         }
     }
     return corr;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "froude/core/bc/coupled.hpp"
+#include "froude/core/linear/matrix_interfaces.hpp"
+
 namespace froude {
 
 namespace {
@@ -61,8 +64,9 @@ FvMatrix<T>& FvMatrix<T>::operator+=(const FvMatrix& o) {
         }
     }
     if (!o.face_flux_correction_.empty()) {
-        if (face_flux_correction_.empty()) face_flux_correction_.assign(o.face_flux_correction_.size(), T{});
-        for (std::size_t i = 0; i < face_flux_correction_.size(); ++i) face_flux_correction_[i] += o.face_flux_correction_[i];
+        // Internal faces only, or every face (with coupled patches).
+        if (face_flux_correction_.size() < o.face_flux_correction_.size()) face_flux_correction_.resize(o.face_flux_correction_.size(), T{});
+        for (std::size_t i = 0; i < o.face_flux_correction_.size(); ++i) face_flux_correction_[i] += o.face_flux_correction_[i];
     }
     return *this;
 }
@@ -109,17 +113,30 @@ void FvMatrix<T>::relax(scalar alpha) {
         sum_off[static_cast<std::size_t>(nei[f])] += std::abs(v[static_cast<std::size_t>(lo[f])]);
     }
     const auto mesh_own = mesh.owner();
+    std::vector<char> coupled(internal_.size(), 0);
+    for (std::size_t p = 0; p < internal_.size(); ++p) coupled[p] = psi_->boundary(p).coupled() != nullptr;
     auto each_boundary_face = [&](auto&& fn) {
         for (std::size_t p = 0; p < internal_.size(); ++p) {
             const auto start = static_cast<std::size_t>(mesh.patches()[p].start);
-            for (std::size_t i = 0; i < internal_[p].size(); ++i) fn(static_cast<std::size_t>(mesh_own[start + i]), internal_[p][i]);
+            for (std::size_t i = 0; i < internal_[p].size(); ++i) fn(p, i, static_cast<std::size_t>(mesh_own[start + i]));
         }
     };
-    // Boundary part of the diagonal at its largest component, for stability.
-    each_boundary_face([&](std::size_t c, const T& ic) { D[c] += cmpt_max_mag(ic); });
+    // Boundary part of the diagonal: on coupled faces its first component, with the coefficient
+    // across counted as off-diagonal (as OpenFOAM's relax); elsewhere its largest component, for
+    // stability.
+    each_boundary_face([&](std::size_t p, std::size_t i, std::size_t c) {
+        if (coupled[p]) {
+            D[c] += component(internal_[p][i], 0);
+            sum_off[c] += std::abs(component(boundary_[p][i], 0));
+        } else {
+            D[c] += cmpt_max_mag(internal_[p][i]);
+        }
+    });
     // Diagonal dominance, then the relaxation itself.
     for (std::size_t i = 0; i < n; ++i) D[i] = std::max(std::abs(D[i]), sum_off[i]) / alpha;
-    each_boundary_face([&](std::size_t c, const T& ic) { D[c] -= cmpt_min(ic); });
+    each_boundary_face([&](std::size_t p, std::size_t i, std::size_t c) {
+        D[c] -= coupled[p] ? component(internal_[p][i], 0) : cmpt_min(internal_[p][i]);
+    });
     const auto psi = psi_->cells();
     for (std::size_t i = 0; i < n; ++i) {
         source_[i] += (D[i] - D0[i]) * psi[i];
@@ -129,13 +146,14 @@ void FvMatrix<T>::relax(scalar alpha) {
 
 template <class T>
 bool FvMatrix<T>::needs_reference() const {
-    return !psi_->has_fixed_level();
+    return !fv_->comm().any(psi_->has_fixed_level());
 }
 
 template <class T>
 void FvMatrix<T>::set_reference(label cell, scalar value) {
     if constexpr (std::is_same_v<T, scalar>) {
-        if (cell < 0 || !needs_reference()) return;
+        const bool needed = needs_reference();  // collective: every process asks
+        if (cell < 0 || !needed) return;
         const scalar d = A_.diag(cell);
         source_[static_cast<std::size_t>(cell)] += d * value;
         A_.diag(cell) += d;
@@ -152,6 +170,22 @@ std::vector<SolveReport> FvMatrix<T>::solve(const SolverControls& controls, cons
     std::vector<scalar> saved_diag(n), x(n), b(n);
     for (std::size_t i = 0; i < n; ++i) saved_diag[i] = A_.diag(static_cast<label>(i));
     LinearSolver& solver = fv_->linear_solver(psi_->name(), controls);
+    // Coupled patches: their boundary coefficients multiply the cells across (interfaces).
+    MatrixInterfaces interfaces(fv_->comm());
+    std::vector<std::size_t> coupled_patches;
+    for (std::size_t p = 0; p < internal_.size(); ++p) {
+        const CoupledBoundary<T>* cb = psi_->boundary(p).coupled();
+        if (!cb) continue;
+        coupled_patches.push_back(p);
+        MatrixInterface mi;
+        const auto start = static_cast<std::size_t>(mesh.patches()[p].start);
+        for (std::size_t i = 0; i < internal_[p].size(); ++i) mi.rows.push_back(mesh_own[start + i]);
+        mi.coeffs.resize(mi.rows.size());
+        mi.other = [cb](std::span<const scalar> v) { return cb->across(v); };
+        interfaces.patches().push_back(std::move(mi));
+    }
+    const bool distributed = fv_->comm().parallel();
+    A_.set_interfaces(distributed ? &interfaces : nullptr);
     std::vector<SolveReport> reports;
     auto psi = psi_->cells();
     for (int c = 0; c < n_components_v<T>; ++c) {
@@ -167,8 +201,16 @@ std::vector<SolveReport> FvMatrix<T>::solve(const SolverControls& controls, cons
             for (std::size_t i = 0; i < internal_[p].size(); ++i) {
                 const auto cell = static_cast<std::size_t>(mesh_own[start + i]);
                 A_.diag(static_cast<label>(cell)) += component(internal_[p][i], c);
-                b[cell] += component(boundary_[p][i], c);
             }
+        }
+        for (std::size_t p = 0, k = 0; p < internal_.size(); ++p) {
+            if (k < coupled_patches.size() && coupled_patches[k] == p) {
+                auto& coeffs = interfaces.patches()[k++].coeffs;
+                for (std::size_t i = 0; i < coeffs.size(); ++i) coeffs[i] = -component(boundary_[p][i], c);
+                continue;
+            }
+            const auto start = static_cast<std::size_t>(mesh.patches()[p].start);
+            for (std::size_t i = 0; i < internal_[p].size(); ++i) b[static_cast<std::size_t>(mesh_own[start + i])] += component(boundary_[p][i], c);
         }
         SolveReport r = solver.solve(A_, x, b);
         r.field = psi_->name();
@@ -179,6 +221,7 @@ std::vector<SolveReport> FvMatrix<T>::solve(const SolverControls& controls, cons
             A_.diag(static_cast<label>(i)) = saved_diag[i];
         }
     }
+    A_.set_interfaces(nullptr);
     psi_->correct_boundary(ctx);
     return reports;
 }
@@ -209,7 +252,14 @@ std::vector<scalar> FvMatrix<T>::H1() const {
         h[static_cast<std::size_t>(own[f])] -= v[static_cast<std::size_t>(up[f])];
         h[static_cast<std::size_t>(nei[f])] -= v[static_cast<std::size_t>(lo[f])];
     }
-    const auto V = fv_->mesh().cell_volumes();
+    // Coupled patches: the coefficient of the cell across (component average) is off-diagonal.
+    const PolyMesh& mesh = fv_->mesh();
+    for (std::size_t p = 0; p < boundary_.size(); ++p) {
+        if (!psi_->boundary(p).coupled()) continue;
+        const auto start = static_cast<std::size_t>(mesh.patches()[p].start);
+        for (std::size_t i = 0; i < boundary_[p].size(); ++i) h[static_cast<std::size_t>(mesh.owner()[start + i])] += cmpt_av(boundary_[p][i]);
+    }
+    const auto V = mesh.cell_volumes();
     for (std::size_t i = 0; i < h.size(); ++i) h[i] /= V[i];
     return h;
 }
@@ -230,7 +280,13 @@ std::vector<T> FvMatrix<T>::H() const {
             const T& ic = internal_[p][i];
             const scalar av = cmpt_av(ic);
             for (int c = 0; c < n_components_v<T>; ++c) component(h[cell], c) += (av - component(ic, c)) * component(psi[cell], c);
-            h[cell] += boundary_[p][i];
+        }
+        // The boundary coefficients: constants, or on coupled patches times the cells across.
+        const CoupledBoundary<T>* cb = psi_->boundary(p).coupled();
+        const auto N = cb ? cb->neighbour_values() : std::span<const T>{};
+        for (std::size_t i = 0; i < internal_[p].size(); ++i) {
+            const auto cell = static_cast<std::size_t>(mesh_own[start + i]);
+            h[cell] += cb ? cmpt_multiply(boundary_[p][i], N[i]) : boundary_[p][i];
         }
     }
     const auto& pat = A_.pattern();
@@ -264,6 +320,13 @@ std::vector<T> FvMatrix<T>::flux() const {
         for (std::size_t i = 0; i < internal_[p].size(); ++i) {
             const auto cell = static_cast<std::size_t>(mesh_own[start + i]);
             phi[start + i] = cmpt_multiply(internal_[p][i], psi[cell]) - boundary_[p][i];
+        }
+        if (const CoupledBoundary<T>* cb = psi_->boundary(p).coupled()) {
+            const auto N = cb->neighbour_values();
+            for (std::size_t i = 0; i < internal_[p].size(); ++i) {
+                const auto cell = static_cast<std::size_t>(mesh_own[start + i]);
+                phi[start + i] = cmpt_multiply(internal_[p][i], psi[cell]) - cmpt_multiply(boundary_[p][i], N[i]);
+            }
         }
     }
     for (std::size_t f = 0; f < face_flux_correction_.size(); ++f) phi[f] += face_flux_correction_[f];

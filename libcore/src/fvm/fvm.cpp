@@ -9,6 +9,15 @@
 
 namespace froude::fvm {
 
+namespace {
+template <class T>
+T filled(scalar v) {
+    T x{};
+    for (int c = 0; c < n_components_v<T>; ++c) component(x, c) = v;
+    return x;
+}
+}  // namespace
+
 template <class T>
 FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key) {
     const DdtScheme& scheme = fv.ddt_scheme(key);
@@ -66,6 +75,16 @@ FvMatrix<T> div(const FvContext& fv, const SurfaceField<scalar>& phi, VolField<T
     for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
         const Patch& patch = mesh.patches()[p];
         if (FvContext::is_empty(patch)) continue;
+        if (const CoupledBoundary<T>* cb = psi.boundary(p).coupled()) {
+            // As an internal face; the boundary coefficient multiplies the cell across.
+            const auto wc = scheme->coupled_weights(psi, *cb);
+            for (std::size_t i = 0; i < wc.size(); ++i) {
+                const scalar phib = flux[static_cast<std::size_t>(patch.start) + i];
+                m.internal_coeffs()[p][i] = filled<T>(phib * wc[i]);
+                m.boundary_coeffs()[p][i] = filled<T>(-phib * (1 - wc[i]));
+            }
+            continue;
+        }
         const auto vc = psi.boundary(p).value_coeffs();
         for (std::size_t i = 0; i < vc.internal.size(); ++i) {
             const scalar phib = flux[static_cast<std::size_t>(patch.start) + i];
@@ -111,7 +130,9 @@ FvMatrix<T> laplacian(const FvContext& fv, std::span<const scalar> gamma_faces, 
     for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
         const Patch& patch = mesh.patches()[p];
         if (FvContext::is_empty(patch)) continue;
-        const auto gc = psi.boundary(p).gradient_coeffs();
+        const CoupledBoundary<T>* cb = psi.boundary(p).coupled();
+        // Coupled faces take the scheme's delta coefficients, as internal faces do.
+        const auto gc = cb ? cb->gradient_coeffs(sn.uses_non_orthogonal_deltas()) : psi.boundary(p).gradient_coeffs();
         for (std::size_t i = 0; i < gc.internal.size(); ++i) {
             const std::size_t f = static_cast<std::size_t>(patch.start) + i;
             const scalar g = gamma_faces[f] * magSf[f];
@@ -122,11 +143,17 @@ FvMatrix<T> laplacian(const FvContext& fv, std::span<const scalar> gamma_faces, 
     if (sn.corrected()) {
         // Explicit non-orthogonal correction in the source, kept for flux().
         const auto corr = fvc::sn_grad_correction(fv, psi, sn, dc);
-        std::vector<T> corr_flux(own.size());
+        std::vector<T> corr_flux(corr.size());
         for (std::size_t f = 0; f < own.size(); ++f) {
             corr_flux[f] = gamma_faces[f] * magSf[f] * corr[f];
             m.source()[static_cast<std::size_t>(own[f])] -= corr_flux[f];
             m.source()[static_cast<std::size_t>(nei[f])] += corr_flux[f];
+        }
+        // Coupled faces (if any: corr then covers every face, zero on the others).
+        const auto mesh_own = mesh.owner();
+        for (std::size_t f = own.size(); f < corr.size(); ++f) {
+            corr_flux[f] = gamma_faces[f] * magSf[f] * corr[f];
+            m.source()[static_cast<std::size_t>(mesh_own[f])] -= corr_flux[f];
         }
         m.set_face_flux_correction(std::move(corr_flux));
     }

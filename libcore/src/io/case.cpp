@@ -1,13 +1,12 @@
 #include "froude/core/io/case.hpp"
 
-#include <cmath>
-
-#include "froude/core/io/run_control.hpp"
-
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include "froude/core/io/file_io.hpp"
+#include "froude/core/io/run_control.hpp"
+#include "froude/core/util/error.hpp"
 
 namespace froude {
 
@@ -21,22 +20,39 @@ Case::Case(std::filesystem::path root) : root_(std::filesystem::absolute(std::mo
         throw InputError(std::move(info));
     }
     opts_.case_dir = root_;
+    time_root_ = root_;
+}
+
+void Case::use_processor_directory(int rank) {
+    const auto dir = root_ / ("processor" + std::to_string(rank));
+    if (!std::filesystem::is_directory(dir)) {
+        throw_file_error(dir.string(), "processor directory missing (" + std::to_string(rank + 1) + " ranks need processor0 ... processor" +
+                                           std::to_string(rank) + ")",
+                         "run decomposePar with numberOfSubdomains equal to the mpirun rank count");
+    }
+    time_root_ = dir;
+}
+
+const std::filesystem::path& Case::base_of(const std::string& relative_path) const {
+    const bool global = relative_path.starts_with("system/") ||
+                        (relative_path.starts_with("constant/") && !relative_path.starts_with("constant/polyMesh/"));
+    return global ? root_ : time_root_;
 }
 
 const Dict& Case::dict(const std::string& relative_path) {
     auto it = dicts_.find(relative_path);
     if (it != dicts_.end()) return *it->second;
-    auto d = std::make_unique<Dict>(read_dictionary(root_ / relative_path, opts_));
+    auto d = std::make_unique<Dict>(read_dictionary(base_of(relative_path) / relative_path, opts_));
     return *dicts_.emplace(relative_path, std::move(d)).first->second;
 }
 
 bool Case::has_file(const std::string& relative_path) const {
-    return find_file_or_gz(root_ / relative_path).has_value();
+    return find_file_or_gz(base_of(relative_path) / relative_path).has_value();
 }
 
 std::vector<std::pair<double, std::string>> Case::times() const {
     std::vector<std::pair<double, std::string>> out;
-    for (const auto& e : std::filesystem::directory_iterator(root_)) {
+    for (const auto& e : std::filesystem::directory_iterator(time_root_)) {
         if (!e.is_directory()) continue;
         const std::string n = e.path().filename().string();
         double v = 0;

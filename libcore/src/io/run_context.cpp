@@ -37,7 +37,7 @@ void RunContext::check_inputs() {
         info.hint = report.substr(0, report.size() - 1);
         throw InputError(std::move(info));
     }
-    std::cerr << report;
+    if (!log_.silent()) std::cerr << report;
 }
 
 int RunContext::finish() {

@@ -51,7 +51,7 @@ struct BoomerAmg::Hypre {
     explicit Hypre(const CsrPattern& p) {
         const auto n = p.n_rows();
         const auto last = static_cast<HYPRE_BigInt>(n - 1);
-        check(HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, last, 0, last, &A), "IJMatrixCreate");
+        check(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, last, 0, last, &A), "IJMatrixCreate");
         check(HYPRE_IJMatrixSetObjectType(A, HYPRE_PARCSR), "IJMatrixSetObjectType");
         const auto ro = p.row_offsets();
         ncols.resize(static_cast<std::size_t>(n));
@@ -64,7 +64,7 @@ struct BoomerAmg::Hypre {
         check(HYPRE_IJMatrixSetRowSizes(A, ncols.data()), "IJMatrixSetRowSizes");
         check(HYPRE_IJMatrixInitialize(A), "IJMatrixInitialize");
         for (HYPRE_IJVector* v : {&b, &x}) {
-            check(HYPRE_IJVectorCreate(MPI_COMM_WORLD, 0, last, v), "IJVectorCreate");
+            check(HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, last, v), "IJVectorCreate");
             check(HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR), "IJVectorSetObjectType");
             check(HYPRE_IJVectorInitialize(*v), "IJVectorInitialize");
             check(HYPRE_IJVectorAssemble(*v), "IJVectorAssemble");

@@ -59,6 +59,7 @@ void CsrMatrix::multiply(std::span<const scalar> x, std::span<scalar> y) const {
         }
         y[i] = s;
     }
+    if (interfaces_) interfaces_->add_multiply(x, y);
 }
 
 scalar CsrMatrix::multiply_dot(std::span<const scalar> x, std::span<scalar> y) const {
@@ -74,6 +75,16 @@ scalar CsrMatrix::multiply_dot(std::span<const scalar> x, std::span<scalar> y) c
         y[i] = s;
         dot += s * x[i];
     }
+    if (interfaces_) {
+        // The interface part after the local one: correct y, then the dot product with it.
+        std::vector<scalar> yi(n, 0.0);
+        interfaces_->add_multiply(x, yi);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (yi[i] == 0) continue;
+            y[i] += yi[i];
+            dot += yi[i] * x[i];
+        }
+    }
     return dot;
 }
 
@@ -82,6 +93,7 @@ std::vector<scalar> CsrMatrix::row_sums() const {
     std::vector<scalar> s(static_cast<std::size_t>(n_rows()), 0.0);
     for (std::size_t i = 0; i < s.size(); ++i)
         for (auto k = static_cast<std::size_t>(ro[i]); k < static_cast<std::size_t>(ro[i + 1]); ++k) s[i] += values_[k];
+    if (interfaces_) interfaces_->add_row_sums(s);
     return s;
 }
 

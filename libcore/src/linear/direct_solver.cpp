@@ -112,6 +112,14 @@ public:
 
     SolveReport solve(const CsrMatrix& A, std::span<scalar> x, std::span<const scalar> b) override {
         const std::size_t n = x.size();
+        if (A.comm().parallel() && A.comm().size() > 1) {
+            InputErrorInfo info;
+            if (controls_.where) info.pos = controls_.where->value_pos();
+            info.message = "the direct solver factorises one process's matrix; it does not run in parallel yet";
+            info.key_path = "solvers / " + controls_.field;
+            info.hint = "in a parallel run choose PCG (DIC) or GAMG for " + controls_.field;
+            throw InputError(std::move(info));
+        }
         std::vector<scalar> Ax(n), r(n);
         auto [rep, norm] = krylov::start(A, x, b, controls_, "direct", Ax, r);
         if (controls_.min_iter > 0 || !krylov::converged(controls_, rep.initial_residual, rep.final_residual, 0)) {
@@ -144,7 +152,7 @@ public:
                 umfpack_->solve(rows_, cols_, values_, x, rhs, new_pattern, controls_.field);
             }
             krylov::residual(A, x, b, Ax, r);
-            rep.final_residual = krylov::sum_mag(r) / norm;
+            rep.final_residual = krylov::sum_mag(A, r) / norm;
             rep.iterations = 1;
         }
         rep.converged = krylov::converged(controls_, rep.initial_residual, rep.final_residual, rep.iterations) || rep.iterations == 1;

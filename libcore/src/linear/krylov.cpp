@@ -11,10 +11,11 @@ namespace {
 constexpr scalar small = 1e-20;    // OpenFOAM's solverPerformance::small_
 constexpr scalar vsmall = 1e-300;  // below this a scalar product means breakdown
 
-scalar dot(std::span<const scalar> a, std::span<const scalar> b) {
+/// a . b over every process of A's system.
+scalar dot(const CsrMatrix& A, std::span<const scalar> a, std::span<const scalar> b) {
     scalar s = 0;
     for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
-    return s;
+    return A.comm().sum(s);
 }
 
 bool iterate_again(const SolverControls& c, const SolveReport& rep) {
@@ -29,10 +30,10 @@ bool converged(const SolverControls& c, scalar initial, scalar current, label it
     return current < c.tolerance || (c.rel_tol > small && current < c.rel_tol * initial);
 }
 
-scalar sum_mag(std::span<const scalar> v) {
+scalar sum_mag(const CsrMatrix& A, std::span<const scalar> v) {
     scalar s = 0;
     for (scalar x : v) s += std::abs(x);
-    return s;
+    return A.comm().sum(s);
 }
 
 void residual(const CsrMatrix& A, std::span<const scalar> x, std::span<const scalar> b, std::span<scalar> Ax, std::span<scalar> r) {
@@ -44,7 +45,7 @@ Start start(const CsrMatrix& A, std::span<const scalar> x, std::span<const scala
             std::span<scalar> Ax, std::span<scalar> r) {
     residual(A, x, b, Ax, r);
     const scalar norm = normalisation_factor(A, x, b, Ax);
-    SolveReport rep{std::move(name), c.field, sum_mag(r) / norm, 0, 0, false, {}};
+    SolveReport rep{std::move(name), c.field, sum_mag(A, r) / norm, 0, 0, false, {}};
     rep.final_residual = rep.initial_residual;
     return {std::move(rep), norm};
 }
@@ -60,14 +61,14 @@ SolveReport pcg(const CsrMatrix& A, std::span<scalar> x, std::span<const scalar>
         do {
             const scalar wArA_old = wArA;
             M.precondition(rA, wA);
-            wArA = dot(wA, rA);
+            wArA = dot(A, wA, rA);
             if (rep.iterations == 0) {
                 pA = wA;
             } else {
                 const scalar beta = wArA / wArA_old;
                 for (std::size_t i = 0; i < n; ++i) pA[i] = wA[i] + beta * pA[i];
             }
-            const scalar wApA = A.multiply_dot(pA, wA);
+            const scalar wApA = A.comm().sum(A.multiply_dot(pA, wA));
             if (std::abs(wApA) / norm < vsmall) break;
             const scalar alpha = wArA / wApA;
             scalar sum_r = 0;
@@ -76,7 +77,7 @@ SolveReport pcg(const CsrMatrix& A, std::span<scalar> x, std::span<const scalar>
                 rA[i] -= alpha * wA[i];
                 sum_r += std::abs(rA[i]);
             }
-            rep.final_residual = sum_r / norm;
+            rep.final_residual = A.comm().sum(sum_r) / norm;
             ++rep.iterations;
         } while (iterate_again(c, rep));
     }
@@ -95,7 +96,7 @@ SolveReport pbicgstab(const CsrMatrix& A, std::span<scalar> x, std::span<const s
         scalar rA0rA = 0, alpha = 0, omega = 0;
         do {
             const scalar rA0rA_old = rA0rA;
-            rA0rA = dot(rA0, rA);
+            rA0rA = dot(A, rA0, rA);
             if (std::abs(rA0rA) < vsmall) break;
             if (rep.iterations == 0) {
                 pA = rA;
@@ -106,9 +107,9 @@ SolveReport pbicgstab(const CsrMatrix& A, std::span<scalar> x, std::span<const s
             }
             M.precondition(pA, yA);
             A.multiply(yA, AyA);
-            alpha = rA0rA / dot(rA0, AyA);
+            alpha = rA0rA / dot(A, rA0, AyA);
             for (std::size_t i = 0; i < n; ++i) sA[i] = rA[i] - alpha * AyA[i];
-            rep.final_residual = sum_mag(sA) / norm;
+            rep.final_residual = sum_mag(A, sA) / norm;
             if (converged(c, rep.initial_residual, rep.final_residual, rep.iterations + 1)) {
                 for (std::size_t i = 0; i < n; ++i) x[i] += alpha * yA[i];
                 ++rep.iterations;
@@ -116,13 +117,13 @@ SolveReport pbicgstab(const CsrMatrix& A, std::span<scalar> x, std::span<const s
             }
             M.precondition(sA, zA);
             A.multiply(zA, tA);
-            const scalar tAtA = dot(tA, tA);
-            omega = dot(tA, sA) / tAtA;
+            const scalar tAtA = dot(A, tA, tA);
+            omega = dot(A, tA, sA) / tAtA;
             for (std::size_t i = 0; i < n; ++i) {
                 x[i] += alpha * yA[i] + omega * zA[i];
                 rA[i] = sA[i] - omega * tA[i];
             }
-            rep.final_residual = sum_mag(rA) / norm;
+            rep.final_residual = sum_mag(A, rA) / norm;
             ++rep.iterations;
         } while (iterate_again(c, rep));
     }

@@ -20,7 +20,8 @@ using PreconditionerSource = std::function<const Preconditioner&()>;
 /// OpenFOAM's test: r < tolerance, or r < relTol r0, never before minIter iterations.
 bool converged(const SolverControls& c, scalar initial, scalar current, label iterations);
 
-scalar sum_mag(std::span<const scalar> v);
+/// sum |v_i| over every process of A's system.
+scalar sum_mag(const CsrMatrix& A, std::span<const scalar> v);
 
 /// r = b - A x (Ax = A x on return)
 void residual(const CsrMatrix& A, std::span<const scalar> x, std::span<const scalar> b, std::span<scalar> Ax, std::span<scalar> r);

@@ -111,7 +111,7 @@ public:
                     if (gauss_seidel_) gauss_seidel(A, x, b, 1, symmetric);
                 }
                 krylov::residual(A, x, b, Ax, r);
-                rep.final_residual = krylov::sum_mag(r) / norm;
+                rep.final_residual = krylov::sum_mag(A, r) / norm;
                 rep.iterations += controls_.n_sweeps;
             } while ((rep.iterations < controls_.max_iter && !krylov::converged(controls_, rep.initial_residual, rep.final_residual, rep.iterations)) ||
                      rep.iterations < controls_.min_iter);
@@ -129,10 +129,12 @@ private:
 
 scalar normalisation_factor(const CsrMatrix& A, std::span<const scalar> x, std::span<const scalar> b, std::span<const scalar> Ax) {
     const std::vector<scalar> sum_a = A.row_sums();
-    const scalar mean = x.empty() ? 0 : std::accumulate(x.begin(), x.end(), 0.0) / static_cast<scalar>(x.size());
+    const Communicator& comm = A.comm();
+    const scalar n_total = comm.sum(static_cast<scalar>(x.size()));
+    const scalar mean = n_total > 0 ? comm.sum(std::accumulate(x.begin(), x.end(), 0.0)) / n_total : 0;
     scalar n = 0;
     for (std::size_t i = 0; i < x.size(); ++i) n += std::abs(Ax[i] - sum_a[i] * mean) + std::abs(b[i] - sum_a[i] * mean);
-    return n + small;
+    return comm.sum(n) + small;
 }
 
 void register_linear_solvers(LinearSolverRegistry& r) {

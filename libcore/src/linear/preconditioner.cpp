@@ -108,15 +108,26 @@ void gauss_seidel(const CsrMatrix& A, std::span<scalar> x, std::span<const scala
     // instead of dividing shortens that chain several-fold (the result differs only by rounding).
     std::vector<scalar> rD(n);
     for (std::size_t i = 0; i < n; ++i) rD[i] = 1.0 / v[diag[i]];
+    // Across processor interfaces the other side's values are those at the start of the sweep
+    // (OpenFOAM's Gauss-Seidel does the same): they move to the right-hand side.
+    const MatrixInterfaces* interfaces = A.interfaces();
+    std::vector<scalar> b_local;
+    const scalar* __restrict bp = b.data();
     // Columns are sorted, so the diagonal splits each row into its lower and upper part.
     auto relax_row = [&](std::size_t i) {
-        scalar s = b[i];
+        scalar s = bp[i];
         const label d = diag[i];
         for (label k = ro[i]; k < d; ++k) s -= v[k] * xp[col[k]];
         for (label k = d + 1; k < ro[i + 1]; ++k) s -= v[k] * xp[col[k]];
         xp[i] = s * rD[i];
     };
     for (label sweep = 0; sweep < n_sweeps; ++sweep) {
+        if (interfaces) {
+            b_local.assign(n, 0.0);
+            interfaces->add_multiply(x, b_local);
+            for (std::size_t i = 0; i < n; ++i) b_local[i] = b[i] - b_local[i];
+            bp = b_local.data();
+        }
         for (std::size_t i = 0; i < n; ++i) relax_row(i);
         if (symmetric)
             for (std::size_t i = n; i-- > 0;) relax_row(i);

@@ -44,6 +44,7 @@ Log::Log(std::ostream& out, bool terminal) : out_(out), terminal_(terminal) {}
 Log Log::standard() { return Log(std::cout, ::isatty(STDOUT_FILENO) == 1); }
 
 void Log::line(const std::string& text) {
+    if (quiet_) return;
     if (progress_shown_) {
         out_ << "\r\033[K";
         progress_shown_ = false;
@@ -52,7 +53,7 @@ void Log::line(const std::string& text) {
 }
 
 void Log::progress(double time, double start_time, double end_time, double wall_seconds) {
-    if (!terminal_) return;
+    if (!terminal_ || quiet_) return;
     out_ << "\r\033[K" << format_progress(time, start_time, end_time, wall_seconds) << std::flush;
     progress_shown_ = true;
 }

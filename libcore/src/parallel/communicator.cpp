@@ -25,48 +25,68 @@ void ensure_mpi() {
     (void)done;
 }
 
-Communicator::Communicator() {
+Communicator::Communicator(bool mpi) : mpi_(mpi) {
+    if (!mpi_) return;
     ensure_mpi();
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
 const Communicator& Communicator::world() {
-    static const Communicator w;
+    static const Communicator w(true);
     return w;
 }
 
+const Communicator& Communicator::self() {
+    static const Communicator s(false);
+    return s;
+}
+
 scalar Communicator::sum(scalar v) const {
+    if (!mpi_) return v;
     scalar r = 0;
     MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     return r;
 }
 
 long long Communicator::sum(long long v) const {
+    if (!mpi_) return v;
     long long r = 0;
     MPI_Allreduce(&v, &r, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
     return r;
 }
 
 scalar Communicator::max(scalar v) const {
+    if (!mpi_) return v;
     scalar r = 0;
     MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     return r;
 }
 
 scalar Communicator::min(scalar v) const {
+    if (!mpi_) return v;
     scalar r = 0;
     MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
     return r;
 }
 
+bool Communicator::any(bool v) const {
+    if (!mpi_) return v;
+    int in = v ? 1 : 0, r = 0;
+    MPI_Allreduce(&in, &r, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    return r != 0;
+}
+
 void Communicator::sum(std::span<scalar> v) const {
+    if (!mpi_) return;
     MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 }
 
 void Communicator::exchange(std::span<const int> neighbours, const std::vector<std::vector<scalar>>& send,
                             std::vector<std::vector<scalar>>& recv) const {
     FROUDE_REQUIRE(send.size() == neighbours.size() && recv.size() == neighbours.size(), "one send and one receive buffer per neighbour");
+    FROUDE_REQUIRE(mpi_ || neighbours.empty(), "a serial communicator has no neighbours");
+    if (neighbours.empty()) return;
     std::vector<MPI_Request> requests(2 * neighbours.size());
     constexpr int tag = 17;
     for (std::size_t i = 0; i < neighbours.size(); ++i) {
@@ -76,6 +96,13 @@ void Communicator::exchange(std::span<const int> neighbours, const std::vector<s
     MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
 }
 
-void Communicator::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }
+void Communicator::barrier() const {
+    if (mpi_) MPI_Barrier(MPI_COMM_WORLD);
+}
+
+void Communicator::abort(int code) const {
+    if (mpi_) MPI_Abort(MPI_COMM_WORLD, code);
+    std::exit(code);
+}
 
 }  // namespace froude

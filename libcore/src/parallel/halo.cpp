@@ -15,22 +15,27 @@ int extra_int(const Patch& p, const std::string& key) {
 }
 }  // namespace
 
+int processor_neighbour(const Patch& p, const Communicator& comm) {
+    const int me = extra_int(p, "myProcNo");
+    if (me != comm.rank()) {
+        throw_file_error("", "processor patch " + p.name + " belongs to processor " + std::to_string(me) + ", read by rank " + std::to_string(comm.rank()),
+                         "each rank reads its own processorN directory (run with -parallel under mpirun)");
+    }
+    const int other = extra_int(p, "neighbProcNo");
+    if (other < 0 || other >= comm.size()) {
+        throw_file_error("", "processor patch " + p.name + " faces processor " + std::to_string(other) + ", but the run has " +
+                                 std::to_string(comm.size()) + " rank(s)",
+                         "mpirun -np as many ranks as numberOfSubdomains, with -parallel");
+    }
+    return other;
+}
+
 Halo::Halo(const PolyMesh& mesh, const Communicator& comm) : mesh_(mesh), comm_(comm) {
     for (std::size_t i = 0; i < mesh.patches().size(); ++i) {
         const Patch& p = mesh.patches()[i];
         if (p.type != "processor") continue;
-        const int me = extra_int(p, "myProcNo");
-        if (me != comm.rank()) {
-            throw_file_error("", "processor patch " + p.name + " belongs to processor " + std::to_string(me) + ", read by rank " + std::to_string(comm.rank()),
-                             "each rank reads its own processorN directory");
-        }
-        const int other = extra_int(p, "neighbProcNo");
-        if (other < 0 || other >= comm.size()) {
-            throw_file_error("", "processor patch " + p.name + " faces processor " + std::to_string(other) + ", but the run has " + std::to_string(comm.size()) + " ranks",
-                             "mpirun -np as many ranks as numberOfSubdomains");
-        }
+        neighbours_.push_back(processor_neighbour(p, comm));
         patches_.push_back(static_cast<label>(i));
-        neighbours_.push_back(other);
     }
 }
 

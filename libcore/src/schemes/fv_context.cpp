@@ -8,8 +8,8 @@
 
 namespace froude {
 
-FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& time)
-    : mesh_(mesh), schemes_(fv_schemes), time_(time), pattern_(std::make_shared<CsrPattern>(mesh)) {
+FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& time, const Communicator& comm)
+    : mesh_(mesh), schemes_(fv_schemes), time_(time), comm_(comm), pattern_(std::make_shared<CsrPattern>(mesh)) {
     register_linear_solvers(linear_solvers_);
     register_interpolation_schemes(interp_scalar_);
     register_interpolation_schemes(interp_vector_);
@@ -41,6 +41,10 @@ FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& t
             for (int c = 0; c < 3; ++c) empty_dir[c] += std::abs(s[c]);
         }
     }
+    // Over every process: a part may hold no empty faces.
+    std::array<scalar, 3> dir_sum{empty_dir[0], empty_dir[1], empty_dir[2]};
+    comm_.sum(dir_sum);
+    for (int c = 0; c < 3; ++c) empty_dir[c] = dir_sum[static_cast<std::size_t>(c)];
     for (int c = 0; c < 3; ++c) total += empty_dir[c];
     if (total > 0) {
         for (int c = 0; c < 3; ++c) solution_directions_[static_cast<std::size_t>(c)] = empty_dir[c] / total <= 1e-6;

@@ -96,21 +96,33 @@ std::string CommandLine::help() const {
     return s;
 }
 
+namespace {
+void (*g_error_exit)(int) = nullptr;
+std::string g_error_prefix;
+
+int fail(const std::string& text, int code) {
+    std::cerr << g_error_prefix << text << "\n" << std::flush;
+    if (g_error_exit) g_error_exit(code);
+    return code;
+}
+}  // namespace
+
+void set_error_exit(void (*exit)(int code), std::string message_prefix) {
+    g_error_exit = exit;
+    g_error_prefix = std::move(message_prefix);
+}
+
 int run_tool(const std::function<int()>& body) {
     try {
         return body();
     } catch (const InputErrors& e) {
-        std::cerr << e.what() << "\n";
-        return 1;
+        return fail(e.what(), 1);
     } catch (const InputError& e) {
-        std::cerr << e.what() << "\n";
-        return 1;
+        return fail(e.what(), 1);
     } catch (const NumericalError& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return 2;
+        return fail(std::string("error: ") + e.what(), 2);
     } catch (const std::exception& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return 3;
+        return fail(std::string("error: ") + e.what(), 3);
     }
 }
 

@@ -1,14 +1,17 @@
 // Gradient schemes (see grad_scheme.hpp).
 //   Gauss <interp>        grad_P = sum_f S_f phi_f / V_P
 //   leastSquares          grad_P = sum_f w_f (phi_f' - phi_P) G_P^-1 d_f, G_P = sum_f d_f d_f / |d_f|^2,
-//                         w_f = 1/|d_f|^2, d_f to the neighbour centre (or the boundary face,
-//                         along its normal), empty directions removed (2-D)
+//                         w_f = 1/|d_f|^2, d_f to the neighbour centre (across processor patches
+//                         too; to the boundary face along its normal elsewhere), empty directions
+//                         removed (2-D)
 //   cellLimited <s> k     the gradient of <s> scaled (per component) so that extrapolation to every
 //                         face centre stays within the neighbours' range widened by (1/k - 1)
 //   cellMDLimited <s> k   as cellLimited, but only the component along each offending face's d is cut
 #include <algorithm>
 #include <cmath>
 
+#include "froude/core/bc/coupled.hpp"
+#include "froude/core/parallel/halo.hpp"
 #include "froude/core/schemes/fv_context.hpp"
 #include "froude/core/schemes/scheme_stream.hpp"
 #include "gauss_grad.hpp"
@@ -62,13 +65,25 @@ public:
             add(static_cast<std::size_t>(nei[f]), d);
         }
         boundary_d_.resize(static_cast<std::size_t>(mesh.n_faces()) - n_int);
+        // Processor patches: d to the cell across, as for internal faces.
+        const Halo halo(mesh, fv.comm());
+        const auto across = halo.exchange(C);
+        for (std::size_t k = 0; k < halo.patches().size(); ++k) {
+            const Patch& p = mesh.patches()[static_cast<std::size_t>(halo.patches()[k])];
+            for (std::size_t i = 0; i < static_cast<std::size_t>(p.size); ++i) {
+                const std::size_t f = static_cast<std::size_t>(p.start) + i;
+                boundary_d_[f - n_int] = across[k][i] - C[static_cast<std::size_t>(own[f])];
+            }
+        }
         for (const Patch& p : mesh.patches()) {
             if (FvContext::is_empty(p)) continue;
+            const bool coupled = p.type == "processor";
             for (auto f = static_cast<std::size_t>(p.start); f < static_cast<std::size_t>(p.start + p.size); ++f) {
-                const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
-                const Vec3 d = n * dot(n, mesh.face_centres()[f] - C[static_cast<std::size_t>(own[f])]);
-                boundary_d_[f - n_int] = d;
-                add(static_cast<std::size_t>(own[f]), d);
+                if (!coupled) {
+                    const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
+                    boundary_d_[f - n_int] = n * dot(n, mesh.face_centres()[f] - C[static_cast<std::size_t>(own[f])]);
+                }
+                add(static_cast<std::size_t>(own[f]), boundary_d_[f - n_int]);
             }
         }
         inv_dd_.resize(n_cells);
@@ -100,7 +115,9 @@ public:
         for (std::size_t p = 0; p < vf.n_patches(); ++p) {
             const Patch& patch = mesh.patches()[p];
             if (FvContext::is_empty(patch)) continue;
-            const auto bv = vf.boundary(p).values();
+            // Coupled patches: the values of the cells across (d reaches them).
+            const CoupledBoundary<T>* cb = vf.boundary(p).coupled();
+            const auto bv = cb ? cb->neighbour_values() : vf.boundary(p).values();
             for (std::size_t i = 0; i < bv.size(); ++i) {
                 const std::size_t f = static_cast<std::size_t>(patch.start) + i;
                 const auto P = static_cast<std::size_t>(own[f]);
@@ -155,7 +172,9 @@ public:
             for (std::size_t p = 0; p < vf.n_patches(); ++p) {
                 const Patch& patch = mesh.patches()[p];
                 if (FvContext::is_empty(patch)) continue;
-                const auto bv = vf.boundary(p).values();
+                // Coupled patches: the cells across, as for internal faces.
+                const CoupledBoundary<T>* cb = vf.boundary(p).coupled();
+                const auto bv = cb ? cb->neighbour_values() : vf.boundary(p).values();
                 for (std::size_t i = 0; i < bv.size(); ++i) widen(static_cast<std::size_t>(own[static_cast<std::size_t>(patch.start) + i]), component(bv[i], j));
             }
             for (std::size_t c = 0; c < n_cells; ++c) {

@@ -17,6 +17,14 @@ std::span<const scalar> require_flux(std::span<const scalar> flux, const TokenCu
 }  // namespace detail
 
 template <class T>
+std::vector<scalar> InterpolationScheme<T>::coupled_weights(const VolField<T>& vf, const CoupledBoundary<T>& bc) const {
+    InputErrorInfo info;
+    info.message = "the interpolation scheme of field " + vf.name() + " is not available across processor patch " + bc.patch().name + " yet";
+    info.hint = "in a parallel run use linear or upwind for " + vf.name() + " (the limited and corrected schemes need the gradient across processors)";
+    throw InputError(std::move(info));
+}
+
+template <class T>
 std::unique_ptr<InterpolationScheme<T>> make_interpolation(const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec) {
     const auto& r = fv.interpolation_registry<T>();
     const std::string name = read_scheme_name(spec, r.names(), r.what());
@@ -41,6 +49,15 @@ std::vector<T> interpolate(const VolField<T>& vf, const InterpolationScheme<T>& 
     for (std::size_t p = 0; p < vf.n_patches(); ++p) {
         const Patch& patch = mesh.patches()[p];
         if (FvContext::is_empty(patch)) continue;
+        if (const CoupledBoundary<T>* cb = vf.boundary(p).coupled()) {
+            const auto wc = scheme.coupled_weights(vf, *cb);
+            const auto N = cb->neighbour_values();
+            for (std::size_t i = 0; i < wc.size(); ++i) {
+                const std::size_t fi = static_cast<std::size_t>(patch.start) + i;
+                f[fi] = wc[i] * c[static_cast<std::size_t>(own[fi])] + (1 - wc[i]) * N[i];
+            }
+            continue;
+        }
         const auto v = vf.boundary(p).values();
         std::copy(v.begin(), v.end(), f.begin() + patch.start);
     }
@@ -55,6 +72,9 @@ void register_interpolation_schemes(InterpolationRegistry<T>& r) {
     detail::register_limited(r);
     detail::register_skew_corrected(r);
 }
+
+template class InterpolationScheme<scalar>;
+template class InterpolationScheme<Vec3>;
 
 #define FROUDE_INSTANTIATE(T)                                                                                          \
     template std::unique_ptr<InterpolationScheme<T>> make_interpolation<T>(const FvContext&, std::span<const scalar>, TokenCursor&); \

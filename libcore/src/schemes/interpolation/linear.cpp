@@ -14,6 +14,9 @@ public:
         const auto w = fv_.mesh().weights();
         return {w.begin(), w.end()};
     }
+    std::vector<scalar> coupled_weights(const VolField<T>&, const CoupledBoundary<T>& bc) const override {
+        return {bc.weights().begin(), bc.weights().end()};
+    }
 
 private:
     const FvContext& fv_;

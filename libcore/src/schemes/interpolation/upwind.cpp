@@ -15,6 +15,12 @@ public:
         for (std::size_t f = 0; f < w.size(); ++f) w[f] = flux_[f] >= 0 ? 1.0 : 0.0;
         return w;
     }
+    std::vector<scalar> coupled_weights(const VolField<T>&, const CoupledBoundary<T>& bc) const override {
+        std::vector<scalar> w(bc.size());
+        const auto start = static_cast<std::size_t>(bc.patch().start);
+        for (std::size_t i = 0; i < w.size(); ++i) w[i] = flux_[start + i] >= 0 ? 1.0 : 0.0;
+        return w;
+    }
 
 private:
     std::span<const scalar> flux_;

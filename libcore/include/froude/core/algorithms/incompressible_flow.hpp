@@ -74,7 +74,8 @@ private:
     VolField<scalar> p_;
     SurfaceField<scalar> phi_;
     scalar nu_ = 0;
-    label p_ref_cell_ = -1;
+    bool p_fixed_level_ = false;  ///< some condition on some process fixes p's level
+    label p_ref_cell_ = -1;       ///< this process's cell holding pRefValue, or -1
     scalar p_ref_value_ = 0;
     scalar cumulative_cont_err_ = 0;
     StepResidualHistory step_residuals_;

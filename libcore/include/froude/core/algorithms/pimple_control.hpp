@@ -8,10 +8,12 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "froude/core/io/dictionary.hpp"
 #include "froude/core/mesh/poly_mesh.hpp"
+#include "froude/core/parallel/communicator.hpp"
 
 namespace froude {
 
@@ -34,9 +36,14 @@ public:
     bool momentum_predictor() const { return momentum_predictor_; }
     bool consistent() const { return consistent_; }
 
-    /// The pressure reference cell and value; InputError naming the dictionary when the pressure
-    /// level is free (`needed`) and neither pRefCell nor pRefPoint is given.
-    std::pair<label, scalar> pressure_reference(bool needed) const;
+    /// The pressure reference cell (of this process's mesh; -1 on the processes without it) and
+    /// value; InputError naming the dictionary when the pressure level is free (`needed`) and
+    /// neither pRefCell nor pRefPoint is given. pRefCell numbers the cells of the whole mesh:
+    /// `global_cells` maps this process's cells to them (decomposePar's cellProcAddressing; empty
+    /// in a serial run), so a parallel run takes the same cell as a serial one (OpenFOAM takes the
+    /// master's local cell). pRefPoint picks the nearest cell centre over all processes.
+    std::pair<label, scalar> pressure_reference(bool needed, const Communicator& comm = Communicator::self(),
+                                                std::span<const label> global_cells = {}) const;
 
     /// SIMPLE's residualControl: true when every field it lists (exact names or patterns) that
     /// was solved has an initial residual below its tolerance. False without residualControl.

@@ -4,7 +4,8 @@
 //     face value  = value_internal * (owner cell value) + value_boundary
 //     face snGrad = gradient_internal * (owner cell value) + gradient_boundary
 // component by component. It gets time and fluxes through its update context, never from a
-// global registry. Coupled interfaces (processor, cyclic, overset) are a separate mechanism.
+// global registry. Coupled patches (processor; later cyclic, overset) derive from CoupledBoundary
+// (coupled.hpp), where the boundary coefficients multiply the cell value on the other side.
 #include <memory>
 #include <span>
 #include <string>
@@ -18,6 +19,8 @@ namespace froude {
 
 template <class T>
 class VolField;
+template <class T>
+class CoupledBoundary;
 
 /// What a boundary condition may look at when it updates.
 struct BcContext {
@@ -65,6 +68,9 @@ public:
     /// False if the face values must not be overwritten by a derived field (OpenFOAM's
     /// assignable(): fixed-value and mixed conditions); HbyA takes U's values there.
     virtual bool assignable() const { return !fixes_value(); }
+
+    /// The coupled view of this condition (processor patches), or null for an ordinary boundary.
+    virtual const CoupledBoundary<T>* coupled() const { return nullptr; }
 
     /// Drops the cached patch geometry (normals, deltaCoeffs); call after the mesh has moved.
     void geometry_changed();

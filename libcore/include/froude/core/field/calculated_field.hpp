@@ -1,5 +1,6 @@
 #pragma once
-// Derived fields (1/A, HbyA, ...): boundary conditions of type `calculated` whose values the code
+// Derived fields (1/A, HbyA, ...): boundary conditions of type `calculated` (`processor` on processor
+// patches, exchanged on construction) whose values the code
 // sets, initially the owner cells' values (OpenFOAM's extrapolatedCalculated); empty patches stay
 // empty.
 #include "froude/core/field/vol_field.hpp"

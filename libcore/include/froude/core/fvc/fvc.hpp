@@ -32,7 +32,9 @@ std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::st
 
 /// The explicit non-orthogonal part of `scheme`'s snGrad on every internal face,
 /// k . (grad vf)_f (gradient by gradSchemes' `grad(<name>)`, linearly interpolated), limited to
-/// psi/(1-psi) of the uncorrected part for `limited psi`; `delta_coeffs` are the scheme's.
+/// psi/(1-psi) of the uncorrected part for `limited psi`; `delta_coeffs` are the scheme's. When vf
+/// has coupled (processor) patches the result covers every face: their faces get the same
+/// correction with the gradient across them, other boundary faces zero.
 template <class T>
 std::vector<T> sn_grad_correction(const FvContext& fv, const VolField<T>& vf, const SnGradScheme& scheme,
                                   std::span<const scalar> delta_coeffs);

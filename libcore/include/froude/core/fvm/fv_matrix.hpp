@@ -3,8 +3,11 @@
 // CSR pattern, a source per cell, and per boundary face the two coefficients of OpenFOAM's form
 //     diagonal += internal_coeffs   (multiplies the owner cell's value)
 //     source   += boundary_coeffs
-// so that the equation reads  A psi = source. The coefficients are scalars even for a vector
-// field (one matrix, solved component by component); boundary coefficients are per component.
+// so that the equation reads  A psi = source. On coupled (processor) patches the boundary
+// coefficients multiply the cell across the face instead (OpenFOAM's coupled form): solve() hands
+// them to the linear solver as matrix interfaces; H() and flux() take those cells' values from the
+// patch. The coefficients are scalars even for a vector field (one matrix, solved component by
+// component); boundary coefficients are per component.
 // fvm:: operators return FvMatrix by value and combine with +, -, == (a field per unit volume
 // on the right). Holds its field and discretisation by reference: both must outlive it.
 #include <string>
@@ -58,15 +61,15 @@ public:
     std::vector<scalar> A() const;
     /// OpenFOAM's H(): (source - off-diagonal part applied to psi) per volume.
     std::vector<T> H() const;
-    /// OpenFOAM's H1(): minus the off-diagonal row sum per volume (SIMPLEC's neighbour sum;
-    /// no coupled patches yet, so no boundary part).
+    /// OpenFOAM's H1(): minus the off-diagonal row sum per volume (SIMPLEC's neighbour sum; on
+    /// coupled patches the component average of the coefficient across counts as off-diagonal).
     std::vector<scalar> H1() const;
     /// The face flux of the equation's operator applied to psi (OpenFOAM's fvMatrix::flux), on all
     /// faces; for a pressure equation this is the pressure-gradient part of the face flux.
     std::vector<T> flux() const;
     /// Keeps the explicit correction flux of a laplacian (internal faces), added by flux().
     void set_face_flux_correction(std::vector<T> c) { face_flux_correction_ = std::move(c); }
-    /// True if no boundary condition fixes the field's level (a pure-Neumann problem).
+    /// True if no boundary condition fixes the field's level (a pure-Neumann problem), on any process.
     bool needs_reference() const;
 
 private:
@@ -75,7 +78,7 @@ private:
     CsrMatrix A_;
     std::vector<T> source_;
     std::vector<std::vector<T>> internal_, boundary_;
-    std::vector<T> face_flux_correction_;  ///< explicit non-orthogonal correction flux (internal faces), if any
+    std::vector<T> face_flux_correction_;  ///< explicit non-orthogonal correction flux (internal faces, or all with coupled patches), if any
 };
 
 template <class T>

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "froude/core/linear/matrix_interfaces.hpp"
 #include "froude/core/mesh/poly_mesh.hpp"
 
 namespace froude {
@@ -32,7 +33,9 @@ private:
     std::vector<label> row_offsets_, columns_, diagonal_, face_upper_, face_lower_, face_owner_, face_neighbour_;
 };
 
-/// A square CSR matrix on a shared pattern.
+/// A square CSR matrix on a shared pattern: this process's rows of the system, and (in a parallel
+/// run) the interfaces coupling them to other processes' rows. The products below include the
+/// interfaces; `comm()` is what solvers reduce their norms and scalar products over.
 class CsrMatrix {
 public:
     explicit CsrMatrix(std::shared_ptr<const CsrPattern> pattern);
@@ -45,9 +48,15 @@ public:
     scalar& diag(label i) { return values_[static_cast<std::size_t>(pattern_->diagonal()[static_cast<std::size_t>(i)])]; }
     scalar diag(label i) const { return values_[static_cast<std::size_t>(pattern_->diagonal()[static_cast<std::size_t>(i)])]; }
 
+    /// Couples the rows to other processes (kept by reference: `interfaces` must outlive its use
+    /// here; null for none). Without interfaces the matrix is serial (comm() is self()).
+    void set_interfaces(const MatrixInterfaces* interfaces) { interfaces_ = interfaces; }
+    const MatrixInterfaces* interfaces() const { return interfaces_; }
+    const Communicator& comm() const { return interfaces_ ? interfaces_->comm() : Communicator::self(); }
+
     /// y = A x
     void multiply(std::span<const scalar> x, std::span<scalar> y) const;
-    /// y = A x, returning x . y (one pass over memory, as CG needs both).
+    /// y = A x, returning x . y over this process's rows (one pass over memory, as CG needs both).
     scalar multiply_dot(std::span<const scalar> x, std::span<scalar> y) const;
     /// Row sums of A (OpenFOAM's sumA).
     std::vector<scalar> row_sums() const;
@@ -57,6 +66,7 @@ public:
 private:
     std::shared_ptr<const CsrPattern> pattern_;
     std::vector<scalar> values_;
+    const MatrixInterfaces* interfaces_ = nullptr;
 };
 
 }  // namespace froude

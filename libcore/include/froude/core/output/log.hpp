@@ -48,12 +48,16 @@ public:
     /// Ends the progress line so that later output starts on a fresh line.
     void finish_progress();
     bool is_terminal() const { return terminal_; }
+    /// Prints nothing from now on (the processes other than the master of a parallel run).
+    void silence() { quiet_ = true; }
+    bool silent() const { return quiet_; }
 
 private:
     std::ostream& out_;
     bool terminal_;
     int precision_ = 6;
     bool progress_shown_ = false;
+    bool quiet_ = false;
 };
 
 }  // namespace froude

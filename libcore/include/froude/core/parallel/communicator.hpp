@@ -1,8 +1,8 @@
 #pragma once
 // The processes of a run and what they say to each other: rank, size, global reductions and the
-// exchange of buffers with neighbouring ranks. Under mpirun this is MPI_COMM_WORLD; a serial run
-// is one process and never starts MPI unless something else (hypre) needs it. MPI stays private
-// to libcore: this header is the whole interface.
+// exchange of buffers with neighbouring ranks. Under `mpirun ... -parallel` this is MPI_COMM_WORLD;
+// a serial run uses self(): one process, every reduction the identity, MPI never started for it
+// (hypre may start it for itself). MPI stays private to libcore: this header is the whole interface.
 #include <span>
 #include <vector>
 
@@ -18,15 +18,20 @@ class Communicator {
 public:
     /// All processes of the run (starts MPI).
     static const Communicator& world();
+    /// This process alone, without MPI: what a serial run's operators reduce over.
+    static const Communicator& self();
 
     int rank() const { return rank_; }
     int size() const { return size_; }
     bool master() const { return rank_ == 0; }
+    bool parallel() const { return mpi_; }
 
     scalar sum(scalar v) const;
     long long sum(long long v) const;
     scalar max(scalar v) const;
     scalar min(scalar v) const;
+    /// True if `v` is true on any process.
+    bool any(bool v) const;
     /// Element-wise sum over the processes, in place.
     void sum(std::span<scalar> v) const;
 
@@ -36,8 +41,12 @@ public:
 
     void barrier() const;
 
+    /// Ends every process of the run with exit status `code` (after this rank has reported why).
+    [[noreturn]] void abort(int code) const;
+
 private:
-    Communicator();
+    explicit Communicator(bool mpi);
+    bool mpi_ = false;
     int rank_ = 0, size_ = 1;
 };
 

@@ -11,6 +11,10 @@
 
 namespace froude {
 
+/// The rank across processor patch `p` (its neighbProcNo); InputError if the patch does not
+/// belong to this rank of `comm` or faces a rank the run does not have.
+int processor_neighbour(const Patch& p, const Communicator& comm);
+
 class Halo {
 public:
     /// InputError if a processor patch's myProcNo is not this rank (the mesh of another processor).

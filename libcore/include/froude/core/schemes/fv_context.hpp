@@ -7,7 +7,8 @@
 //     non-orthogonal correction vectors k = n - d / max(n . d, 0.05 |d|)   (OpenFOAM's),
 //     skew correction vectors C_f - C_i, C_i = w C_P + (1 - w) C_N where the line P-N crosses the
 //     face (w the linear weight).
-// Holds the mesh, dictionary and time by reference: they must outlive it.
+// In a parallel run the mesh is this process's part and `comm` the run's processes: operators
+// reduce over it. Holds the mesh, dictionary, time and communicator by reference: they must outlive it.
 #include <array>
 #include <map>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "froude/core/io/time.hpp"
 #include "froude/core/linear/csr_matrix.hpp"
 #include "froude/core/linear/linear_solver.hpp"
+#include "froude/core/parallel/communicator.hpp"
 #include "froude/core/schemes/ddt/ddt_scheme.hpp"
 #include "froude/core/schemes/fv_schemes.hpp"
 #include "froude/core/schemes/grad/grad_scheme.hpp"
@@ -25,13 +27,14 @@ namespace froude {
 
 class FvContext {
 public:
-    FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& time);
+    FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& time, const Communicator& comm = Communicator::self());
     FvContext(const FvContext&) = delete;
     FvContext& operator=(const FvContext&) = delete;
 
     const PolyMesh& mesh() const { return mesh_; }
     const FvSchemes& schemes() const { return schemes_; }
     const Time& time() const { return time_; }
+    const Communicator& comm() const { return comm_; }
     const std::shared_ptr<const CsrPattern>& pattern() const { return pattern_; }
     const LinearSolverRegistry& linear_solvers() const { return linear_solvers_; }
     /// The linear solver for field `psi` with these controls, kept between solves so that set-up
@@ -77,6 +80,7 @@ private:
     const PolyMesh& mesh_;
     FvSchemes schemes_;
     const Time& time_;
+    const Communicator& comm_;
     std::shared_ptr<const CsrPattern> pattern_;
     LinearSolverRegistry linear_solvers_{"linear solver"};
     InterpolationRegistry<scalar> interp_scalar_{"interpolation scheme"};

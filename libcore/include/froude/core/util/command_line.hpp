@@ -43,4 +43,8 @@ private:
 /// process exit code (0 success, 1 input error, 2 numerical error, 3 other failure).
 int run_tool(const std::function<int()>& body);
 
+/// How run_tool ends after printing an error. A parallel run installs one that stops every
+/// process (the others would wait forever for the failed one), and a prefix naming the rank.
+void set_error_exit(void (*exit)(int code), std::string message_prefix);
+
 }  // namespace froude

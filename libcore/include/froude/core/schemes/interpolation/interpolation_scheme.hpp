@@ -2,12 +2,14 @@
 // Face interpolation (OpenFOAM's surfaceInterpolationScheme): the value on an internal face is
 //     phi_f = w phi_P + (1 - w) phi_N  (+ an explicit correction for corrected schemes),
 // P the owner, N the neighbour; upwind-biased schemes take the face flux to choose the upwind
-// cell. Boundary faces take the boundary condition's values. The weights go into implicit
-// matrices (fvm::div), the correction into their source.
+// cell. Boundary faces take the boundary condition's values, except on coupled (processor)
+// patches, whose faces are interpolated as internal faces with the cell across them. The weights
+// go into implicit matrices (fvm::div), the correction into their source.
 #include <memory>
 #include <span>
 #include <vector>
 
+#include "froude/core/bc/coupled.hpp"
 #include "froude/core/field/vol_field.hpp"
 #include "froude/core/io/token_cursor.hpp"
 #include "froude/core/util/registry.hpp"
@@ -25,7 +27,13 @@ public:
     virtual bool corrected() const { return false; }
     /// Explicit correction of every internal face value (empty unless corrected()).
     virtual std::vector<T> correction(const VolField<T>&) const { return {}; }
+    /// Owner weights on the faces of a coupled patch. Schemes that have none yet (the limited and
+    /// corrected ones need the gradient across the patch) throw an InputError naming the patch.
+    virtual std::vector<scalar> coupled_weights(const VolField<T>& vf, const CoupledBoundary<T>& bc) const;
 };
+
+extern template class InterpolationScheme<scalar>;
+extern template class InterpolationScheme<Vec3>;
 
 /// Factory arguments: the discretisation, the face flux (empty for schemes that need none; all
 /// faces), the rest of the scheme specification after its name.
@@ -37,8 +45,8 @@ using InterpolationRegistry = Registry<InterpolationScheme<T>, const FvContext&,
 template <class T>
 std::unique_ptr<InterpolationScheme<T>> make_interpolation(const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec);
 
-/// Face values of `vf` on every face: interpolated on internal faces, the BC's values on
-/// boundary faces (zero on empty patches).
+/// Face values of `vf` on every face: interpolated on internal and coupled faces, the BC's values on
+/// other boundary faces (zero on empty patches).
 template <class T>
 std::vector<T> interpolate(const VolField<T>& vf, const InterpolationScheme<T>& scheme);
 

@@ -1,4 +1,4 @@
-#include "froude/core/parallel/field_decomposition.hpp"
+#include "froude/core/field/field_decomposition.hpp"
 
 #include <charconv>
 #include <optional>
