@@ -17,7 +17,7 @@ gtest_discover_tests(test_core_amg DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "fast"
 # MPI tests: one executable run by mpirun on 2 and 3 ranks (3 on a 2-core machine oversubscribes;
 # as root OpenMPI needs its permission flags). Leak detection off as for the AMG tests.
 find_program(FROUDE_MPIRUN NAMES mpirun)
-add_executable(test_core_mpi core_mpi/test_halo.cpp)
+add_executable(test_core_mpi core_mpi/test_halo.cpp core_mpi/test_parallel_fv.cpp)
 target_link_libraries(test_core_mpi PRIVATE froude::core GTest::gtest_main froude_warnings)
 if(FROUDE_MPIRUN)
     foreach(np 2 3)

@@ -77,3 +77,8 @@ endforeach()
 add_test(NAME validation_decompose_cavity
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/decompose/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/decompose)
 set_tests_properties(validation_decompose_cavity PROPERTIES LABELS "validation" TIMEOUT 300)
+
+# flow -parallel on 2, 3 and 4 ranks against the serial cavity (1e-8), parallel restart, bad input.
+add_test(NAME validation_parallel_cavity
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/parallel)
+set_tests_properties(validation_parallel_cavity PROPERTIES LABELS "validation" TIMEOUT 600)

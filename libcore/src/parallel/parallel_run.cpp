@@ -15,8 +15,11 @@ const Communicator& start_parallel(RunContext& run) {
     const Communicator& comm = Communicator::world();
     set_error_exit([](int code) { Communicator::world().abort(code); }, comm.size() > 1 ? "[rank " + std::to_string(comm.rank()) + "] " : "");
     if (!comm.master()) run.log().silence();
+    run.log().hide_progress();  // mpirun's output is not the user's terminal
     Case& cs = run.case_dir();
-    const Entry& n = cs.dict("system/decomposeParDict").at("numberOfSubdomains");
+    const Dict& decompose = cs.dict("system/decomposeParDict");
+    decompose.mark_all_read();  // the method is decomposePar's business
+    const Entry& n = decompose.at("numberOfSubdomains");
     if (n.get<label>() != comm.size()) {
         n.fail("numberOfSubdomains is " + std::to_string(n.get<label>()) + " but the run has " + std::to_string(comm.size()) + " MPI rank(s)",
                "mpirun -np " + std::to_string(n.get<label>()) + " (or decomposePar again for " + std::to_string(comm.size()) + ")");

@@ -101,7 +101,7 @@ void (*g_error_exit)(int) = nullptr;
 std::string g_error_prefix;
 
 int fail(const std::string& text, int code) {
-    std::cerr << g_error_prefix << text << "\n" << std::flush;
+    std::cerr << (g_error_prefix + text + "\n") << std::flush;  // one write: ranks' messages do not interleave
     if (g_error_exit) g_error_exit(code);
     return code;
 }

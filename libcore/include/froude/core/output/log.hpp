@@ -48,6 +48,8 @@ public:
     /// Ends the progress line so that later output starts on a fresh line.
     void finish_progress();
     bool is_terminal() const { return terminal_; }
+    /// No progress line from now on (plain lines only).
+    void hide_progress() { terminal_ = false; }
     /// Prints nothing from now on (the processes other than the master of a parallel run).
     void silence() { quiet_ = true; }
     bool silent() const { return quiet_; }

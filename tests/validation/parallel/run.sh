@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# Validation: `froude flow -parallel` reproduces the serial cavity.
+#  1. The cavity tutorial (PISO, PCG/DIC for p, symGaussSeidel for U) with tolerances tightened to
+#     1e-13 runs serially and, after decomposePar, under mpirun on 2 ranks (simple 2 1 1),
+#     3 ranks (hierarchical 3 1 1) and 4 ranks (simple 2 2 1: a cell touching three other
+#     processors); reconstructPar's fields at t = 0.5 equal the serial ones to 1e-8 of max |U|,
+#     max |p|. The two runs solve the same equations; only the preconditioner's blocks differ, so
+#     the difference is the solvers' convergence, far below the tolerance.
+#  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5.
+#  3. Bad input: rank count not matching numberOfSubdomains; a processor directory missing.
+#   run.sh <froude command> <scratch dir>
+set -euo pipefail
+froude=$1 work=$2
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../../.." && pwd)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+mpirun=(mpirun --oversubscribe)
+rm -rf "$work"
+mkdir -p "$work"
+status=0
+
+serial=$work/serial
+cp -r "$root/tutorials/cavity" "$serial"
+sed -i -e 's/^\(\s*tolerance\s\+\).*;/\11e-13;/' -e 's/^\(\s*relTol\s\+\).*;/\10;/' -e 's/^\(\s*solver\s\+PCG;\)/\1\n        maxIter         2000;/' "$serial/system/fvSolution"
+sed -i -e 's/^\(writePrecision\s\+\).*;/\117;/' "$serial/system/controlDict"
+"$froude" blockMesh -case "$serial" > "$serial/log.blockMesh"
+"$froude" flow -case "$serial" > "$serial/log.flow"
+
+decompose_dict() {  # <n> <method> <n1 n2 n3>
+    cat <<DICT
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains $1;
+method $2;
+${2}Coeffs { n ($3); delta 0.001; order xyz; }
+DICT
+}
+
+run_parallel() {  # <name> <n> <method> <n1 n2 n3>
+    local c=$work/$1
+    rm -rf "$c"
+    mkdir -p "$c"
+    cp -r "$serial/system" "$serial/constant" "$serial/0" "$c/"
+    decompose_dict "$2" "$3" "$4" > "$c/system/decomposeParDict"
+    "$froude" decomposePar -case "$c" > "$c/log.decomposePar"
+    "${mpirun[@]}" -np "$2" "$froude" flow -case "$c" -parallel > "$c/log.flow" 2>&1 || { echo "FAIL: $1: the parallel run failed"; cat "$c/log.flow"; return 1; }
+    "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
+}
+
+for spec in "np2:2:simple:2 1 1" "np3:3:hierarchical:3 1 1" "np4:4:simple:2 2 1"; do
+    IFS=: read -r name n method split <<< "$spec"
+    if run_parallel "$name" "$n" "$method" "$split"; then
+        python3 "$here/compare_fields.py" "$work/$name" "$serial" 0.5 1e-8 U p || status=1
+        # Same time steps, and the log is rank 0's alone (one End line).
+        if [ "$(grep -c '^Time = ' "$work/$name/log.flow")" != "$(grep -c '^Time = ' "$serial/log.flow")" ] ||
+           [ "$(grep -c '^End' "$work/$name/log.flow")" != 1 ]; then
+            echo "FAIL: $name: the log does not have the serial run's time steps once"; status=1
+        fi
+    else
+        status=1
+    fi
+done
+
+# Restart: stop at 0.25 (endTime), continue to 0.5 from the written time; the fields equal the
+# uninterrupted run's (exactly: the restart state is full precision).
+c=$work/restart
+rm -rf "$c"
+mkdir -p "$c"
+cp -r "$serial/system" "$serial/constant" "$serial/0" "$c/"
+decompose_dict 2 simple "2 1 1" > "$c/system/decomposeParDict"
+"$froude" decomposePar -case "$c" > "$c/log.decomposePar"
+sed -i -e 's/^\(endTime\s\+\).*;/\10.25;/' "$c/system/controlDict"
+"${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$c/log.flow1" 2>&1
+sed -i -e 's/^\(endTime\s\+\).*;/\10.5;/' -e 's/^\(startFrom\s\+\).*;/\1latestTime;/' "$c/system/controlDict"
+"${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$c/log.flow2" 2>&1
+"$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
+python3 "$here/compare_fields.py" "$c" "$work/np2" 0.5 0 U p || status=1
+
+# Bad input.
+c=$work/np2
+if "${mpirun[@]}" -np 3 "$froude" flow -case "$c" -parallel > "$work/log.ranks" 2>&1; then
+    echo "FAIL: 3 ranks on a 2-processor decomposition did not stop"; status=1
+elif ! grep -q "numberOfSubdomains is 2 but the run has 3 MPI rank" "$work/log.ranks"; then
+    echo "FAIL: the rank-count error does not say why:"; cat "$work/log.ranks"; status=1
+fi
+mv "$c/processor1" "$c/moved"
+if "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$work/log.missing" 2>&1; then
+    echo "FAIL: a missing processor directory did not stop the run"; status=1
+elif ! grep -q "processor1: processor directory missing" "$work/log.missing"; then
+    echo "FAIL: the missing-directory error does not name it:"; cat "$work/log.missing"; status=1
+fi
+mv "$c/moved" "$c/processor1"
+exit $status
