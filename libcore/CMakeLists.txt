@@ -11,9 +11,10 @@ if(FROUDE_LABEL64)
     target_compile_definitions(froude_core PUBLIC FROUDE_LABEL64)
 endif()
 target_compile_definitions(froude_core PRIVATE FROUDE_SOURCE_ETC="${PROJECT_SOURCE_DIR}/etc")
-# HDF5, zlib, hypre, MPI and SuiteSparse stay private: they never appear in public headers.
-target_include_directories(froude_core SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS} ${HYPRE_INCLUDE_DIR} ${SUITESPARSE_INCLUDE_DIR})
+# HDF5, zlib, hypre, MPI, SuiteSparse, scotch and METIS stay private: they never appear in public headers.
+target_include_directories(froude_core SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS} ${HYPRE_INCLUDE_DIR} ${SUITESPARSE_INCLUDE_DIR}
+    ${SCOTCH_INCLUDE_DIR} ${METIS_INCLUDE_DIR})
 target_link_libraries(froude_core PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB MPI::MPI_C ${HYPRE_LIBRARY} ${CHOLMOD_LIBRARY}
-    ${UMFPACK_LIBRARY} froude_warnings)
+    ${UMFPACK_LIBRARY} ${SCOTCH_LIBRARY} ${SCOTCHERR_LIBRARY} ${METIS_LIBRARY} froude_warnings)
 install(TARGETS froude_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

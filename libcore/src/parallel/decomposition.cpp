@@ -7,6 +7,7 @@
 #include <string>
 
 #include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/parallel/graph_partition.hpp"
 #include "froude/core/util/error.hpp"
 
 namespace froude {
@@ -177,9 +178,11 @@ std::vector<label> decompose(const PolyMesh& mesh, const Dict& dict) {
         dict.at("numberOfSubdomains").fail("numberOfSubdomains " + std::to_string(n_subdomains) + " exceeds the " +
                                            std::to_string(mesh.n_cells()) + " cells of the mesh");
     }
-    const std::string method = dict.get_choice("method", {"simple", "hierarchical"});
+    const std::string method = dict.get_choice("method", {"simple", "hierarchical", "scotch", "metis"});
     const Dict* coeffs = dict.sub_or_null(method + "Coeffs");
     if (!coeffs) coeffs = dict.sub_or_null("coeffs");
+    if (method == "scotch") return scotch_partition(mesh, n_subdomains, coeffs);
+    if (method == "metis") return metis_partition(mesh, n_subdomains, coeffs);
     if (!coeffs) dict.at("method").fail("method " + method + " needs its coefficients", method + "Coeffs { n (nx ny nz); } (or coeffs)");
     const Cuts c = read_cuts(*coeffs, n_subdomains, method == "hierarchical");
     return method == "simple" ? simple(mesh, c) : hierarchical(mesh, c);

@@ -158,3 +158,51 @@ TEST(Decomposition, BadDictionariesNameTheKey) {
                   .find("exceeds the 8 cells"),
               std::string::npos);
 }
+
+namespace {
+
+/// Cells per processor and processor faces (internal faces between processors) of a partition.
+std::pair<std::vector<label>, label> partition_stats(const PolyMesh& mesh, const std::vector<label>& proc, label n) {
+    std::vector<label> count(static_cast<std::size_t>(n), 0);
+    for (label p : proc) ++count[static_cast<std::size_t>(p)];
+    label cut = 0;
+    for (label f = 0; f < mesh.n_internal_faces(); ++f) {
+        cut += proc[static_cast<std::size_t>(mesh.owner()[static_cast<std::size_t>(f)])] != proc[static_cast<std::size_t>(mesh.neighbour()[static_cast<std::size_t>(f)])];
+    }
+    return {count, cut};
+}
+
+}  // namespace
+
+TEST(Decomposition, ScotchAndMetisBalanceTheCellsWithASmallCut) {
+    const PolyMesh mesh = box(40, 20);  // 800 cells
+    for (const char* method : {"scotch", "metis"}) {
+        SCOPED_TRACE(method);
+        const Dict d = decompose_dict(std::string("numberOfSubdomains 4; method ") + method + ";");
+        const auto proc = decompose(mesh, d);
+        const auto [count, cut] = partition_stats(mesh, proc, 4);
+        for (label c : count) EXPECT_NEAR(c, 200, 200 * 0.05);  // within 5% of the mean
+        // The best cut of a 40 x 20 box into four equal parts is 60 faces (four strips, or 2 x 2
+        // blocks); a graph partitioner stays within 25% of it.
+        EXPECT_LE(cut, 75);
+        EXPECT_EQ(decompose(mesh, d), proc);  // repeatable
+        expect_consistent(mesh, proc, split_mesh(mesh, proc, 4));
+    }
+}
+
+TEST(Decomposition, ProcessorWeightsShareTheCellsInProportion) {
+    const PolyMesh mesh = box(40, 20);
+    for (const char* method : {"scotch", "metis"}) {
+        SCOPED_TRACE(method);
+        const auto proc = decompose(mesh, decompose_dict(std::string("numberOfSubdomains 2; method ") + method + "; " + method +
+                                                         "Coeffs { processorWeights (1 3); }"));
+        const auto [count, cut] = partition_stats(mesh, proc, 2);
+        EXPECT_NEAR(count[0], 200, 200 * 0.1);
+        EXPECT_NEAR(count[1], 600, 600 * 0.1);
+    }
+    EXPECT_NE(error_of([&] { decompose(mesh, decompose_dict("numberOfSubdomains 2; method scotch; scotchCoeffs { processorWeights (1 2 3); }")); })
+                  .find("processorWeights has 3 values for 2 subdomains"),
+              std::string::npos);
+    EXPECT_NE(error_of([&] { decompose(mesh, decompose_dict("numberOfSubdomains 2; method metis; metisCoeffs { method kway; }")); }).find("k-way"),
+              std::string::npos);
+}

@@ -2,8 +2,8 @@
 # Validation: `froude flow -parallel` reproduces the serial cavity.
 #  1. The cavity tutorial (PISO, PCG/DIC for p, symGaussSeidel for U) with tolerances tightened to
 #     1e-13 runs serially and, after decomposePar, under mpirun on 2 ranks (simple 2 1 1),
-#     3 ranks (hierarchical 3 1 1) and 4 ranks (simple 2 2 1: a cell touching three other
-#     processors); reconstructPar's fields at t = 0.5 equal the serial ones to 1e-8 of max |U|,
+#     3 ranks (hierarchical 3 1 1), 4 ranks (simple 2 2 1: a cell touching three other
+#     processors), 3 ranks by scotch and 2 by METIS (ragged interfaces); reconstructPar's fields at t = 0.5 equal the serial ones to 1e-8 of max |U|,
 #     max |p|. The two runs solve the same equations; only the preconditioner's blocks differ, so
 #     the difference is the solvers' convergence, far below the tolerance.
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5.
@@ -26,13 +26,13 @@ sed -i -e 's/^\(writePrecision\s\+\).*;/\117;/' "$serial/system/controlDict"
 "$froude" blockMesh -case "$serial" > "$serial/log.blockMesh"
 "$froude" flow -case "$serial" > "$serial/log.flow"
 
-decompose_dict() {  # <n> <method> <n1 n2 n3>
+decompose_dict() {  # <n> <method> [<n1 n2 n3>]
     cat <<DICT
 FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
 numberOfSubdomains $1;
 method $2;
-${2}Coeffs { n ($3); delta 0.001; order xyz; }
 DICT
+    if [ -n "${3:-}" ]; then echo "${2}Coeffs { n ($3); delta 0.001; order xyz; }"; fi
 }
 
 run_parallel() {  # <name> <n> <method> <n1 n2 n3>
@@ -46,7 +46,7 @@ run_parallel() {  # <name> <n> <method> <n1 n2 n3>
     "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
 }
 
-for spec in "np2:2:simple:2 1 1" "np3:3:hierarchical:3 1 1" "np4:4:simple:2 2 1"; do
+for spec in "np2:2:simple:2 1 1" "np3:3:hierarchical:3 1 1" "np4:4:simple:2 2 1" "np3scotch:3:scotch:" "np2metis:2:metis:"; do
     IFS=: read -r name n method split <<< "$spec"
     if run_parallel "$name" "$n" "$method" "$split"; then
         python3 "$here/compare_fields.py" "$work/$name" "$serial" 0.5 1e-8 U p || status=1

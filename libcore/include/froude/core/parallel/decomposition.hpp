@@ -10,7 +10,9 @@
 //                 independently; processor = ix + nx (iy + ny iz)
 //   hierarchical  n, delta, order (default xyz): cut along the first direction of `order`, each
 //                 group along the second, each part along the third
-// (scotch, metis and manual come with the partitioner libraries.)
+//   scotch, metis the cell graph partitioned by libscotch / METIS (graph_partition.hpp); their
+//                 coefficients are optional
+// (manual, a cell-to-processor file, is not available yet.)
 //
 // Sub-mesh layout (OpenFOAM's): cells in the whole mesh's order; internal faces in the whole
 // mesh's order; then every patch of the whole mesh (possibly with no faces); then one processor
