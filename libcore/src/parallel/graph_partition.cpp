@@ -74,16 +74,24 @@ std::vector<label> scotch_partition(const PolyMesh& mesh, label n_parts, const D
     }
     if (n_parts == 1) return part;
     CellGraph g = cell_graph(mesh);
-    SCOTCH_Graph graph;
+    SCOTCH_Graph graph, bound;
     SCOTCH_Strat strat;
     SCOTCH_Arch arch;
-    FROUDE_REQUIRE(SCOTCH_graphInit(&graph) == 0, "SCOTCH_graphInit failed");
+    SCOTCH_Context context;
+    FROUDE_REQUIRE(SCOTCH_graphInit(&graph) == 0 && SCOTCH_graphInit(&bound) == 0, "SCOTCH_graphInit failed");
     SCOTCH_stratInit(&strat);
     SCOTCH_archInit(&arch);
+    // Debian's scotch maps with threads: only a deterministic context with a fixed seed gives the
+    // same partition on every run.
+    SCOTCH_contextInit(&context);
+    SCOTCH_contextOptionSetNum(&context, SCOTCH_OPTIONNUMDETERMINISTIC, 1);
+    SCOTCH_contextOptionSetNum(&context, SCOTCH_OPTIONNUMRANDOMFIXEDSEED, 1);
     auto cleanup = [&] {
         SCOTCH_archExit(&arch);
         SCOTCH_stratExit(&strat);
+        SCOTCH_graphExit(&bound);
         SCOTCH_graphExit(&graph);
+        SCOTCH_contextExit(&context);
     };
     int status = SCOTCH_graphBuild(&graph, 0, static_cast<SCOTCH_Num>(n), g.offsets.data(), nullptr, nullptr, nullptr,
                                    static_cast<SCOTCH_Num>(g.adjacency.size()), g.adjacency.data(), nullptr);
@@ -105,9 +113,10 @@ std::vector<label> scotch_partition(const PolyMesh& mesh, label n_parts, const D
             status = SCOTCH_archCmpltw(&arch, static_cast<SCOTCH_Num>(n_parts), w.data());
         }
     }
+    if (status == 0) status = SCOTCH_contextBindGraph(&context, &graph, &bound);
     if (status == 0) {
-        SCOTCH_randomReset();  // the same partition on every run
-        status = SCOTCH_graphMap(&graph, &arch, &strat, part.data());
+        SCOTCH_contextRandomReset(&context);
+        status = SCOTCH_graphMap(&bound, &arch, &strat, part.data());
     }
     cleanup();
     FROUDE_REQUIRE(status == 0, "scotch failed to partition the cell graph (" + std::to_string(n) + " cells into " + std::to_string(n_parts) + ")");

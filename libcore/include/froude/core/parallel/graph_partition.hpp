@@ -2,7 +2,8 @@
 // Graph partitioning of a mesh's cells (the cell graph: cells joined by internal faces) with the
 // Debian libraries OpenFOAM's decomposePar uses, behind one interface:
 //   scotch   SCOTCH_graphMap onto a complete graph of n parts (processorWeights: a weighted one),
-//            with an optional mapping `strategy` string; repeatable (the random generator is reset)
+//            with an optional mapping `strategy` string; repeatable (a deterministic context with a
+//            fixed seed: Debian's scotch maps with threads)
 //   metis    METIS_PartGraphKway (`method k-way`, the default) or METIS_PartGraphRecursive
 //            (`method recursive`), processorWeights as target part fractions
 // Neither library's result equals OpenFOAM's bit for bit (different versions and defaults): what
