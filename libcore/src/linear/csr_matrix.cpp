@@ -75,16 +75,7 @@ scalar CsrMatrix::multiply_dot(std::span<const scalar> x, std::span<scalar> y) c
         y[i] = s;
         dot += s * x[i];
     }
-    if (interfaces_) {
-        // The interface part after the local one: correct y, then the dot product with it.
-        std::vector<scalar> yi(n, 0.0);
-        interfaces_->add_multiply(x, yi);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (yi[i] == 0) continue;
-            y[i] += yi[i];
-            dot += yi[i] * x[i];
-        }
-    }
+    if (interfaces_) dot += interfaces_->add_multiply(x, y);
     return dot;
 }
 

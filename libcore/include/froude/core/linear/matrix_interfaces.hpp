@@ -28,8 +28,8 @@ public:
     std::vector<MatrixInterface>& patches() { return patches_; }
     const std::vector<MatrixInterface>& patches() const { return patches_; }
 
-    /// y += the interface part of A x.
-    void add_multiply(std::span<const scalar> x, std::span<scalar> y) const;
+    /// y += the interface part of A x; returns that part's contribution to x . y (this process's rows).
+    scalar add_multiply(std::span<const scalar> x, std::span<scalar> y) const;
     /// s += the interface coefficients of each row (for OpenFOAM's sumA).
     void add_row_sums(std::span<scalar> s) const;
 
