@@ -23,8 +23,7 @@ RunContext RunContext::from_command_line(int argc, char** argv, const std::strin
     run.help_ = !run.args_->parse(argc, argv);
     if (run.help_) return run;
     run.case_ = std::make_unique<Case>(run.args_->case_dir());
-    std::signal(SIGINT, on_stop_signal);
-    std::signal(SIGTERM, on_stop_signal);
+    install_stop_handlers();
     return run;
 }
 
@@ -44,6 +43,14 @@ int RunContext::finish() {
     log_.finish_progress();
     log_.line("End");
     return 0;
+}
+
+void RunContext::install_stop_handlers() {
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    // OpenMPI's mpirun kills the job on SIGTERM/SIGINT but forwards SIGUSR1 to every rank: the
+    // clean stop of a parallel run (`kill -USR1 <mpirun>`).
+    std::signal(SIGUSR1, on_stop_signal);
 }
 
 bool RunContext::stop_requested() { return g_stop.load(); }

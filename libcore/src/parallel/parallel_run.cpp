@@ -13,6 +13,7 @@ void add_parallel_option(CommandLine& cl) {
 const Communicator& start_parallel(RunContext& run) {
     if (!run.args().has("parallel")) return Communicator::self();
     const Communicator& comm = Communicator::world();
+    RunContext::install_stop_handlers();  // MPI's start-up replaced them
     set_error_exit([](int code) { Communicator::world().abort(code); }, comm.size() > 1 ? "[rank " + std::to_string(comm.rank()) + "] " : "");
     if (!comm.master()) run.log().silence();
     run.log().hide_progress();  // mpirun's output is not the user's terminal

@@ -6,7 +6,8 @@
 #     processors), 3 ranks by scotch and 2 by METIS (ragged interfaces); reconstructPar's fields at t = 0.5 equal the serial ones to 1e-8 of max |U|,
 #     max |p|. The two runs solve the same equations; only the preconditioner's blocks differ, so
 #     the difference is the solvers' convergence, far below the tolerance.
-#  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5.
+#  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
+#     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
 #  3. Bad input: rank count not matching numberOfSubdomains; a processor directory missing.
 #   run.sh <froude command> <scratch dir>
 set -euo pipefail
@@ -74,6 +75,34 @@ sed -i -e 's/^\(endTime\s\+\).*;/\10.5;/' -e 's/^\(startFrom\s\+\).*;/\1latestTi
 "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$c/log.flow2" 2>&1
 "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
 python3 "$here/compare_fields.py" "$c" "$work/np2" 0.5 0 U p || status=1
+
+# Signals: SIGUSR1 to mpirun (OpenMPI forwards it; SIGTERM to mpirun kills the job) and SIGTERM
+# to the ranks themselves (as a batch scheduler sends it): exit status 0, and every rank has
+# written the same time.
+signal_stop() {  # <name> <how>
+    local c=$work/$1
+    rm -rf "$c"
+    mkdir -p "$c"
+    cp -r "$serial/system" "$serial/constant" "$serial/0" "$c/"
+    sed -i -e 's/^\(endTime\s\+\).*;/\11000;/' -e 's/^\(writeInterval\s\+\).*;/\11000000;/' "$c/system/controlDict"
+    decompose_dict 2 simple "2 1 1" > "$c/system/decomposeParDict"
+    "$froude" decomposePar -case "$c" > "$c/log.decomposePar"
+    "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$c/log.flow" 2>&1 &
+    local pid=$!
+    for _ in $(seq 1 300); do grep -q "^Time = 0.1$" "$c/log.flow" 2>/dev/null && break; sleep 0.1; done
+    if [ "$2" = usr1 ]; then kill -USR1 "$pid"; else pkill -TERM -f "froude-flow -case $c -parallel"; fi
+    local rc=0
+    wait "$pid" || rc=$?
+    local t0 t1
+    t0=$(cd "$c/processor0" && ls -d [0-9]* | sort -g | tail -1)
+    t1=$(cd "$c/processor1" && ls -d [0-9]* | sort -g | tail -1)
+    if [ "$rc" != 0 ] || [ "$t0" = 0 ] || [ "$t0" != "$t1" ] || ! grep -q "Stop requested (signal): writing time $t0" "$c/log.flow"; then
+        echo "FAIL: $1: exit status $rc, latest times $t0 and $t1"; tail -5 "$c/log.flow"; return 1
+    fi
+    echo "ok: $1: stopped at t = $t0 on both ranks, exit status 0"
+}
+signal_stop usr1-to-mpirun usr1 || status=1
+signal_stop term-to-ranks term || status=1
 
 # Bad input.
 c=$work/np2

@@ -1,6 +1,6 @@
 #pragma once
 // What every Froude executable starts with: the command line (-case, -strict, -help and the tool's
-// own options), the case directory, the log, and SIGINT/SIGTERM turned into a stop request that the
+// own options), the case directory, the log, and SIGINT/SIGTERM/SIGUSR1 turned into a stop request that the
 // time loop honours (write the current time, exit cleanly). At the end of set-up check_inputs()
 // reports every key never read (an error under -strict); finish() prints the closing line.
 #include <functional>
@@ -31,8 +31,10 @@ public:
     /// Exit code of a successful run, after the closing "End" line.
     int finish();
 
-    /// True once SIGINT or SIGTERM has arrived (handlers installed by from_command_line).
+    /// True once SIGINT, SIGTERM or SIGUSR1 has arrived (handlers installed by from_command_line).
     static bool stop_requested();
+    /// (Re)installs the stop handlers: after MPI's start-up, which installs its own.
+    static void install_stop_handlers();
     /// Test hook: clears a stop request.
     static void clear_stop_request();
 
