@@ -2,18 +2,19 @@
 # Parallel benchmark: Froude `flow -parallel` and OpenFOAM v1912 `icoFoam -parallel` on 1 and 2
 # MPI ranks, same cases, same decomposition (simple, 2 1 1: Froude's processor meshes are
 # OpenFOAM's), in one script:
-#   cavity N x N  the OpenFOAM cavity tutorial refined (default 400 x 400), Co about 0.5
+#   cavity N x N  the OpenFOAM cavity tutorial refined (default 400 x 400), Co about 0.25 (at 0.5
+#                 icoFoam on 2 ranks diverged at step 11, serially it did not)
 #   box N^3       the cavity as a 3-D lid-driven cube (default 100^3 = 1 M cells)
 # PISO with 2 correctors, p by PCG/DIC (tolerance 1e-6, relTol 0.05; pFinal relTol 0), U by
 # smoothSolver/symGaussSeidel, a fixed number of steps, no field output. Prints wall time per run,
 # the parallel efficiency T1 / (2 T2) of each code and the ratio Froude/OpenFOAM. Needs a release
 # build, openmpi-bin and OpenFOAM (scripts/install-deps --openfoam).
-#   tests/bench/parallel.sh            (CAVITY_N=400 BOX_N=100 CAVITY_STEPS=50 BOX_STEPS=5)
+#   tests/bench/parallel.sh            (CAVITY_N=400 BOX_N=100 CAVITY_STEPS=20 BOX_STEPS=5)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 froude=$root/build/release/bin/froude
 cavity_n=${CAVITY_N:-400} box_n=${BOX_N:-100}
-cavity_steps=${CAVITY_STEPS:-50} box_steps=${BOX_STEPS:-5}
+cavity_steps=${CAVITY_STEPS:-20} box_steps=${BOX_STEPS:-5}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 set +u; source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true; set -u
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); one thread per rank"
@@ -31,8 +32,8 @@ make_case() {  # make_case <dir> <kind> <n> <steps>
     cp -r "$root/tutorials/cavity" "$dir"
     rm -f "$dir/Allrun" "$dir/Allclean" "$dir/plot.py" "$dir/README.md"
     local dt end
-    dt=$(python3 -c "print(0.05 / $n)")
-    end=$(python3 -c "print(0.05 / $n * $steps)")
+    dt=$(python3 -c "print(0.025 / $n)")
+    end=$(python3 -c "print(0.025 / $n * $steps)")
     sed -i -e "s/^deltaT .*/deltaT          $dt;/" -e "s/^endTime .*/endTime         $end;/" \
         -e "s/^writeInterval .*/writeInterval   1000000;/" "$dir/system/controlDict"
     if [ "$kind" = box ]; then

@@ -291,8 +291,13 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
         // p = p_prev + alpha (p - p_prev), p_prev from the start of the outer iteration.
         auto p = p_.cells();
         for (std::size_t i = 0; i < n; ++i) p[i] = p_prev_iter_[i] + *alpha * (p[i] - p_prev_iter_[i]);
-        // The boundary values relax the same way; they are not re-evaluated (OpenFOAM's operator==).
+        // The boundary values relax the same way; they are not re-evaluated (OpenFOAM's operator==),
+        // except across processors, where the cells on the other side have relaxed too.
         for (std::size_t b = 0; b < p_.n_patches(); ++b) {
+            if (p_.boundary(b).coupled()) {
+                p_.boundary(b).evaluate(p_.cells(), bc_context());
+                continue;
+            }
             std::vector<scalar> v(p_.boundary(b).values().begin(), p_.boundary(b).values().end());
             for (std::size_t i = 0; i < v.size(); ++i) v[i] = p_prev_iter_boundary_[b][i] + *alpha * (v[i] - p_prev_iter_boundary_[b][i]);
             p_.boundary(b).restore_values(v);

@@ -39,33 +39,61 @@ Halo::Halo(const PolyMesh& mesh, const Communicator& comm) : mesh_(mesh), comm_(
     }
 }
 
+namespace {
+
+/// The owner cells' values of patch p's faces, component by component.
+template <class T>
+std::vector<scalar> pack(const PolyMesh& mesh, const Patch& p, std::span<const T> cells) {
+    constexpr int n = n_components_v<T>;
+    std::vector<scalar> out;
+    out.reserve(static_cast<std::size_t>(p.size * n));
+    for (label f = p.start; f < p.start + p.size; ++f) {
+        const T& v = cells[static_cast<std::size_t>(mesh.owner()[static_cast<std::size_t>(f)])];
+        for (int c = 0; c < n; ++c) out.push_back(component(v, c));
+    }
+    return out;
+}
+
+template <class T>
+std::vector<T> unpack(const std::vector<scalar>& buffer) {
+    constexpr auto n = static_cast<std::size_t>(n_components_v<T>);
+    std::vector<T> out(buffer.size() / n);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        for (std::size_t c = 0; c < n; ++c) component(out[i], static_cast<int>(c)) = buffer[i * n + c];
+    return out;
+}
+
+}  // namespace
+
 template <class T>
 std::vector<std::vector<T>> Halo::exchange(std::span<const T> cells) const {
-    constexpr int n = n_components_v<T>;
     std::vector<std::vector<scalar>> send(patches_.size()), recv(patches_.size());
     for (std::size_t k = 0; k < patches_.size(); ++k) {
-        const Patch& p = mesh_.patches()[static_cast<std::size_t>(patches_[k])];
-        send[k].reserve(static_cast<std::size_t>(p.size * n));
-        for (label f = p.start; f < p.start + p.size; ++f) {
-            const T& v = cells[static_cast<std::size_t>(mesh_.owner()[static_cast<std::size_t>(f)])];
-            for (int c = 0; c < n; ++c) send[k].push_back(component(v, c));
-        }
+        send[k] = pack(mesh_, mesh_.patches()[static_cast<std::size_t>(patches_[k])], cells);
         recv[k].resize(send[k].size());
     }
     comm_.exchange(neighbours_, send, recv);
-    std::vector<std::vector<T>> out(patches_.size());
-    for (std::size_t k = 0; k < patches_.size(); ++k) {
-        out[k].resize(recv[k].size() / static_cast<std::size_t>(n));
-        for (std::size_t i = 0; i < out[k].size(); ++i) {
-            for (int c = 0; c < n; ++c) component(out[k][i], c) = recv[k][i * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)];
-        }
-    }
+    std::vector<std::vector<T>> out;
+    for (const auto& r : recv) out.push_back(unpack<T>(r));
     return out;
+}
+
+template <class T>
+std::vector<T> exchange_across(const PolyMesh& mesh, const Patch& p, int neighbour, const Communicator& comm, std::span<const T> cells) {
+    std::vector<std::vector<scalar>> send{pack(mesh, p, cells)}, recv(1);
+    recv[0].resize(send[0].size());
+    const int nbr[1] = {neighbour};
+    comm.exchange(nbr, send, recv);
+    return unpack<T>(recv[0]);
 }
 
 template std::vector<std::vector<scalar>> Halo::exchange<scalar>(std::span<const scalar>) const;
 template std::vector<std::vector<Vec3>> Halo::exchange<Vec3>(std::span<const Vec3>) const;
 template std::vector<std::vector<SymmTensor>> Halo::exchange<SymmTensor>(std::span<const SymmTensor>) const;
 template std::vector<std::vector<Tensor>> Halo::exchange<Tensor>(std::span<const Tensor>) const;
+template std::vector<scalar> exchange_across<scalar>(const PolyMesh&, const Patch&, int, const Communicator&, std::span<const scalar>);
+template std::vector<Vec3> exchange_across<Vec3>(const PolyMesh&, const Patch&, int, const Communicator&, std::span<const Vec3>);
+template std::vector<SymmTensor> exchange_across<SymmTensor>(const PolyMesh&, const Patch&, int, const Communicator&, std::span<const SymmTensor>);
+template std::vector<Tensor> exchange_across<Tensor>(const PolyMesh&, const Patch&, int, const Communicator&, std::span<const Tensor>);
 
 }  // namespace froude

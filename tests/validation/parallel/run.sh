@@ -6,6 +6,8 @@
 #     processors), 3 ranks by scotch and 2 by METIS (ragged interfaces); reconstructPar's fields at t = 0.5 equal the serial ones to 1e-8 of max |U|,
 #     max |p|. The two runs solve the same equations; only the preconditioner's blocks differ, so
 #     the difference is the solvers' convergence, far below the tolerance.
+#     The channel tutorial (SIMPLE, relaxation, upwind) on 2 ranks (METIS) and 3 (hierarchical):
+#     the same after 100 iterations.
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
 #     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
 #  3. Bad input: rank count not matching numberOfSubdomains; a processor directory missing.
@@ -60,6 +62,40 @@ for spec in "np2:2:simple:2 1 1" "np3:3:hierarchical:3 1 1" "np4:4:simple:2 2 1"
         status=1
     fi
 done
+
+# SIMPLE with relaxation (the channel tutorial, upwind convection and the dev2 stress term): 2
+# ranks by METIS, 3 by hierarchical, 100 iterations, against the serial run.
+channel=$work/channel-serial
+cp -r "$root/tutorials/channel" "$channel"
+sed -i -e 's/^\(\s*tolerance\s\+\).*;/\11e-13;/' -e 's/^\(\s*relTol\s\+\).*;/\10;/' -e 's/^\(\s*p\s\+\)1e-9;/\11e-30;/' \
+    -e 's/^\(\s*solver\s\+PCG;\)/\1\n        maxIter         2000;/' "$channel/system/fvSolution"
+sed -i -e 's/bounded Gauss linearUpwind grad(U);/bounded Gauss upwind;/' "$channel/system/fvSchemes"
+sed -i -e 's/^\(endTime\s\+\).*;/\1100;/' -e 's/^\(writeInterval\s\+\).*;/\1100;/' -e 's/^\(writePrecision\s\+\).*;/\117;/' "$channel/system/controlDict"
+"$froude" blockMesh -case "$channel" > "$channel/log.blockMesh"
+"$froude" flow -case "$channel" > "$channel/log.flow"
+for spec in "channel-np2metis:2:metis:" "channel-np3:3:hierarchical:1 3 1"; do
+    IFS=: read -r name n method split <<< "$spec"
+    c=$work/$name
+    rm -rf "$c"
+    mkdir -p "$c"
+    cp -r "$channel/system" "$channel/constant" "$channel/0" "$c/"
+    decompose_dict "$n" "$method" "$split" > "$c/system/decomposeParDict"
+    "$froude" decomposePar -case "$c" > "$c/log.decomposePar"
+    if "${mpirun[@]}" -np "$n" "$froude" flow -case "$c" -parallel > "$c/log.flow" 2>&1; then
+        "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
+        python3 "$here/compare_fields.py" "$c" "$channel" 100 1e-8 U p || status=1
+    else
+        echo "FAIL: $name: the parallel run failed"; tail -5 "$c/log.flow"; status=1
+    fi
+done
+# linearUpwind (the tutorial's own scheme) is not available across processors yet: a clear error.
+c=$work/channel-np2metis
+cp "$root/tutorials/channel/system/fvSchemes" "$c/system/fvSchemes"
+if "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$work/log.linearUpwind" 2>&1; then
+    echo "FAIL: linearUpwind across processors did not stop"; status=1
+elif ! grep -q "fvSchemes:[0-9]*:.*interpolation scheme 'linearUpwind' is not available across processor patches" "$work/log.linearUpwind"; then
+    echo "FAIL: the linearUpwind error does not say why:"; cat "$work/log.linearUpwind"; status=1
+fi
 
 # Restart: stop at 0.25 (endTime), continue to 0.5 from the written time; the fields equal the
 # uninterrupted run's (exactly: the restart state is full precision).

@@ -18,17 +18,22 @@ std::span<const scalar> require_flux(std::span<const scalar> flux, const TokenCu
 
 template <class T>
 std::vector<scalar> InterpolationScheme<T>::coupled_weights(const VolField<T>& vf, const CoupledBoundary<T>& bc) const {
-    InputErrorInfo info;
-    info.message = "the interpolation scheme of field " + vf.name() + " is not available across processor patch " + bc.patch().name + " yet";
-    info.hint = "in a parallel run use linear or upwind for " + vf.name() + " (the limited and corrected schemes need the gradient across processors)";
-    throw InputError(std::move(info));
+    throw ContractError("interpolating " + vf.name() + " across coupled patch " + bc.patch().name + " with a scheme that does not handle it");
 }
 
 template <class T>
 std::unique_ptr<InterpolationScheme<T>> make_interpolation(const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec) {
     const auto& r = fv.interpolation_registry<T>();
     const std::string name = read_scheme_name(spec, r.names(), r.what());
-    return r.create(name, spec.entry(), fv, flux, spec);
+    auto scheme = r.create(name, spec.entry(), fv, flux, spec);
+    if (!scheme->handles_coupled()) {
+        for (const Patch& p : fv.mesh().patches()) {
+            if (p.type != "processor") continue;
+            spec.entry().fail("interpolation scheme '" + name + "' is not available across processor patches yet (" + p.name + ")",
+                              "linear or upwind in a parallel run (the limited and corrected schemes need the gradient across processors)");
+        }
+    }
+    return scheme;
 }
 
 template <class T>

@@ -14,6 +14,7 @@ public:
         const auto w = fv_.mesh().weights();
         return {w.begin(), w.end()};
     }
+    bool handles_coupled() const override { return true; }
     std::vector<scalar> coupled_weights(const VolField<T>&, const CoupledBoundary<T>& bc) const override {
         return {bc.weights().begin(), bc.weights().end()};
     }

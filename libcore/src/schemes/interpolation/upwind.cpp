@@ -15,6 +15,7 @@ public:
         for (std::size_t f = 0; f < w.size(); ++f) w[f] = flux_[f] >= 0 ? 1.0 : 0.0;
         return w;
     }
+    bool handles_coupled() const override { return true; }
     std::vector<scalar> coupled_weights(const VolField<T>&, const CoupledBoundary<T>& bc) const override {
         std::vector<scalar> w(bc.size());
         const auto start = static_cast<std::size_t>(bc.patch().start);

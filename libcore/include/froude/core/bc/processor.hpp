@@ -6,7 +6,7 @@
 // values; evaluate() exchanges the values again. Both are collective: every process builds and
 // evaluates its fields' processor patches in the same order.
 #include "froude/core/bc/coupled.hpp"
-#include "froude/core/parallel/communicator.hpp"
+#include "froude/core/parallel/halo.hpp"
 
 namespace froude {
 
@@ -24,7 +24,9 @@ public:
 
 private:
     template <class U>
-    std::vector<U> exchange(std::span<const U> cells) const;
+    std::vector<U> exchange(std::span<const U> cells) const {
+        return exchange_across(this->mesh_, this->patch(), neighbour_rank_, comm_, cells);
+    }
     const Communicator& comm_;
     int neighbour_rank_ = -1;
 };

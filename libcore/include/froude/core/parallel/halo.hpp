@@ -15,6 +15,11 @@ namespace froude {
 /// belong to this rank of `comm` or faces a rank the run does not have.
 int processor_neighbour(const Patch& p, const Communicator& comm);
 
+/// The values of the cells across processor patch `p` (shared with rank `neighbour`): one
+/// pairwise exchange, face by face.
+template <class T>
+std::vector<T> exchange_across(const PolyMesh& mesh, const Patch& p, int neighbour, const Communicator& comm, std::span<const T> cells);
+
 class Halo {
 public:
     /// InputError if a processor patch's myProcNo is not this rank (the mesh of another processor).

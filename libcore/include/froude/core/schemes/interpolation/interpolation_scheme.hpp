@@ -27,8 +27,10 @@ public:
     virtual bool corrected() const { return false; }
     /// Explicit correction of every internal face value (empty unless corrected()).
     virtual std::vector<T> correction(const VolField<T>&) const { return {}; }
-    /// Owner weights on the faces of a coupled patch. Schemes that have none yet (the limited and
-    /// corrected ones need the gradient across the patch) throw an InputError naming the patch.
+    /// True if the scheme interpolates across coupled (processor) patches as across internal faces.
+    /// The limited and corrected schemes would need the gradient across the patch: not yet.
+    virtual bool handles_coupled() const { return false; }
+    /// Owner weights on the faces of a coupled patch (schemes that handle them).
     virtual std::vector<scalar> coupled_weights(const VolField<T>& vf, const CoupledBoundary<T>& bc) const;
 };
 
@@ -41,7 +43,8 @@ template <class T>
 using InterpolationRegistry = Registry<InterpolationScheme<T>, const FvContext&, std::span<const scalar>, TokenCursor&>;
 
 /// Builds the scheme named next in `spec` (InputError listing the schemes otherwise); an
-/// upwind-biased scheme without a flux is an error.
+/// upwind-biased scheme without a flux is an error, and so is, on a mesh with processor patches,
+/// a scheme that does not handle them.
 template <class T>
 std::unique_ptr<InterpolationScheme<T>> make_interpolation(const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec);
 
