@@ -5,25 +5,15 @@
 
 #include <cmath>
 
-#include "froude/core/io/parser.hpp"
-#include "froude/core/mesh/block_mesh.hpp"
 #include "froude/core/parallel/decomposition.hpp"
 #include "froude/core/parallel/halo.hpp"
+#include "meshes.hpp"
 
 using namespace froude;
 
 namespace {
 
-PolyMesh box(int nx, int ny) {
-    return block_mesh(parse_dictionary(R"(
-vertices ((0 0 0) (3 0 0) (3 2 0) (0 2 0) (0 0 0.1) (3 0 0.1) (3 2 0.1) (0 2 0.1));
-blocks ( hex (0 1 2 3 4 5 6 7) ()" + std::to_string(nx) + " " + std::to_string(ny) + R"( 1) simpleGrading (1 1 1) );
-boundary (
-    walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }
-    frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7)); }
-);
-)", "blockMeshDict"));
-}
+PolyMesh box(int nx, int ny) { return test::mpi_box(nx, ny); }
 
 scalar f(const Vec3& x) { return 1 + 2 * x.x() - 3 * x.y() + x.x() * x.y(); }
 Vec3 g(const Vec3& x) { return {x.y(), -x.x(), 7}; }

@@ -14,8 +14,8 @@
 #include "froude/core/fvc/fvc.hpp"
 #include "froude/core/fvm/fvm.hpp"
 #include "froude/core/io/parser.hpp"
-#include "froude/core/mesh/block_mesh.hpp"
 #include "froude/core/parallel/decomposition.hpp"
+#include "meshes.hpp"
 
 using namespace froude;
 
@@ -24,14 +24,7 @@ namespace {
 /// A 2-D box with its interior points moved at random (same seed on every rank): non-orthogonal,
 /// skewed cells everywhere inside.
 PolyMesh distorted_box(int nx, int ny) {
-    const PolyMesh m = block_mesh(parse_dictionary(R"(
-vertices ((0 0 0) (3 0 0) (3 2 0) (0 2 0) (0 0 0.1) (3 0 0.1) (3 2 0.1) (0 2 0.1));
-blocks ( hex (0 1 2 3 4 5 6 7) ()" + std::to_string(nx) + " " + std::to_string(ny) + R"( 1) simpleGrading (1 1 1) );
-boundary (
-    walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }
-    frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7)); }
-);
-)", "blockMeshDict"));
+    const PolyMesh m = test::mpi_box(nx, ny);
     std::vector<Vec3> pts(m.points().begin(), m.points().end());
     std::mt19937 rng(11);
     const scalar h = 2.0 / ny;

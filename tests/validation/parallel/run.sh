@@ -7,7 +7,8 @@
 #     max |p|. The two runs solve the same equations; only the preconditioner's blocks differ, so
 #     the difference is the solvers' convergence, far below the tolerance.
 #     The channel tutorial (SIMPLE, relaxation, upwind) on 2 ranks (METIS) and 3 (hierarchical):
-#     the same after 100 iterations.
+#     the same after 100 iterations; and on triangular prisms with alternating diagonals
+#     (non-orthogonal faces between processors) on 2 ranks (scotch) and 3 (METIS).
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
 #     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
 #  3. Bad input: rank count not matching numberOfSubdomains; a processor directory missing.
@@ -38,28 +39,36 @@ DICT
     if [ -n "${3:-}" ]; then echo "${2}Coeffs { n ($3); delta 0.001; order xyz; }"; fi
 }
 
-run_parallel() {  # <name> <n> <method> <n1 n2 n3>
-    local c=$work/$1
+run_parallel() {  # <serial case> <name> <n> <method> [<n1 n2 n3>]: decompose a copy, run, reconstruct
+    local c=$work/$2
     rm -rf "$c"
     mkdir -p "$c"
-    cp -r "$serial/system" "$serial/constant" "$serial/0" "$c/"
-    decompose_dict "$2" "$3" "$4" > "$c/system/decomposeParDict"
+    cp -r "$1/system" "$1/constant" "$1/0" "$c/"
+    decompose_dict "$3" "$4" "${5:-}" > "$c/system/decomposeParDict"
     "$froude" decomposePar -case "$c" > "$c/log.decomposePar"
-    "${mpirun[@]}" -np "$2" "$froude" flow -case "$c" -parallel > "$c/log.flow" 2>&1 || { echo "FAIL: $1: the parallel run failed"; cat "$c/log.flow"; return 1; }
+    "${mpirun[@]}" -np "$3" "$froude" flow -case "$c" -parallel > "$c/log.flow" 2>&1 || { echo "FAIL: $2: the parallel run failed"; tail -5 "$c/log.flow"; return 1; }
     "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
 }
 
-for spec in "np2:2:simple:2 1 1" "np3:3:hierarchical:3 1 1" "np4:4:simple:2 2 1" "np3scotch:3:scotch:" "np2metis:2:metis:"; do
-    IFS=: read -r name n method split <<< "$spec"
-    if run_parallel "$name" "$n" "$method" "$split"; then
-        python3 "$here/compare_fields.py" "$work/$name" "$serial" 0.5 1e-8 U p || status=1
-        # Same time steps, and the log is rank 0's alone (one End line).
-        if [ "$(grep -c '^Time = ' "$work/$name/log.flow")" != "$(grep -c '^Time = ' "$serial/log.flow")" ] ||
-           [ "$(grep -c '^End' "$work/$name/log.flow")" != 1 ]; then
-            echo "FAIL: $name: the log does not have the serial run's time steps once"; status=1
+against_serial() {  # <serial case> <time> <name:n:method:split>...: each parallel run equals the serial one
+    local serial_case=$1 time=$2 spec name n method split
+    shift 2
+    for spec in "$@"; do
+        IFS=: read -r name n method split <<< "$spec"
+        if run_parallel "$serial_case" "$name" "$n" "$method" "$split"; then
+            python3 "$here/compare_fields.py" "$work/$name" "$serial_case" "$time" 1e-8 U p || status=1
+        else
+            status=1
         fi
-    else
-        status=1
+    done
+}
+
+against_serial "$serial" 0.5 "np2:2:simple:2 1 1" "np3:3:hierarchical:3 1 1" "np4:4:simple:2 2 1" "np3scotch:3:scotch:" "np2metis:2:metis:"
+for name in np2 np3 np4 np3scotch np2metis; do
+    # Same time steps, and the log is rank 0's alone (one End line).
+    if [ "$(grep -c '^Time = ' "$work/$name/log.flow")" != "$(grep -c '^Time = ' "$serial/log.flow")" ] ||
+       [ "$(grep -c '^End' "$work/$name/log.flow")" != 1 ]; then
+        echo "FAIL: $name: the log does not have the serial run's time steps once"; status=1
     fi
 done
 
@@ -73,21 +82,19 @@ sed -i -e 's/bounded Gauss linearUpwind grad(U);/bounded Gauss upwind;/' "$chann
 sed -i -e 's/^\(endTime\s\+\).*;/\1100;/' -e 's/^\(writeInterval\s\+\).*;/\1100;/' -e 's/^\(writePrecision\s\+\).*;/\117;/' "$channel/system/controlDict"
 "$froude" blockMesh -case "$channel" > "$channel/log.blockMesh"
 "$froude" flow -case "$channel" > "$channel/log.flow"
-for spec in "channel-np2metis:2:metis:" "channel-np3:3:hierarchical:1 3 1"; do
-    IFS=: read -r name n method split <<< "$spec"
-    c=$work/$name
-    rm -rf "$c"
-    mkdir -p "$c"
-    cp -r "$channel/system" "$channel/constant" "$channel/0" "$c/"
-    decompose_dict "$n" "$method" "$split" > "$c/system/decomposeParDict"
-    "$froude" decomposePar -case "$c" > "$c/log.decomposePar"
-    if "${mpirun[@]}" -np "$n" "$froude" flow -case "$c" -parallel > "$c/log.flow" 2>&1; then
-        "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
-        python3 "$here/compare_fields.py" "$c" "$channel" 100 1e-8 U p || status=1
-    else
-        echo "FAIL: $name: the parallel run failed"; tail -5 "$c/log.flow"; status=1
-    fi
-done
+against_serial "$channel" 100 "channel-np2metis:2:metis:" "channel-np3:3:hierarchical:1 3 1"
+# An unstructured non-orthogonal mesh: the channel on 20 x 10 squares split into triangular prisms
+# with alternating diagonals (tests/validation/poiseuille/prism_mesh.py), so that the
+# non-orthogonal correction crosses processor faces; 2 ranks by scotch, 3 by METIS.
+prisms=$work/prisms-serial
+rm -rf "$prisms"
+mkdir -p "$prisms"
+cp -r "$channel/system" "$channel/constant" "$channel/0" "$prisms/"
+rm -rf "$prisms/constant/polyMesh"
+python3 "$here/../poiseuille/prism_mesh.py" "$prisms" 20 10 alternate > "$prisms/log.mesh"
+"$froude" flow -case "$prisms" > "$prisms/log.flow"
+against_serial "$prisms" 100 "prisms-np2scotch:2:scotch:" "prisms-np3metis:3:metis:"
+
 # linearUpwind (the tutorial's own scheme) is not available across processors yet: a clear error.
 c=$work/channel-np2metis
 cp "$root/tutorials/channel/system/fvSchemes" "$c/system/fvSchemes"
