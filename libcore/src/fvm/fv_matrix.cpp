@@ -184,8 +184,11 @@ std::vector<SolveReport> FvMatrix<T>::solve(const SolverControls& controls, cons
         mi.other = [cb](std::span<const scalar> v) { return cb->across(v); };
         interfaces.patches().push_back(std::move(mi));
     }
-    const bool distributed = fv_->comm().parallel();
-    A_.set_interfaces(distributed ? &interfaces : nullptr);
+    struct Detach {  // the interfaces live in this call only, whatever happens in the solve
+        CsrMatrix& A;
+        ~Detach() { A.set_interfaces(nullptr); }
+    } detach{A_};
+    A_.set_interfaces(fv_->comm().parallel() ? &interfaces : nullptr);
     std::vector<SolveReport> reports;
     auto psi = psi_->cells();
     for (int c = 0; c < n_components_v<T>; ++c) {
@@ -221,7 +224,6 @@ std::vector<SolveReport> FvMatrix<T>::solve(const SolverControls& controls, cons
             A_.diag(static_cast<label>(i)) = saved_diag[i];
         }
     }
-    A_.set_interfaces(nullptr);
     psi_->correct_boundary(ctx);
     return reports;
 }
@@ -317,16 +319,12 @@ std::vector<T> FvMatrix<T>::flux() const {
     const auto mesh_own = mesh.owner();
     for (std::size_t p = 0; p < internal_.size(); ++p) {
         const auto start = static_cast<std::size_t>(mesh.patches()[p].start);
+        // The boundary coefficients: constants, or on coupled patches times the cells across.
+        const CoupledBoundary<T>* cb = psi_->boundary(p).coupled();
+        const auto N = cb ? cb->neighbour_values() : std::span<const T>{};
         for (std::size_t i = 0; i < internal_[p].size(); ++i) {
             const auto cell = static_cast<std::size_t>(mesh_own[start + i]);
-            phi[start + i] = cmpt_multiply(internal_[p][i], psi[cell]) - boundary_[p][i];
-        }
-        if (const CoupledBoundary<T>* cb = psi_->boundary(p).coupled()) {
-            const auto N = cb->neighbour_values();
-            for (std::size_t i = 0; i < internal_[p].size(); ++i) {
-                const auto cell = static_cast<std::size_t>(mesh_own[start + i]);
-                phi[start + i] = cmpt_multiply(internal_[p][i], psi[cell]) - cmpt_multiply(boundary_[p][i], N[i]);
-            }
+            phi[start + i] = cmpt_multiply(internal_[p][i], psi[cell]) - (cb ? cmpt_multiply(boundary_[p][i], N[i]) : boundary_[p][i]);
         }
     }
     for (std::size_t f = 0; f < face_flux_correction_.size(); ++f) phi[f] += face_flux_correction_[f];
