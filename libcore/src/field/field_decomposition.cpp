@@ -86,18 +86,34 @@ std::string header(const std::string& field_class, const std::string& name, cons
     return foam_header({field_class, name, time_name, false, {}});
 }
 
+/// The value of whole-mesh face `a` (faceProcAddressing: +-(face + 1)) of a face field as the
+/// processor sees it: a flux changes sign on a flipped face.
+template <class T>
+T face_value(const std::vector<T>& whole_faces, label a) {
+    const T& v = whole_faces[static_cast<std::size_t>(std::abs(a) - 1)];
+    return a > 0 ? v : -1.0 * v;
+}
+
+/// `surface`: a face field (surfaceScalarField: internalField on the internal faces, processor
+/// patches hold whole-mesh internal faces); otherwise a cell field.
 template <class T>
 std::string decompose_as(const Dict& file, const std::string& field_class, const std::string& name, const std::string& time_name,
-                         const PolyMesh& whole, const SubMesh& sub) {
+                         const PolyMesh& whole, const SubMesh& sub, bool surface) {
     const Entry& internal = file.at("internalField");
     const auto cells = read_values<T>(internal);
     if (!cells) internal.fail("internalField must be uniform or nonuniform values");
-    if (!cells->uniform && cells->list.size() != static_cast<std::size_t>(whole.n_cells())) {
-        internal.fail("internalField has " + std::to_string(cells->list.size()) + " values, the mesh " + std::to_string(whole.n_cells()) + " cells");
+    const auto n_whole = static_cast<std::size_t>(surface ? whole.n_internal_faces() : whole.n_cells());
+    if (!cells->uniform && cells->list.size() != n_whole) {
+        internal.fail("internalField has " + std::to_string(cells->list.size()) + " values, the mesh " + std::to_string(n_whole) +
+                      (surface ? " internal faces" : " cells"));
     }
     std::string out = header(field_class, name, time_name) + preamble(file);
     if (cells->uniform) {
         out += entry_line("internalField", write_tokens(internal.tokens()), 0);
+    } else if (surface) {
+        std::vector<T> mine;
+        for (label f = 0; f < sub.mesh.n_internal_faces(); ++f) mine.push_back(face_value(cells->list, sub.face_addressing[static_cast<std::size_t>(f)]));
+        out += entry_line("internalField", nonuniform(mine), 0);
     } else {
         std::vector<T> mine;
         for (label c : sub.cell_addressing) mine.push_back(cells->list[static_cast<std::size_t>(c)]);
@@ -113,6 +129,10 @@ std::string decompose_as(const Dict& file, const std::string& field_class, const
             out += entry_line("type", "processor", 8);
             if (cells->uniform) {
                 out += entry_line("value", write_tokens(internal.tokens()), 8);
+            } else if (surface) {
+                std::vector<T> faces;
+                for (label f = patch.start; f < patch.start + patch.size; ++f) faces.push_back(face_value(cells->list, sub.face_addressing[static_cast<std::size_t>(f)]));
+                out += entry_line("value", nonuniform(faces), 8);
             } else {
                 std::vector<T> faces;
                 for (label f = patch.start; f < patch.start + patch.size; ++f) {
@@ -148,9 +168,39 @@ std::string decompose_as(const Dict& file, const std::string& field_class, const
     return out + "}\n" + foam_footer();
 }
 
+/// A face field's whole-mesh internal faces: each processor's internal faces and the faces of its
+/// processor patches (both sides hold them; they agree), flux signs undone on flipped faces.
+template <class T>
+std::vector<T> reconstruct_internal_faces(const std::vector<const Dict*>& files, const std::vector<Values<T>>& internal, const PolyMesh& whole,
+                                          const std::vector<SubMesh>& subs) {
+    std::vector<T> faces(static_cast<std::size_t>(whole.n_internal_faces()));
+    auto put = [&](label a, const T& v) { faces[static_cast<std::size_t>(std::abs(a) - 1)] = a > 0 ? v : -1.0 * v; };
+    for (std::size_t p = 0; p < files.size(); ++p) {
+        const SubMesh& sub = subs[p];
+        const Values<T>& v = internal[p];
+        if (!v.uniform && v.list.size() != static_cast<std::size_t>(sub.mesh.n_internal_faces())) {
+            files[p]->at("internalField").fail("internalField has " + std::to_string(v.list.size()) + " values, the processor mesh " +
+                                               std::to_string(sub.mesh.n_internal_faces()) + " internal faces");
+        }
+        for (label f = 0; f < sub.mesh.n_internal_faces(); ++f) put(sub.face_addressing[static_cast<std::size_t>(f)], v.list[v.uniform ? 0 : static_cast<std::size_t>(f)]);
+        const Dict& bf = files[p]->sub("boundaryField");
+        for (std::size_t i = 0; i < sub.mesh.patches().size(); ++i) {
+            if (sub.boundary_addressing[i] >= 0) continue;
+            const Patch& pp = sub.mesh.patches()[i];
+            const Entry* e = bf.find(pp.name);
+            const Entry* value = e && e->is_dict() ? e->dict().find("value") : nullptr;
+            if (!value) bf.fail("no value for processor patch '" + pp.name + "'", "decomposePar's processor entries with their values");
+            const auto pv = read_values<T>(*value);
+            if (!pv || (!pv->uniform && pv->list.size() != static_cast<std::size_t>(pp.size))) value->fail("not the " + std::to_string(pp.size) + " face values of the patch");
+            for (label k = 0; k < pp.size; ++k) put(sub.face_addressing[static_cast<std::size_t>(pp.start + k)], pv->list[pv->uniform ? 0 : static_cast<std::size_t>(k)]);
+        }
+    }
+    return faces;
+}
+
 template <class T>
 std::string reconstruct_as(const std::vector<const Dict*>& files, const std::string& field_class, const std::string& name,
-                           const std::string& time_name, const PolyMesh& whole, const std::vector<SubMesh>& subs) {
+                           const std::string& time_name, const PolyMesh& whole, const std::vector<SubMesh>& subs, bool surface) {
     FROUDE_REQUIRE(files.size() == subs.size() && !files.empty(), "one field file per processor");
     // Cells: uniform stays uniform when every processor has the same text.
     std::string out = header(field_class, name, time_name) + preamble(*files[0]);
@@ -166,6 +216,8 @@ std::string reconstruct_as(const std::vector<const Dict*>& files, const std::str
     }
     if (same) {
         out += entry_line("internalField", first_internal, 0);
+    } else if (surface) {
+        out += entry_line("internalField", nonuniform(reconstruct_internal_faces(files, parts_cells, whole, subs)), 0);
     } else {
         std::vector<T> cells(static_cast<std::size_t>(whole.n_cells()));
         for (std::size_t p = 0; p < files.size(); ++p) {
@@ -206,7 +258,8 @@ std::string reconstruct_as(const std::vector<const Dict*>& files, const std::str
                 values = values && parsed.back().has_value();
                 entries.push_back(o);
             }
-            if (e.is_dict() || (all_same && (!values || parsed[0]->uniform))) {
+            // Empty patches hold no values (`nonuniform List<scalar> 0()`), whatever their size.
+            if (e.is_dict() || patch.type == "empty" || (all_same && (!values || parsed[0]->uniform))) {
                 out += verbatim(e, 8);
                 continue;
             }
@@ -232,20 +285,24 @@ std::string reconstruct_as(const std::vector<const Dict*>& files, const std::str
 
 }  // namespace
 
-bool decomposable_field_class(const std::string& field_class) { return field_class == "volScalarField" || field_class == "volVectorField"; }
+bool decomposable_field_class(const std::string& field_class) {
+    return field_class == "volScalarField" || field_class == "volVectorField" || field_class == "surfaceScalarField";
+}
 
 std::string decompose_field_file(const Dict& file, const std::string& field_class, const std::string& name, const std::string& time_name,
                                  const PolyMesh& whole, const SubMesh& sub) {
-    if (field_class == "volScalarField") return decompose_as<scalar>(file, field_class, name, time_name, whole, sub);
+    if (field_class == "volScalarField") return decompose_as<scalar>(file, field_class, name, time_name, whole, sub, false);
+    if (field_class == "surfaceScalarField") return decompose_as<scalar>(file, field_class, name, time_name, whole, sub, true);
     FROUDE_REQUIRE(field_class == "volVectorField", "decomposable_field_class(" + field_class + ")");
-    return decompose_as<Vec3>(file, field_class, name, time_name, whole, sub);
+    return decompose_as<Vec3>(file, field_class, name, time_name, whole, sub, false);
 }
 
 std::string reconstruct_field_file(const std::vector<const Dict*>& files, const std::string& field_class, const std::string& name,
                                    const std::string& time_name, const PolyMesh& whole, const std::vector<SubMesh>& subs) {
-    if (field_class == "volScalarField") return reconstruct_as<scalar>(files, field_class, name, time_name, whole, subs);
+    if (field_class == "volScalarField") return reconstruct_as<scalar>(files, field_class, name, time_name, whole, subs, false);
+    if (field_class == "surfaceScalarField") return reconstruct_as<scalar>(files, field_class, name, time_name, whole, subs, true);
     FROUDE_REQUIRE(field_class == "volVectorField", "decomposable_field_class(" + field_class + ")");
-    return reconstruct_as<Vec3>(files, field_class, name, time_name, whole, subs);
+    return reconstruct_as<Vec3>(files, field_class, name, time_name, whole, subs, false);
 }
 
 }  // namespace froude

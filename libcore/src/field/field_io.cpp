@@ -176,7 +176,8 @@ std::string write_surface_field(const SurfaceField<scalar>& f, const std::string
     for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
         const Patch& patch = mesh.patches()[p];
         const bool empty = patch.type == "empty";
-        s += "    " + patch.name + "\n    {\n        " + pad_key("type") + (empty ? "empty" : "calculated") + ";\n";
+        const char* type = empty ? "empty" : patch.type == "processor" ? "processor" : "calculated";  // as OpenFOAM writes phi
+        s += "    " + patch.name + "\n    {\n        " + pad_key("type") + type + ";\n";
         const auto v = empty ? std::span<const scalar>() : f.patch(p);
         s += "        " + pad_key("value") + (empty ? std::string("nonuniform List<scalar> 0()") : write_field_values<scalar>(v, precision, binary)) + ";\n    }\n";
     }

@@ -10,6 +10,7 @@
 #     the same after 100 iterations; and on triangular prisms with alternating diagonals
 #     (non-orthogonal faces between processors) on 2 ranks (scotch) and 3 (METIS).
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
+#     the serial run's t = 0.2 (phi too) decomposed and continued on 3 ranks gives its t = 0.5;
 #     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
 #  3. Bad input: rank count not matching numberOfSubdomains; a processor directory missing.
 #   run.sh <froude command> <scratch dir>
@@ -118,6 +119,24 @@ sed -i -e 's/^\(endTime\s\+\).*;/\10.5;/' -e 's/^\(startFrom\s\+\).*;/\1latestTi
 "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$c/log.flow2" 2>&1
 "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
 python3 "$here/compare_fields.py" "$c" "$work/np2" 0.5 0 U p || status=1
+
+# A serial run continued in parallel: t = 0.2 of the serial run (U, p and phi, 17 digits)
+# decomposed, run on 3 ranks (scotch) to 0.5: the serial run's fields (phi must be decomposed too:
+# recomputed from U it would start another flux).
+c=$work/serial-to-parallel
+rm -rf "$c"
+mkdir -p "$c"
+cp -r "$serial/system" "$serial/constant" "$serial/0.2" "$c/"
+sed -i -e 's/^\(startFrom\s\+\).*;/\1latestTime;/' "$c/system/controlDict"
+decompose_dict 3 scotch > "$c/system/decomposeParDict"
+"$froude" decomposePar -case "$c" -latestTime > "$c/log.decomposePar"
+if grep -q "surfaceScalarField phi" "$c/log.decomposePar" &&
+   "${mpirun[@]}" -np 3 "$froude" flow -case "$c" -parallel > "$c/log.flow" 2>&1; then
+    "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
+    python3 "$here/compare_fields.py" "$c" "$serial" 0.5 1e-8 U p || status=1
+else
+    echo "FAIL: serial-to-parallel: phi not decomposed or the run failed"; tail -5 "$c/log.decomposePar" "$c/log.flow"; status=1
+fi
 
 # Signals: SIGUSR1 to mpirun (OpenMPI forwards it; SIGTERM to mpirun kills the job) and SIGTERM
 # to the ranks themselves (as a batch scheduler sends it): exit status 0, and every rank has

@@ -5,7 +5,9 @@
 // addressing, every other entry verbatim; processor patches get `type processor;` and the face
 // values interpolated linearly between the two cells (uniform when the internal field is).
 // Values are written in the shortest form that reads back as the same number: the round trip is exact.
-// Fields: volScalarField and volVectorField.
+// Fields: volScalarField, volVectorField and surfaceScalarField (phi: internalField on the internal
+// faces, its sign turned on faces a processor sees flipped; processor patches hold whole-mesh
+// internal faces).
 #include <string>
 #include <vector>
 
