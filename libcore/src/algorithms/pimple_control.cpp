@@ -51,7 +51,10 @@ std::pair<label, scalar> PimpleControl::pressure_reference(bool needed, const Co
         if (cell < 0 || cell >= n_total) {
             e->fail("pRefCell " + std::to_string(cell) + " is not a cell of the mesh", "a cell index in [0, " + std::to_string(n_total - 1) + "]");
         }
-        if (global_cells.empty()) return {comm.parallel() && comm.size() > 1 && !comm.master() ? -1 : cell, value};
+        if (global_cells.empty()) {
+            FROUDE_REQUIRE(comm.size() == 1, "pRefCell in a parallel run needs the processor's cellProcAddressing");
+            return {cell, value};
+        }
         const auto it = std::find(global_cells.begin(), global_cells.end(), cell);
         return {it == global_cells.end() ? -1 : static_cast<label>(it - global_cells.begin()), value};
     }

@@ -40,7 +40,7 @@ public:
     /// value; InputError naming the dictionary when the pressure level is free (`needed`) and
     /// neither pRefCell nor pRefPoint is given. pRefCell numbers the cells of the whole mesh:
     /// `global_cells` maps this process's cells to them (decomposePar's cellProcAddressing; empty
-    /// in a serial run), so a parallel run takes the same cell as a serial one (OpenFOAM takes the
+    /// in a serial run, required in a parallel one), so a parallel run takes the same cell as a serial one (OpenFOAM takes the
     /// master's local cell). pRefPoint picks the nearest cell centre over all processes.
     std::pair<label, scalar> pressure_reference(bool needed, const Communicator& comm = Communicator::self(),
                                                 std::span<const label> global_cells = {}) const;
