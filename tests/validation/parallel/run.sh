@@ -8,7 +8,8 @@
 #     the difference is the solvers' convergence, far below the tolerance.
 #     The channel tutorial (SIMPLE, relaxation, upwind) on 2 ranks (METIS) and 3 (hierarchical):
 #     the same after 100 iterations; and on triangular prisms with alternating diagonals
-#     (non-orthogonal faces between processors) on 2 ranks (scotch) and 3 (METIS).
+#     (non-orthogonal faces between processors) on 2 ranks (scotch) and 3 (METIS); and a mesh of
+#     polyhedra (the dual of a cube) on 3 (scotch) and 2 (METIS).
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
 #     the serial run's t = 0.2 (phi too) decomposed and continued on 3 ranks gives its t = 0.5;
 #     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
@@ -95,6 +96,15 @@ rm -rf "$prisms/constant/polyMesh"
 python3 "$here/../poiseuille/prism_mesh.py" "$prisms" 20 10 alternate > "$prisms/log.mesh"
 "$froude" flow -case "$prisms" > "$prisms/log.flow"
 against_serial "$prisms" 100 "prisms-np2scotch:2:scotch:" "prisms-np3metis:3:metis:"
+
+# A mesh of polyhedra (tests/data/polyDual: the dual of a 6^3 cube, 156 of 343 cells polyhedra):
+# 3 ranks by scotch, 2 by METIS, 20 steps.
+polydual=$work/polydual-serial
+rm -rf "$polydual"
+cp -r "$root/tests/data/polyDual" "$polydual"
+rm -f "$polydual/regenerate.sh" "$polydual/README.md"
+"$froude" flow -case "$polydual" > "$polydual/log.flow"
+against_serial "$polydual" 0.1 "polydual-np3scotch:3:scotch:" "polydual-np2metis:2:metis:"
 
 # linearUpwind (the tutorial's own scheme) is not available across processors yet: a clear error.
 c=$work/channel-np2metis
