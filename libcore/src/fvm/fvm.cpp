@@ -99,6 +99,9 @@ FvMatrix<T> div(const FvContext& fv, const SurfaceField<scalar>& phi, VolField<T
             m.source()[static_cast<std::size_t>(own[f])] -= c;
             m.source()[static_cast<std::size_t>(nei[f])] += c;
         }
+        // Coupled faces (corr then covers every face, zero on the others).
+        const auto mesh_own = mesh.owner();
+        for (std::size_t f = own.size(); f < corr.size(); ++f) m.source()[static_cast<std::size_t>(mesh_own[f])] -= flux[f] * corr[f];
     }
     if (bounded) m -= Sp(fv, fvc::div(fv, flux), psi);
     return m;

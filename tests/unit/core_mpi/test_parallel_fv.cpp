@@ -85,7 +85,7 @@ RunControl control() {
 const char* kSchemes = R"(
 ddtSchemes { default Euler; }
 gradSchemes { default Gauss linear; ls leastSquares; }
-divSchemes { default none; div(phi,T) Gauss upwind; linear Gauss linear; }
+divSchemes { default none; div(phi,T) Gauss upwind; lu Gauss linearUpwind ls; }
 laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
@@ -100,7 +100,7 @@ amg { solver PCG; preconditioner GAMG; tolerance 1e-14; relTol 0; maxIter 5000; 
 
 /// One problem on a mesh: the diffusion (and, with `convect`, upwind convection by a uniform
 /// velocity) of T with a source, solved by the solver entry `solver`.
-std::vector<scalar> solve(const PolyMesh& m, const Communicator& comm, const std::string& solver, bool convect) {
+std::vector<scalar> solve(const PolyMesh& m, const Communicator& comm, const std::string& solver, bool convect, const std::string& div_key) {
     const Dict sch = parse_dictionary(kSchemes, "fvSchemes");
     const Dict sol = parse_dictionary(kSolvers, "fvSolution");
     Time time(control(), 0);
@@ -113,19 +113,20 @@ std::vector<scalar> solve(const PolyMesh& m, const Communicator& comm, const std
         std::vector<scalar> flux(static_cast<std::size_t>(m.n_faces()));
         for (std::size_t f = 0; f < flux.size(); ++f) flux[f] = dot(m.face_areas()[f], Vec3{1.0, 0.4, 0});
         const SurfaceField<scalar> phi("phi", m, {}, flux);
-        eqn = fvm::div(fv, phi, T, "div(phi,T)") - std::move(eqn);
+        eqn = fvm::div(fv, phi, T, div_key) - std::move(eqn);
     }
     eqn.solve(SolverControls::from_dict(sol, solver));
     return {T.cells().begin(), T.cells().end()};
 }
 
 /// Solves on the whole mesh and on this rank's part of it; the part's cells equal the whole's.
-void check(const PolyMesh& whole, const std::vector<label>& proc, const std::string& solver, bool convect, scalar tolerance) {
+void check(const PolyMesh& whole, const std::vector<label>& proc, const std::string& solver, bool convect, scalar tolerance,
+           const std::string& div_key = "div(phi,T)") {
     const Communicator& comm = Communicator::world();
-    const auto serial = solve(whole, Communicator::self(), solver, convect);
+    const auto serial = solve(whole, Communicator::self(), solver, convect, div_key);
     auto subs = split_mesh(whole, proc, comm.size());
     const SubMesh& mine = subs[static_cast<std::size_t>(comm.rank())];
-    const auto part = solve(mine.mesh, comm, solver, convect);
+    const auto part = solve(mine.mesh, comm, solver, convect, div_key);
     scalar scale = 0, worst = 0;
     for (scalar v : serial) scale = std::max(scale, std::abs(v));
     for (std::size_t c = 0; c < part.size(); ++c) worst = std::max(worst, std::abs(part[c] - serial[static_cast<std::size_t>(mine.cell_addressing[c])]));
@@ -161,6 +162,12 @@ TEST(ParallelFv, DiffusionOnANonOrthogonalMeshMatchesTheSerialSolvePcg) {
 TEST(ParallelFv, UpwindConvectionDiffusionMatchesTheSerialSolveBiCGStab) {
     const PolyMesh whole = distorted_box(12, 6);
     check(whole, patchwork(whole, Communicator::world().size()), "bicg", true, 1e-10);
+}
+
+TEST(ParallelFv, LinearUpwindTakesTheUpwindCellAndGradientAcrossProcessors) {
+    // The deferred correction (C_f - C_U) . grad_U with U on the other side of processor faces.
+    const PolyMesh whole = distorted_box(12, 6);
+    check(whole, patchwork(whole, Communicator::world().size()), "bicg", true, 1e-10, "lu");
 }
 
 TEST(ParallelFv, GaussSeidelSeesTheCellsAcrossProcessors) {

@@ -106,13 +106,24 @@ rm -f "$polydual/regenerate.sh" "$polydual/README.md"
 "$froude" flow -case "$polydual" > "$polydual/log.flow"
 against_serial "$polydual" 0.1 "polydual-np3scotch:3:scotch:" "polydual-np2metis:2:metis:"
 
-# linearUpwind (the tutorial's own scheme) is not available across processors yet: a clear error.
-c=$work/channel-np2metis
-cp "$root/tutorials/channel/system/fvSchemes" "$c/system/fvSchemes"
-if "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$work/log.linearUpwind" 2>&1; then
-    echo "FAIL: linearUpwind across processors did not stop"; status=1
-elif ! grep -q "fvSchemes:[0-9]*:.*interpolation scheme 'linearUpwind' is not available across processor patches" "$work/log.linearUpwind"; then
-    echo "FAIL: the linearUpwind error does not say why:"; cat "$work/log.linearUpwind"; status=1
+# The channel's own scheme, bounded Gauss linearUpwind grad(U) (the upwind cell and its gradient
+# from across processor faces): 2 ranks by METIS.
+channel_lu=$work/channel-lu-serial
+rm -rf "$channel_lu"
+cp -r "$channel" "$channel_lu"
+rm -rf "$channel_lu"/[1-9]* "$channel_lu/froude"
+cp "$root/tutorials/channel/system/fvSchemes" "$channel_lu/system/fvSchemes"
+"$froude" flow -case "$channel_lu" > "$channel_lu/log.flow"
+against_serial "$channel_lu" 100 "channel-lu-np2metis:2:metis:"
+
+# limitedLinear is not available across processors yet (its limiter needs the gradient across): a
+# clear error at the fvSchemes entry.
+c=$work/channel-lu-np2metis
+sed -i -e 's/bounded Gauss linearUpwind grad(U);/bounded Gauss limitedLinearV 1;/' "$c/system/fvSchemes"
+if "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$work/log.limitedLinear" 2>&1; then
+    echo "FAIL: limitedLinearV across processors did not stop"; status=1
+elif ! grep -q "fvSchemes:[0-9]*:.*interpolation scheme 'limitedLinearV' is not available across processor patches" "$work/log.limitedLinear"; then
+    echo "FAIL: the limitedLinearV error does not say why:"; cat "$work/log.limitedLinear"; status=1
 fi
 
 # Restart: stop at 0.25 (endTime), continue to 0.5 from the written time; the fields equal the

@@ -47,8 +47,9 @@ std::vector<T> interpolate(const VolField<T>& vf, const InterpolationScheme<T>& 
     for (std::size_t i = 0; i < n_int; ++i) {
         f[i] = w[i] * c[static_cast<std::size_t>(own[i])] + (1 - w[i]) * c[static_cast<std::size_t>(nei[i])];
     }
+    std::vector<T> corr;
     if (scheme.corrected()) {
-        const auto corr = scheme.correction(vf);
+        corr = scheme.correction(vf);
         for (std::size_t i = 0; i < n_int; ++i) f[i] += corr[i];
     }
     for (std::size_t p = 0; p < vf.n_patches(); ++p) {
@@ -60,6 +61,7 @@ std::vector<T> interpolate(const VolField<T>& vf, const InterpolationScheme<T>& 
             for (std::size_t i = 0; i < wc.size(); ++i) {
                 const std::size_t fi = static_cast<std::size_t>(patch.start) + i;
                 f[fi] = wc[i] * c[static_cast<std::size_t>(own[fi])] + (1 - wc[i]) * N[i];
+                if (fi < corr.size()) f[fi] += corr[fi];
             }
             continue;
         }

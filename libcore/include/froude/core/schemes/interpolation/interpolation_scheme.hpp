@@ -25,7 +25,9 @@ public:
     /// Owner weight w of every internal face.
     virtual std::vector<scalar> weights(const VolField<T>& vf) const = 0;
     virtual bool corrected() const { return false; }
-    /// Explicit correction of every internal face value (empty unless corrected()).
+    /// Explicit correction of every internal face value (empty unless corrected()); a scheme that
+    /// handles coupled patches returns every face when vf has some (their faces corrected as
+    /// internal faces, other boundary faces zero).
     virtual std::vector<T> correction(const VolField<T>&) const { return {}; }
     /// True if the scheme interpolates across coupled (processor) patches as across internal faces.
     /// The limited and corrected schemes would need the gradient across the patch: not yet.
