@@ -20,6 +20,13 @@ bool VolField<T>::has_fixed_level() const {
 }
 
 template <class T>
+bool VolField<T>::has_coupled_patches() const {
+    for (const auto& bc : boundary_)
+        if (bc->coupled()) return true;
+    return false;
+}
+
+template <class T>
 void VolField<T>::correct_boundary(const BcContext& ctx) {
     for (auto& bc : boundary_) bc->evaluate(cells_, ctx);
 }

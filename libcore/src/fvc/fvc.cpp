@@ -10,14 +10,6 @@
 
 namespace froude::fvc {
 
-namespace {
-template <class T>
-bool has_coupled_patches(const VolField<T>& vf) {
-    for (std::size_t p = 0; p < vf.n_patches(); ++p)
-        if (vf.boundary(p).coupled()) return true;
-    return false;
-}
-}  // namespace
 
 template <class T>
 std::vector<T> interpolate(const FvContext& fv, const VolField<T>& vf, const std::string& key) {
@@ -120,7 +112,7 @@ std::vector<T> sn_grad_correction(const FvContext& fv, const VolField<T>& vf, co
     const auto k = fv.non_orth_correction_vectors();
     const auto w = mesh.weights();
     const auto c = vf.cells();
-    const bool coupled = has_coupled_patches(vf);
+    const bool coupled = vf.has_coupled_patches();
     std::vector<T> corr(static_cast<std::size_t>(coupled ? mesh.n_faces() : mesh.n_internal_faces()));
     auto limit = [&](T& cf, const T& uncorrected_sn_grad) {
         if (scheme.kind != SnGradScheme::Kind::limited) return;

@@ -2,21 +2,13 @@
 
 #include <cmath>
 
+#include "../bc/bc_common.hpp"
 #include "../schemes/ddt/old_levels.hpp"
 #include "froude/core/fvc/fvc.hpp"
 #include "froude/core/schemes/scheme_stream.hpp"
 #include "froude/core/schemes/sn_grad_scheme.hpp"
 
 namespace froude::fvm {
-
-namespace {
-template <class T>
-T filled(scalar v) {
-    T x{};
-    for (int c = 0; c < n_components_v<T>; ++c) component(x, c) = v;
-    return x;
-}
-}  // namespace
 
 template <class T>
 FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key) {
@@ -80,8 +72,8 @@ FvMatrix<T> div(const FvContext& fv, const SurfaceField<scalar>& phi, VolField<T
             const auto wc = scheme->coupled_weights(psi, *cb);
             for (std::size_t i = 0; i < wc.size(); ++i) {
                 const scalar phib = flux[static_cast<std::size_t>(patch.start) + i];
-                m.internal_coeffs()[p][i] = filled<T>(phib * wc[i]);
-                m.boundary_coeffs()[p][i] = filled<T>(-phib * (1 - wc[i]));
+                m.internal_coeffs()[p][i] = detail::filled<T>(phib * wc[i]);
+                m.boundary_coeffs()[p][i] = detail::filled<T>(-phib * (1 - wc[i]));
             }
             continue;
         }

@@ -42,40 +42,21 @@ const Communicator& Communicator::self() {
     return s;
 }
 
-scalar Communicator::sum(scalar v) const {
-    if (!mpi_) return v;
-    scalar r = 0;
-    MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+namespace {
+/// v reduced by `op` over MPI_COMM_WORLD.
+template <class V>
+V allreduce(V v, MPI_Datatype type, MPI_Op op) {
+    V r{};
+    MPI_Allreduce(&v, &r, 1, type, op, MPI_COMM_WORLD);
     return r;
 }
+}  // namespace
 
-long long Communicator::sum(long long v) const {
-    if (!mpi_) return v;
-    long long r = 0;
-    MPI_Allreduce(&v, &r, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-    return r;
-}
-
-scalar Communicator::max(scalar v) const {
-    if (!mpi_) return v;
-    scalar r = 0;
-    MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return r;
-}
-
-scalar Communicator::min(scalar v) const {
-    if (!mpi_) return v;
-    scalar r = 0;
-    MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
-    return r;
-}
-
-bool Communicator::any(bool v) const {
-    if (!mpi_) return v;
-    int in = v ? 1 : 0, r = 0;
-    MPI_Allreduce(&in, &r, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    return r != 0;
-}
+scalar Communicator::sum(scalar v) const { return mpi_ ? allreduce(v, MPI_DOUBLE, MPI_SUM) : v; }
+long long Communicator::sum(long long v) const { return mpi_ ? allreduce(v, MPI_LONG_LONG, MPI_SUM) : v; }
+scalar Communicator::max(scalar v) const { return mpi_ ? allreduce(v, MPI_DOUBLE, MPI_MAX) : v; }
+scalar Communicator::min(scalar v) const { return mpi_ ? allreduce(v, MPI_DOUBLE, MPI_MIN) : v; }
+bool Communicator::any(bool v) const { return mpi_ ? allreduce(v ? 1 : 0, MPI_INT, MPI_MAX) != 0 : v; }
 
 void Communicator::sum(std::span<scalar> v) const {
     if (!mpi_) return;

@@ -15,16 +15,13 @@ public:
     LinearUpwind(const FvContext& fv, std::span<const scalar> flux, const GradScheme<T>& grad)
         : fv_(fv), flux_(flux), grad_(grad) {}
     std::vector<scalar> weights(const VolField<T>& vf) const override {
-        std::vector<scalar> w(static_cast<std::size_t>(vf.mesh().n_internal_faces()));
-        for (std::size_t f = 0; f < w.size(); ++f) w[f] = flux_[f] >= 0 ? 1.0 : 0.0;
-        return w;
+        return upwind_weights(flux_, 0, static_cast<std::size_t>(vf.mesh().n_internal_faces()));
     }
     bool corrected() const override { return true; }
     std::vector<T> correction(const VolField<T>& vf) const override {
         const PolyMesh& mesh = fv_.mesh();
         const auto g = grad_.grad(vf);
-        bool coupled = false;
-        for (std::size_t p = 0; p < vf.n_patches(); ++p) coupled = coupled || vf.boundary(p).coupled();
+        const bool coupled = vf.has_coupled_patches();
         const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
         std::vector<T> corr(coupled ? static_cast<std::size_t>(mesh.n_faces()) : n_int);
         const auto own = mesh.owner(), nei = mesh.neighbour();
@@ -50,10 +47,7 @@ public:
     }
     bool handles_coupled() const override { return true; }
     std::vector<scalar> coupled_weights(const VolField<T>&, const CoupledBoundary<T>& bc) const override {
-        std::vector<scalar> w(bc.size());
-        const auto start = static_cast<std::size_t>(bc.patch().start);
-        for (std::size_t i = 0; i < w.size(); ++i) w[i] = flux_[start + i] >= 0 ? 1.0 : 0.0;
-        return w;
+        return upwind_weights(flux_, static_cast<std::size_t>(bc.patch().start), bc.size());
     }
 
 private:

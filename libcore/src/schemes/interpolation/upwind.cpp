@@ -11,22 +11,23 @@ class Upwind final : public InterpolationScheme<T> {
 public:
     explicit Upwind(std::span<const scalar> flux) : flux_(flux) {}
     std::vector<scalar> weights(const VolField<T>& vf) const override {
-        std::vector<scalar> w(static_cast<std::size_t>(vf.mesh().n_internal_faces()));
-        for (std::size_t f = 0; f < w.size(); ++f) w[f] = flux_[f] >= 0 ? 1.0 : 0.0;
-        return w;
+        return upwind_weights(flux_, 0, static_cast<std::size_t>(vf.mesh().n_internal_faces()));
     }
     bool handles_coupled() const override { return true; }
     std::vector<scalar> coupled_weights(const VolField<T>&, const CoupledBoundary<T>& bc) const override {
-        std::vector<scalar> w(bc.size());
-        const auto start = static_cast<std::size_t>(bc.patch().start);
-        for (std::size_t i = 0; i < w.size(); ++i) w[i] = flux_[start + i] >= 0 ? 1.0 : 0.0;
-        return w;
+        return upwind_weights(flux_, static_cast<std::size_t>(bc.patch().start), bc.size());
     }
 
 private:
     std::span<const scalar> flux_;
 };
 }  // namespace
+
+std::vector<scalar> upwind_weights(std::span<const scalar> flux, std::size_t start, std::size_t n) {
+    std::vector<scalar> w(n);
+    for (std::size_t i = 0; i < n; ++i) w[i] = flux[start + i] >= 0 ? 1.0 : 0.0;
+    return w;
+}
 
 template <class T>
 void register_upwind(InterpolationRegistry<T>& r) {

@@ -36,6 +36,9 @@ public:
     /// needs no reference then).
     bool has_fixed_level() const;
 
+    /// True if some patch is coupled (processor): its faces are internal faces of the whole problem.
+    bool has_coupled_patches() const;
+
     /// Re-evaluates every boundary condition from the cell values.
     void correct_boundary(const BcContext& ctx = {});
 
