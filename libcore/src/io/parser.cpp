@@ -393,6 +393,26 @@ void parse_dictionary_body(Lexer& lex, Dict& d, const ParseOptions& opts) {
     Parser(opts, 0).parse_into(lex, d, false, 1, false);
 }
 
+std::vector<NamedDict> read_named_dicts(const Entry& e, const std::string& what) {
+    const Tokens& toks = e.tokens();
+    if (toks.empty() || !toks[0].is_punct('(')) e.fail("expected a list of dictionaries '( name { ... } ... )'", what);
+    std::vector<NamedDict> out;
+    std::size_t i = 1;
+    while (i < toks.size() && !toks[i].is_punct(')')) {
+        const Token& name = toks[i++];
+        if (name.kind != TokenKind::Word || i >= toks.size() || !toks[i].is_punct('{')) {
+            fail_at(name, "expected 'name { ... }' in the list '" + e.key() + "', found '" + name.spelling() + "'", what, e.key_path());
+        }
+        ++i;
+        Dict d(name.text, pos_of(name));
+        parse_dictionary_tokens(toks, i, d);
+        out.push_back({name.text, std::move(d)});
+    }
+    if (i >= toks.size()) e.fail("the list is never closed", "a closing ')'");
+    if (i + 1 != toks.size()) fail_at(toks[i + 1], "unexpected '" + toks[i + 1].spelling() + "' after the list '" + e.key() + "'", "nothing", e.key_path());
+    return out;
+}
+
 void parse_dictionary_tokens(const Tokens& tokens, std::size_t& i, Dict& d) {
     auto fail_tok = [&](const Token& t, const std::string& m) { fail_at(t, m, "key value; or key { ... }", d.path()); };
     while (i < tokens.size()) {

@@ -133,20 +133,10 @@ std::vector<PatchSpec> read_patches(const Dict& dict) {
         return faces;
     };
     if (const Entry* e = dict.find("boundary")) {
-        TokenCursor cur(e->tokens(), *e);
-        cur.expect_punct('(');
-        std::size_t i = 1;
-        const Tokens& toks = e->tokens();
-        while (i < toks.size() && !toks[i].is_punct(')')) {
-            const Token& name = toks[i++];
-            if (i >= toks.size() || !toks[i].is_punct('{')) {
-                e->fail("expected 'name { type ...; faces (...); }' in boundary", "name { type patch; faces ((a b c d)); }");
-            }
-            ++i;
-            Dict pd(name.text, {name.file ? *name.file : "", name.line, name.column});
-            parse_dictionary_tokens(toks, i, pd);
+        for (NamedDict& nd : read_named_dicts(*e, "name { type patch; faces ((a b c d)); }")) {
+            const Dict& pd = nd.dict;
             PatchSpec p;
-            p.name = name.text;
+            p.name = nd.name;
             p.pos = pd.pos();
             p.type = pd.get<std::string>("type");
             if (pd.contains("inGroups")) p.groups = pd.get<std::vector<std::string>>("inGroups");

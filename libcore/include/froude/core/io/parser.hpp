@@ -31,6 +31,16 @@ void parse_dictionary_body(Lexer& lex, Dict& d, const ParseOptions& opts = {});
 /// dictionaries nested in list values (blockMeshDict boundary, polyMesh lists).
 void parse_dictionary_tokens(const Tokens& tokens, std::size_t& i, Dict& d);
 
+/// One element of a list of named dictionaries `( name { ... } name { ... } )`.
+struct NamedDict {
+    std::string name;
+    Dict dict;
+};
+/// The elements of entry `e` holding a list of named dictionaries (blockMeshDict's boundary,
+/// setFieldsDict's regions); InputError naming the entry otherwise. `what` describes an element
+/// for the error ("name { type patch; faces (...); }").
+std::vector<NamedDict> read_named_dicts(const Entry& e, const std::string& what);
+
 /// Parse only the FoamFile header at the start of a lexer's text (if any) and set the lexer's
 /// binary format from it; the header dictionary is returned (empty if there is none).
 Dict read_foam_header(Lexer& lexer);

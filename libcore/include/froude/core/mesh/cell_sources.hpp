@@ -1,0 +1,31 @@
+#pragma once
+// Cell selections by region, as OpenFOAM's topoSet cell sources (used by setFields): a cell is
+// selected when its centre lies in the region.
+//   boxToCell       box (min) (max);  or  boxes ((min) (max) (min) (max) ...);
+//   cylinderToCell  p1 (x y z); p2 (x y z); radius r;   (the finite cylinder on the axis p1-p2)
+//   sphereToCell    centre (x y z); radius r;
+// Registered by name like every other model; an unknown source lists the known ones.
+#include <memory>
+#include <vector>
+
+#include "froude/core/mesh/poly_mesh.hpp"
+#include "froude/core/util/registry.hpp"
+
+namespace froude {
+
+class CellSource {
+public:
+    virtual ~CellSource() = default;
+    /// True if the point lies in the region (boundary included).
+    virtual bool contains(const Vec3& x) const = 0;
+    /// The cells of `mesh` whose centres lie in the region, in increasing order.
+    std::vector<label> select(const PolyMesh& mesh) const;
+};
+
+/// Factory argument: the source's dictionary (`boxToCell { box (0 0 0) (1 1 1); }`).
+using CellSourceRegistry = Registry<CellSource, const Dict&>;
+
+/// Registers boxToCell, cylinderToCell, sphereToCell.
+void register_cell_sources(CellSourceRegistry& r);
+
+}  // namespace froude
