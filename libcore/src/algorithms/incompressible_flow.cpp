@@ -35,46 +35,6 @@ scalar read_nu(const Dict& tp) {
     return nu;
 }
 
-/// OpenFOAM's adjustPhi: with the pressure level free, scales the adjustable outflow so that the
-/// boundary fluxes balance (closed domains: nothing to do).
-void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U, const Communicator& comm) {
-    const PolyMesh& mesh = U.mesh();
-    scalar mass_in = 0, fixed_out = 0, adjustable_out = 0;
-    for (std::size_t p = 0; p < U.n_patches(); ++p) {
-        const Patch& patch = mesh.patches()[p];
-        if (FvContext::is_empty(patch) || U.boundary(p).coupled()) continue;
-        // inletOutlet fixes a value but its outflow is adjustable (as OpenFOAM's adjustPhi).
-        const bool fixed = U.boundary(p).fixes_value() && !dynamic_cast<const InletOutlet<Vec3>*>(&U.boundary(p));
-        for (label f = patch.start; f < patch.start + patch.size; ++f) {
-            const scalar v = phi[static_cast<std::size_t>(f)];
-            if (v < 0) mass_in -= v;
-            else (fixed ? fixed_out : adjustable_out) += v;
-        }
-    }
-    mass_in = comm.sum(mass_in);
-    fixed_out = comm.sum(fixed_out);
-    adjustable_out = comm.sum(adjustable_out);
-    const scalar total = mass_in + fixed_out + adjustable_out;
-    if (total <= 0) return;
-    if (adjustable_out > 1e-300 && adjustable_out / total > 1e-15) {
-        const scalar factor = (mass_in - fixed_out) / adjustable_out;
-        for (std::size_t p = 0; p < U.n_patches(); ++p) {
-            const Patch& patch = mesh.patches()[p];
-            if (FvContext::is_empty(patch) || U.boundary(p).coupled() ||
-                (U.boundary(p).fixes_value() && !dynamic_cast<const InletOutlet<Vec3>*>(&U.boundary(p)))) {
-                continue;
-            }
-            for (label f = patch.start; f < patch.start + patch.size; ++f) {
-                if (phi[static_cast<std::size_t>(f)] > 0) phi[static_cast<std::size_t>(f)] *= factor;
-            }
-        }
-    } else if (std::abs(fixed_out - mass_in) / total > 1e-8) {
-        throw NumericalError("continuity error cannot be removed by adjusting the outflow: inflow " + format_scalar(mass_in, 6) +
-                             ", fixed outflow " + format_scalar(fixed_out, 6) +
-                             "; give p a fixed level on an outlet or let U float there (zeroGradient, inletOutlet)");
-    }
-}
-
 }  // namespace
 
 IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
@@ -214,9 +174,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     std::vector<Vec3> HbyA_cells = UEqn.H();
     for (std::size_t i = 0; i < n; ++i) HbyA_cells[i] *= rAU_cells[i];
     VolField<Vec3> HbyA = calculated_field<Vec3>("HbyA", mesh, std::move(HbyA_cells));
-    for (std::size_t p = 0; p < U_.n_patches(); ++p) {
-        if (!U_.boundary(p).assignable()) HbyA.boundary(p).restore_values(U_.boundary(p).values());
-    }
+    constrain_hbya(HbyA, U_);
 
     // Rhie-Chow face flux with the ddt correction.
     std::vector<scalar> phiHbyA = fvc::flux(fv_, HbyA, "flux(HbyA)");
@@ -252,7 +210,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
         rAtUf_consistent = fvc::interpolate(fv_, rAtU, "interpolate(" + rAtU_name + ")");
         rAtUf = rAtUf_consistent;
     }
-    constrain_pressure(phiHbyA, rAtUf);
+    constrain_pressure(p_, U_, phiHbyA, rAtUf);
 
     const auto div_phiHbyA = fvc::div(fv_, phiHbyA);
     for (int corr = 0; corr <= control_.n_non_orth(); ++corr) {
@@ -266,22 +224,8 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
         }
     }
 
-    // Continuity errors (OpenFOAM's continuityErrs.H).
-    const auto contErr = fvc::div(fv_, phi_.faces());
-    const auto V = mesh.cell_volumes();
-    scalar sum_local = 0, global = 0, total_volume = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        sum_local += std::abs(contErr[i]) * V[i];
-        global += contErr[i] * V[i];
-        total_volume += V[i];
-    }
-    const Communicator& comm = fv_.comm();
-    sum_local = comm.sum(sum_local);
-    global = comm.sum(global);
-    total_volume = comm.sum(total_volume);
-    const scalar dt = fv_.time().delta_t();
-    sum_local *= dt / total_volume;
-    global *= dt / total_volume;
+    const ContinuityErrors ce = continuity_errors(fv_, phi_.faces());
+    const scalar sum_local = ce.sum_local, global = ce.global;
     cumulative_cont_err_ += global;
     const int digits = log_.precision();
     log_.line("time step continuity errors : sum local = " + format_scalar(sum_local, digits) + ", global = " +
@@ -311,43 +255,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     U_.correct_boundary(bc_context());
 }
 
-void IncompressibleFlow::constrain_pressure(std::span<const scalar> phiHbyA, std::span<const scalar> rAUf) {
-    // fixedFluxPressure: the gradient that makes phi = phiHbyA - rAU_f snGrad(p) |S_f| equal the
-    // velocity condition's flux S_f . U_b (OpenFOAM's constrainPressure).
-    const PolyMesh& mesh = fv_.mesh();
-    for (std::size_t p = 0; p < p_.n_patches(); ++p) {
-        auto* ffp = dynamic_cast<FixedFluxPressure*>(&p_.boundary(p));
-        if (!ffp) continue;
-        const Patch& patch = mesh.patches()[p];
-        const auto Ub = U_.boundary(p).values();
-        std::vector<scalar> g(Ub.size());
-        for (std::size_t i = 0; i < g.size(); ++i) {
-            const std::size_t f = static_cast<std::size_t>(patch.start) + i;
-            g[i] = (phiHbyA[f] - dot(mesh.face_areas()[f], Ub[i])) / (mesh.face_mag_areas()[f] * rAUf[f]);
-        }
-        ffp->set_gradient(std::move(g));
-    }
-}
-
-CourantNumber IncompressibleFlow::courant() const {
-    const auto sum_phi = fvc::surface_sum_mag(fv_, phi_.faces());
-    const auto V = fv_.mesh().cell_volumes();
-    CourantNumber co;
-    scalar total_phi = 0, total_v = 0;
-    for (std::size_t i = 0; i < V.size(); ++i) {
-        co.max = std::max(co.max, sum_phi[i] / V[i]);
-        total_phi += sum_phi[i];
-        total_v += V[i];
-    }
-    const Communicator& comm = fv_.comm();
-    co.max = comm.max(co.max);
-    total_phi = comm.sum(total_phi);
-    total_v = comm.sum(total_v);
-    const scalar dt = fv_.time().delta_t();
-    co.max *= 0.5 * dt;
-    co.mean = 0.5 * total_phi / total_v * dt;
-    return co;
-}
+CourantNumber IncompressibleFlow::courant() const { return courant_number(fv_, phi_.faces()); }
 
 void IncompressibleFlow::check_finite() const {
     auto fail = [&](const std::string& field, std::size_t cell) {

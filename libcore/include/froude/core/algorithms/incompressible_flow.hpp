@@ -13,17 +13,13 @@
 #include <vector>
 
 #include "froude/core/algorithms/pimple_control.hpp"
+#include "froude/core/algorithms/pressure_velocity.hpp"
 #include "froude/core/bc/register_bcs.hpp"
 #include "froude/core/fvm/fv_matrix.hpp"
 #include "froude/core/io/case.hpp"
 #include "froude/core/output/log.hpp"
 
 namespace froude {
-
-struct CourantNumber {
-    scalar mean = 0;
-    scalar max = 0;
-};
 
 class IncompressibleFlow {
 public:
@@ -63,7 +59,6 @@ private:
     SolverControls controls(const std::string& field, bool final) const;
     void declare_inputs();
     void record(const std::vector<SolveReport>& reports, const std::string& field);
-    void constrain_pressure(std::span<const scalar> phiHbyA, std::span<const scalar> rAUf);
     /// Time, face flux and velocity for the boundary conditions.
     BcContext bc_context() const;
     Case& case_;

@@ -1,0 +1,44 @@
+#pragma once
+// The pieces every pressure-velocity algorithm shares (incompressible flow, VOF): OpenFOAM's
+// constrainHbyA, constrainPressure, adjustPhi, continuityErrs and CourantNo, each a function of
+// the fields it touches.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "froude/core/field/vol_field.hpp"
+#include "froude/core/schemes/fv_context.hpp"
+
+namespace froude {
+
+struct CourantNumber {
+    scalar mean = 0;
+    scalar max = 0;
+};
+
+/// HbyA takes U's values on patches where U is not assignable (fixed values: walls, inlets).
+void constrain_hbya(VolField<Vec3>& HbyA, const VolField<Vec3>& U);
+
+/// fixedFluxPressure patches of p: the gradient that makes phi = phiHbyA - rAUf snGrad(p) |S_f|
+/// equal the velocity condition's flux S_f . U_b (OpenFOAM's constrainPressure).
+void constrain_pressure(VolField<scalar>& p, const VolField<Vec3>& U, std::span<const scalar> phiHbyA,
+                        std::span<const scalar> rAUf);
+
+/// OpenFOAM's adjustPhi: with the pressure level free, scales the adjustable outflow so that the
+/// boundary fluxes balance (closed domains: nothing to do). NumericalError if that cannot work.
+void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U, const Communicator& comm);
+
+/// Continuity errors of the flux phi over one step (OpenFOAM's continuityErrs.H): sum local =
+/// dt <|div phi|>_V, global = dt <div phi>_V, volume averages over the whole mesh (all processes).
+struct ContinuityErrors {
+    scalar sum_local = 0;
+    scalar global = 0;
+};
+ContinuityErrors continuity_errors(const FvContext& fv, std::span<const scalar> phi);
+
+/// Courant numbers 0.5 sum_f |phi_f| dt / V (mean: volume-weighted, all processes). With `mask`
+/// (one value per cell, 1 or 0) only masked cells count towards the maximum and the mean's sum
+/// (OpenFOAM's interface Courant number weights by its nearInterface field this way).
+CourantNumber courant_number(const FvContext& fv, std::span<const scalar> phi, std::span<const scalar> mask = {});
+
+}  // namespace froude
