@@ -26,11 +26,7 @@ scalar read_nu(const Dict& tp) {
         if (m->get<std::string>() != "Newtonian") m->fail("transport model '" + m->get<std::string>() + "' is not available", "Newtonian");
     }
     const Entry& e = tp.at("nu");
-    TokenCursor c(e.tokens(), e);
-    if (!c.at_end() && c.peek().is_word()) c.next();
-    if (c.peek().is_punct('[')) c.read_dimensions();
-    const scalar nu = c.read_scalar();
-    c.expect_end();
+    const scalar nu = read_dimensioned_scalar(e);
     if (!(nu > 0)) e.fail("the viscosity must be positive", "nu > 0 (m^2/s)");
     return nu;
 }

@@ -46,10 +46,45 @@ FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key) {
 }
 
 template <class T>
+FvMatrix<T> ddt(const FvContext& fv, const VolField<scalar>& rho, VolField<T>& psi, const std::string& key) {
+    const DdtScheme& scheme = fv.ddt_scheme(key);
+    FvMatrix<T> m(fv, psi);
+    if (scheme.is_steady()) return m;
+    if (dynamic_cast<const CrankNicolson*>(&scheme)) {
+        fv.schemes().lookup(SchemeSection::ddt, key).fail("CrankNicolson is not available for a variable-density time derivative yet",
+                                                          "Euler or backward");
+    }
+    const int n_old = std::min(psi.n_old_times(), rho.n_old_times());
+    const auto c = scheme.coefficients(fv.time(), n_old);
+    const scalar rdt = 1.0 / fv.time().delta_t();
+    const auto V = fv.mesh().cell_volumes();
+    const auto psi0 = n_old >= 1 ? psi.old_time(1) : std::span<const T>(psi.cells());
+    const auto rho0 = n_old >= 1 ? rho.old_time(1) : rho.cells();
+    const bool has_00 = n_old >= 2 && c[2] != 0;
+    const auto psi00 = has_00 ? psi.old_time(2) : psi0;
+    const auto rho00 = has_00 ? rho.old_time(2) : rho0;
+    const auto r = rho.cells();
+    for (std::size_t i = 0; i < V.size(); ++i) {
+        m.matrix().diag(static_cast<label>(i)) += c[0] * rdt * r[i] * V[i];
+        T rhs = (c[1] * rho0[i]) * psi0[i];
+        if (has_00) rhs -= (c[2] * rho00[i]) * psi00[i];
+        m.source()[i] += rdt * V[i] * rhs;
+    }
+    return m;
+}
+
+template <class T>
 FvMatrix<T> div(const FvContext& fv, const SurfaceField<scalar>& phi, VolField<T>& psi, const std::string& key) {
     bool bounded = false;
-    const auto flux = phi.faces();
-    const auto scheme = fv.convection_scheme<T>(key, flux, &bounded);
+    const auto scheme = fv.convection_scheme<T>(key, phi.faces(), &bounded);
+    FvMatrix<T> m = div(fv, phi.faces(), psi, *scheme);
+    if (bounded) m -= Sp(fv, fvc::div(fv, phi.faces()), psi);
+    return m;
+}
+
+template <class T>
+FvMatrix<T> div(const FvContext& fv, std::span<const scalar> flux, VolField<T>& psi, const InterpolationScheme<T>& scheme_ref) {
+    const InterpolationScheme<T>* scheme = &scheme_ref;
     FvMatrix<T> m(fv, psi);
     const PolyMesh& mesh = fv.mesh();
     const auto& pat = *fv.pattern();
@@ -95,7 +130,6 @@ FvMatrix<T> div(const FvContext& fv, const SurfaceField<scalar>& phi, VolField<T
         const auto mesh_own = mesh.owner();
         for (std::size_t f = own.size(); f < corr.size(); ++f) m.source()[static_cast<std::size_t>(mesh_own[f])] -= flux[f] * corr[f];
     }
-    if (bounded) m -= Sp(fv, fvc::div(fv, flux), psi);
     return m;
 }
 
@@ -200,7 +234,9 @@ FvMatrix<T> SuSp(const FvContext& fv, std::span<const scalar> rho, VolField<T>& 
 
 #define FROUDE_INSTANTIATE(T)                                                                                        \
     template FvMatrix<T> ddt<T>(const FvContext&, VolField<T>&, const std::string&);                                 \
+    template FvMatrix<T> ddt<T>(const FvContext&, const VolField<scalar>&, VolField<T>&, const std::string&);        \
     template FvMatrix<T> div<T>(const FvContext&, const SurfaceField<scalar>&, VolField<T>&, const std::string&);    \
+    template FvMatrix<T> div<T>(const FvContext&, std::span<const scalar>, VolField<T>&, const InterpolationScheme<T>&); \
     template FvMatrix<T> laplacian<T>(const FvContext&, scalar, VolField<T>&, const std::string&);                   \
     template FvMatrix<T> laplacian<T>(const FvContext&, const VolField<scalar>&, VolField<T>&, const std::string&);  \
     template FvMatrix<T> laplacian<T>(const FvContext&, std::span<const scalar>, VolField<T>&, const std::string&);  \

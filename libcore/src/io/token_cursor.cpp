@@ -231,4 +231,13 @@ template std::vector<label> Entry::get<std::vector<label>>() const;
 template std::vector<std::string> Entry::get<std::vector<std::string>>() const;
 template std::vector<Vec3> Entry::get<std::vector<Vec3>>() const;
 
+double read_dimensioned_scalar(const Entry& e) {
+    TokenCursor c(e.tokens(), e);
+    if (!c.at_end() && c.peek().is_word()) c.next();
+    if (!c.at_end() && c.peek().is_punct('[')) c.read_dimensions();
+    const double v = c.read_scalar();
+    c.expect_end();
+    return v;
+}
+
 }  // namespace froude

@@ -24,6 +24,16 @@ std::vector<scalar> flux(const FvContext& fv, const VolField<Vec3>& U, const std
 
 std::vector<scalar> div(const FvContext& fv, std::span<const scalar> phi);
 
+/// phi_f psi_f on every face (OpenFOAM's fvc::flux(phi, psi, name)): psi_f by the convection
+/// scheme `key` of divSchemes (`Gauss vanLeer`) with the flux phi; the BC's values on boundary
+/// faces, zero on empty patches.
+std::vector<scalar> flux(const FvContext& fv, std::span<const scalar> phi, const VolField<scalar>& psi, const std::string& key);
+
+/// Cell vectors from face fluxes (OpenFOAM's fvc::reconstruct):
+///     U = (sum_f S_f S_f / |S_f|)^-1 . sum_f (S_f / |S_f|) phi_f
+/// over every face of the cell but empty ones; components not solved (2-D, 1-D) are zero.
+std::vector<Vec3> reconstruct(const FvContext& fv, std::span<const scalar> phi);
+
 template <class T>
 std::vector<grad_t<T>> grad(const FvContext& fv, const VolField<T>& vf, const std::string& key);
 

@@ -3,6 +3,7 @@
 // scheme its fvSchemes key names (the key is spelled as OpenFOAM spells it for the same term, so
 // OpenFOAM's fvSchemes files work unmodified).
 //   ddt(psi)              V (c0 psi - c1 psi^n + c2 psi^{n-1}) / dt       (ddt_scheme.hpp)
+//   ddt(rho, psi)         V (c0 rho psi - c1 rho^n psi^n + c2 rho^{n-1} psi^{n-1}) / dt
 //   div(phi, psi)         sum_f phi_f psi_f, psi_f from the convection scheme; `bounded Gauss`
 //                         subtracts psi div(phi) (for steady or non-conservative transport)
 //   laplacian(gamma, psi) sum_f gamma_f |S_f| snGrad(psi)_f, with the snGrad scheme's explicit
@@ -18,8 +19,15 @@ namespace froude::fvm {
 template <class T>
 FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key);
 
+/// Variable density (rho keeps its old-time levels as psi does); Euler and backward.
+template <class T>
+FvMatrix<T> ddt(const FvContext& fv, const VolField<scalar>& rho, VolField<T>& psi, const std::string& key);
+
 template <class T>
 FvMatrix<T> div(const FvContext& fv, const SurfaceField<scalar>& phi, VolField<T>& psi, const std::string& key);
+/// With a scheme the code chooses (MULES' implicit upwind predictor), not one from fvSchemes.
+template <class T>
+FvMatrix<T> div(const FvContext& fv, std::span<const scalar> flux, VolField<T>& psi, const InterpolationScheme<T>& scheme);
 
 /// Constant diffusivity.
 template <class T>

@@ -37,4 +37,8 @@ private:
     std::size_t i_ = 0;
 };
 
+/// The number of a dimensioned scalar entry written any of OpenFOAM's ways: `nu 0.01;`,
+/// `nu [0 2 -1 0 0 0 0] 0.01;` or `nu nu [0 2 -1 0 0 0 0] 0.01;` (the dimensions are not checked).
+double read_dimensioned_scalar(const Entry& e);
+
 }  // namespace froude

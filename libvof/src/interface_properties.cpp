@@ -1,0 +1,70 @@
+#include "froude/vof/interface_properties.hpp"
+
+#include <cmath>
+
+#include "froude/core/field/calculated_field.hpp"
+#include "froude/core/fvc/fvc.hpp"
+
+namespace froude {
+
+InterfaceProperties::InterfaceProperties(const FvContext& fv, scalar sigma, scalar c_alpha)
+    : fv_(fv), sigma_(sigma), c_alpha_(c_alpha) {
+    const auto V = fv.mesh().cell_volumes();
+    scalar total = 0;
+    for (const scalar v : V) total += v;
+    const scalar mean = fv.comm().sum(total) / fv.comm().sum(static_cast<scalar>(V.size()));
+    delta_n_ = 1e-8 / std::cbrt(mean);
+}
+
+void InterfaceProperties::correct(const VolField<scalar>& alpha1) {
+    const PolyMesh& mesh = fv_.mesh();
+    auto grad = calculated_field<Vec3>("grad(" + alpha1.name() + ")", mesh, fvc::grad(fv_, alpha1, "nHat"));
+    const auto own = mesh.owner();
+    for (std::size_t p = 0; p < grad.n_patches(); ++p) {
+        const Patch& patch = mesh.patches()[p];
+        if (FvContext::is_empty(patch) || grad.boundary(p).coupled()) continue;
+        // The owner's gradient with the boundary condition's normal gradient.
+        const auto gc = alpha1.boundary(p).gradient_coeffs();
+        std::vector<Vec3> gb(gc.internal.size());
+        for (std::size_t i = 0; i < gb.size(); ++i) {
+            const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+            const auto P = static_cast<std::size_t>(own[f]);
+            const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
+            const scalar sn = gc.internal[i] * alpha1.cells()[P] + gc.boundary[i];
+            const Vec3 g = grad.cells()[P];
+            gb[i] = g + n * (sn - dot(n, g));
+        }
+        grad.boundary(p).restore_values(gb);
+    }
+    const auto gradf = fvc::interpolate(fv_, grad, "interpolate(" + grad.name() + ")");
+    const auto Sf = mesh.face_areas();
+    nHatf_.assign(gradf.size(), 0.0);
+    for (std::size_t f = 0; f < gradf.size(); ++f) nHatf_[f] = dot(gradf[f], Sf[f]) / (mag(gradf[f]) + delta_n_);
+    for (const Patch& p : mesh.patches()) {
+        if (FvContext::is_empty(p)) std::fill(nHatf_.begin() + p.start, nHatf_.begin() + p.start + p.size, 0.0);
+    }
+    K_ = fvc::div(fv_, nHatf_);
+    for (auto& k : K_) k = -k;
+}
+
+std::vector<scalar> InterfaceProperties::surface_tension_force(const VolField<scalar>& alpha1) const {
+    const PolyMesh& mesh = fv_.mesh();
+    if (sigma_ == 0) return std::vector<scalar>(static_cast<std::size_t>(mesh.n_faces()), 0.0);
+    std::vector<scalar> sigmaK(K_.size());
+    for (std::size_t i = 0; i < sigmaK.size(); ++i) sigmaK[i] = sigma_ * K_[i];
+    const auto sigmaKf = fvc::interpolate(fv_, calculated_field<scalar>("sigmaK", mesh, std::move(sigmaK)), "interpolate(sigmaK)");
+    auto f = fvc::sn_grad(fv_, alpha1, "snGrad(" + alpha1.name() + ")");
+    for (std::size_t i = 0; i < f.size(); ++i) f[i] *= sigmaKf[i];
+    for (const Patch& p : mesh.patches()) {
+        if (FvContext::is_empty(p)) std::fill(f.begin() + p.start, f.begin() + p.start + p.size, 0.0);
+    }
+    return f;
+}
+
+std::vector<scalar> InterfaceProperties::near_interface(const VolField<scalar>& alpha1) {
+    std::vector<scalar> m(alpha1.cells().size());
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = (alpha1.cells()[i] >= 0.01 && alpha1.cells()[i] <= 0.99) ? 1.0 : 0.0;
+    return m;
+}
+
+}  // namespace froude
