@@ -24,15 +24,14 @@ void InterfaceProperties::correct(const VolField<scalar>& alpha1) {
         const Patch& patch = mesh.patches()[p];
         if (FvContext::is_empty(patch) || grad.boundary(p).coupled()) continue;
         // The owner's gradient with the boundary condition's normal gradient.
-        const auto gc = alpha1.boundary(p).gradient_coeffs();
-        std::vector<Vec3> gb(gc.internal.size());
+        const auto sn = alpha1.boundary(p).sn_grad(alpha1.cells());
+        std::vector<Vec3> gb(sn.size());
         for (std::size_t i = 0; i < gb.size(); ++i) {
             const std::size_t f = static_cast<std::size_t>(patch.start) + i;
             const auto P = static_cast<std::size_t>(own[f]);
             const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
-            const scalar sn = gc.internal[i] * alpha1.cells()[P] + gc.boundary[i];
             const Vec3 g = grad.cells()[P];
-            gb[i] = g + n * (sn - dot(n, g));
+            gb[i] = g + n * (sn[i] - dot(n, g));
         }
         grad.boundary(p).restore_values(gb);
     }

@@ -14,6 +14,7 @@
 #include "froude/core/io/token_cursor.hpp"
 #include "froude/core/io/writer.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/output/restart_data.hpp"
 #include "froude/core/output/xdmf_writer.hpp"
 
 namespace froude {
@@ -265,36 +266,6 @@ void IncompressibleFlow::check_finite() const {
     }
 }
 
-namespace {
-
-template <class T>
-std::vector<double> flat(std::span<const T> v) {
-    constexpr auto nc = static_cast<std::size_t>(n_components_v<T>);
-    std::vector<double> out(v.size() * nc);
-    for (std::size_t i = 0; i < v.size(); ++i)
-        for (std::size_t c = 0; c < nc; ++c) out[nc * i + c] = component(v[i], static_cast<int>(c));
-    return out;
-}
-
-template <class T>
-std::vector<T> unflat(const std::vector<double>& v) {
-    constexpr auto nc = static_cast<std::size_t>(n_components_v<T>);
-    std::vector<T> out(v.size() / nc);
-    for (std::size_t i = 0; i < out.size(); ++i)
-        for (std::size_t c = 0; c < nc; ++c) component(out[i], static_cast<int>(c)) = v[nc * i + c];
-    return out;
-}
-
-/// Cell and patch values of `f` from stored data (sizes checked).
-template <class T>
-void assign(VolField<T>& f, std::span<const T> cells, const std::function<std::vector<T>(std::size_t)>& patch) {
-    FROUDE_REQUIRE(cells.size() == f.cells().size(), f.name() + ": restart data of another mesh");
-    std::copy(cells.begin(), cells.end(), f.cells().begin());
-    for (std::size_t p = 0; p < f.n_patches(); ++p) f.boundary(p).restore_values(patch(p));
-}
-
-}  // namespace
-
 void IncompressibleFlow::write(const Time& time, int precision, bool binary) const {
     const std::string name = time.name();
     const auto dir = case_.time_root() / name;
@@ -306,11 +277,11 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     // The same time at full precision for ParaView and for an exact restart.
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_, 17)}, {}};
     d.restart.push_back({"state", {static_cast<double>(time.index()), time.delta_t(), time.delta_t0(), cumulative_cont_err_}});
-    d.restart.push_back({"phi", flat(phi_.faces())});
+    d.restart.push_back({"phi", flatten(phi_.faces())});
     if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) {
-        d.restart.push_back({"U_0", flat(U_.old_time(1))});
-        for (std::size_t p = 0; p < U_.n_patches(); ++p) d.restart.push_back({"U_0:" + U_.boundary(p).patch().name, flat(U_.old_boundary(1, p))});
-        d.restart.push_back({"phi_0", flat(phi_.old_time(1))});
+        d.restart.push_back({"U_0", flatten(U_.old_time(1))});
+        for (std::size_t p = 0; p < U_.n_patches(); ++p) d.restart.push_back({"U_0:" + U_.boundary(p).patch().name, flatten(U_.old_boundary(1, p))});
+        d.restart.push_back({"phi_0", flatten(phi_.old_time(1))});
     }
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (auto& [quantity, values] : cn->state()) d.restart.push_back({"ddt0:" + quantity, values});
@@ -329,8 +300,8 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     const NamedArray* phi = d.find_restart("phi");
     if (!state || !phi || state->values.size() != 4) return false;
     for (const FieldData& f : d.fields) {
-        if (f.name == "U") assign<Vec3>(U_, unflat<Vec3>(f.values), [&](std::size_t p) { return unflat<Vec3>(f.patches[p].values); });
-        if (f.name == "p") assign<scalar>(p_, f.values, [&](std::size_t p) { return f.patches[p].values; });
+        if (f.name == "U") assign_values<Vec3>(U_, unflatten<Vec3>(f.values), [&](std::size_t p) { return unflatten<Vec3>(f.patches[p].values); });
+        if (f.name == "p") assign_values<scalar>(p_, f.values, [&](std::size_t p) { return f.patches[p].values; });
     }
     FROUDE_REQUIRE(phi->values.size() == phi_.faces().size(), file.string() + ": phi of another mesh");
     std::copy(phi->values.begin(), phi->values.end(), phi_.faces().begin());
@@ -341,17 +312,17 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
         std::vector<std::vector<Vec3>> Ub_now;
         for (std::size_t p = 0; p < U_.n_patches(); ++p) Ub_now.emplace_back(U_.boundary(p).values().begin(), U_.boundary(p).values().end());
         const std::vector<scalar> phi_now(phi_.faces().begin(), phi_.faces().end());
-        assign<Vec3>(U_, unflat<Vec3>(U0->values), [&](std::size_t p) {
+        assign_values<Vec3>(U_, unflatten<Vec3>(U0->values), [&](std::size_t p) {
             const NamedArray* a = d.find_restart("U_0:" + U_.boundary(p).patch().name);
             FROUDE_REQUIRE(a != nullptr, file.string() + ": no old-time values of U on " + U_.boundary(p).patch().name);
-            return a->values.size() < 3 ? std::vector<Vec3>{} : unflat<Vec3>(a->values);
+            return a->values.size() < 3 ? std::vector<Vec3>{} : unflatten<Vec3>(a->values);
         });
         const NamedArray* phi0 = d.find_restart("phi_0");
         FROUDE_REQUIRE(phi0 && phi0->values.size() == phi_now.size(), file.string() + ": no old-time phi");
         std::copy(phi0->values.begin(), phi0->values.end(), phi_.faces().begin());
         U_.store_old_time(1);
         phi_.store_old_time(1);
-        assign<Vec3>(U_, U_now, [&](std::size_t p) { return Ub_now[p]; });
+        assign_values<Vec3>(U_, U_now, [&](std::size_t p) { return Ub_now[p]; });
         std::copy(phi_now.begin(), phi_now.end(), phi_.faces().begin());
     }
     const auto& st = state->values;

@@ -16,6 +16,16 @@ BoundaryCondition<T>::BoundaryCondition(const PolyMesh& mesh, label patch, const
 }
 
 template <class T>
+std::vector<T> BoundaryCondition<T>::sn_grad(std::span<const T> cells) const {
+    const auto gc = gradient_coeffs();
+    std::vector<T> s = patch_internal(cells);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        for (int k = 0; k < n_components_v<T>; ++k) component(s[i], k) = component(gc.internal[i], k) * component(s[i], k) + component(gc.boundary[i], k);
+    }
+    return s;
+}
+
+template <class T>
 std::vector<T> BoundaryCondition<T>::patch_internal(std::span<const T> cells) const {
     std::vector<T> v(values_.size());
     const label start = patch().start;

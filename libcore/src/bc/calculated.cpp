@@ -24,6 +24,14 @@ BcCoeffs<T> Calculated<T>::gradient_coeffs() const {
     return value_coeffs();
 }
 
+template <class T>
+std::vector<T> Calculated<T>::sn_grad(std::span<const T> cells) const {
+    std::vector<T> s = this->patch_internal(cells);
+    const auto& dc = this->delta_coeffs();
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = (this->values_[i] - s[i]) * dc[i];
+    return s;
+}
+
 template class Calculated<scalar>;
 template class Calculated<Vec3>;
 template class Calculated<SymmTensor>;

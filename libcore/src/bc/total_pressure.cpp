@@ -20,10 +20,14 @@ TotalPressure::TotalPressure(const PolyMesh& mesh, label patch, const Dict& para
 
 void TotalPressure::evaluate(std::span<const scalar>, const BcContext& ctx) {
     const auto phi = ctx.patch_flux(patch());
-    const std::span<const Vec3> U = ctx.U ? ctx.U->boundary(static_cast<std::size_t>(patch_)).values() : std::span<const Vec3>();
+    const auto b = static_cast<std::size_t>(patch_);
+    const std::span<const Vec3> U = ctx.U ? ctx.U->boundary(b).values() : std::span<const Vec3>();
+    // A pressure in Pa (two-phase solvers give the density): the dynamic head takes rho.
+    const std::span<const scalar> rho = ctx.rho ? ctx.rho->boundary(b).values() : std::span<const scalar>();
     for (std::size_t i = 0; i < size(); ++i) {
         const bool inflow = phi.size() == size() && phi[i] < 0;
-        values_[i] = p0_[i] - (inflow && U.size() == size() ? 0.5 * mag_sqr(U[i]) : 0.0);
+        const scalar r = rho.size() == size() ? rho[i] : 1.0;
+        values_[i] = p0_[i] - (inflow && U.size() == size() ? 0.5 * r * mag_sqr(U[i]) : 0.0);
     }
 }
 

@@ -5,8 +5,12 @@
 
 namespace froude::fvc {
 
-std::vector<Vec3> div_dev2_transpose(const FvContext& fv, scalar nu, const VolField<Vec3>& U, const std::string& grad_key,
-                                     const std::string& div_key) {
+namespace {
+
+/// mu_cell(c): the coefficient in cell c; mu_face(p, i): on face i of patch p.
+template <class CellCoeff, class FaceCoeff>
+std::vector<Vec3> div_dev2_transpose_impl(const FvContext& fv, CellCoeff&& mu_cell, FaceCoeff&& mu_face, const VolField<Vec3>& U,
+                                          const std::string& grad_key, const std::string& div_key) {
     const PolyMesh& mesh = fv.mesh();
     const auto gradU = grad(fv, U, grad_key);
     // The divergence scheme must be `Gauss <interpolation>`; the weights come from it.
@@ -17,7 +21,7 @@ std::vector<Vec3> div_dev2_transpose(const FvContext& fv, scalar nu, const VolFi
     spec.expect_end();
 
     std::vector<Tensor> tau(gradU.size());
-    for (std::size_t c = 0; c < tau.size(); ++c) tau[c] = dev2(transpose(gradU[c])) * nu;
+    for (std::size_t c = 0; c < tau.size(); ++c) tau[c] = dev2(transpose(gradU[c])) * mu_cell(c);
     std::vector<Vec3> div(static_cast<std::size_t>(mesh.n_cells()));
     const auto own = mesh.owner(), nei = mesh.neighbour();
     const auto Sf = mesh.face_areas();
@@ -51,12 +55,27 @@ std::vector<Vec3> div_dev2_transpose(const FvContext& fv, scalar nu, const VolFi
             Vec3 sn;
             for (int k = 0; k < 3; ++k) sn[k] = gc.internal[i][k] * U.cells()[P][k] + gc.boundary[i][k];
             const Tensor grad_b = gradU[P] + outer(n, sn - dot(n, gradU[P]));
-            div[P] += dot(Sf[f], dev2(transpose(grad_b)) * nu);
+            div[P] += dot(Sf[f], dev2(transpose(grad_b)) * mu_face(p, i));
         }
     }
     const auto V = mesh.cell_volumes();
     for (std::size_t c = 0; c < div.size(); ++c) div[c] /= V[c];
     return div;
+}
+
+}  // namespace
+
+std::vector<Vec3> div_dev2_transpose(const FvContext& fv, scalar nu, const VolField<Vec3>& U, const std::string& grad_key,
+                                     const std::string& div_key) {
+    return div_dev2_transpose_impl(fv, [nu](std::size_t) { return nu; }, [nu](std::size_t, std::size_t) { return nu; }, U, grad_key, div_key);
+}
+
+std::vector<Vec3> div_dev2_transpose(const FvContext& fv, const VolField<scalar>& mu, const VolField<Vec3>& U, const std::string& grad_key,
+                                     const std::string& div_key) {
+    const auto c = mu.cells();
+    return div_dev2_transpose_impl(
+        fv, [c](std::size_t i) { return c[i]; }, [&mu](std::size_t p, std::size_t i) { return mu.boundary(p).values()[i]; }, U, grad_key,
+        div_key);
 }
 
 }  // namespace froude::fvc

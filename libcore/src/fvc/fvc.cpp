@@ -87,14 +87,8 @@ std::vector<T> sn_grad(const FvContext& fv, const VolField<T>& vf, const std::st
             std::copy(v.begin(), v.end(), s.begin() + patch.start);
             continue;
         }
-        const auto gc = vf.boundary(p).gradient_coeffs();
-        for (std::size_t i = 0; i < gc.internal.size(); ++i) {
-            const std::size_t f = static_cast<std::size_t>(patch.start) + i;
-            T v{};
-            const T& P = c[static_cast<std::size_t>(own[f])];
-            for (int k = 0; k < n_components_v<T>; ++k) component(v, k) = component(gc.internal[i], k) * component(P, k) + component(gc.boundary[i], k);
-            s[f] = v;
-        }
+        const auto b = vf.boundary(p).sn_grad(c);
+        std::copy(b.begin(), b.end(), s.begin() + patch.start);
     }
     if (sn.corrected()) {
         const auto corr = sn_grad_correction(fv, vf, sn, dc);  // internal faces, and coupled ones if any

@@ -14,16 +14,18 @@ Time::Time(const RunControl& control, double start_value)
         control_.write_control == WriteControl::adjustableRunTime) {
         write_time_index_ = static_cast<long>((value_ - start_value_ + 0.5 * delta_t_) / control_.write_interval);
     }
-    if (control_.write_control == WriteControl::adjustableRunTime) adjust_to_write_time();
+    // As OpenFOAM's Time, the step is first fitted to the write times when a solver sets it
+    // (set_delta_t), not on construction.
 }
 
 void Time::adjust_to_write_time() {
     // Shorten or stretch the step so that an integer number of steps reaches the next write.
     const double to_next = std::max(0.0, (static_cast<double>(write_time_index_) + 1) * control_.write_interval -
                                              (value_ - start_value_));
-    const double n_steps = to_next / delta_t_ - 1e-15;
+    // The nearest whole number of steps (OpenFOAM v1912: round half away from zero, at least one).
+    const double n_steps = to_next / delta_t_;
     if (n_steps < static_cast<double>(std::numeric_limits<long>::max())) {
-        const double n = std::floor(n_steps) + 1;
+        const double n = std::max(1.0, std::round(n_steps));
         const double dt = to_next / n;
         delta_t_ = dt >= delta_t_ ? std::min(dt, 2.0 * delta_t_) : std::max(dt, 0.2 * delta_t_);
     }

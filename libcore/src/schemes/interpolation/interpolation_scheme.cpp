@@ -80,13 +80,19 @@ void register_interpolation_schemes(InterpolationRegistry<T>& r) {
     detail::register_skew_corrected(r);
 }
 
+template <class T>
+std::unique_ptr<InterpolationScheme<T>> make_upwind(std::span<const scalar> flux) {
+    return detail::make_upwind_scheme<T>(flux);
+}
+
 template class InterpolationScheme<scalar>;
 template class InterpolationScheme<Vec3>;
 
 #define FROUDE_INSTANTIATE(T)                                                                                          \
     template std::unique_ptr<InterpolationScheme<T>> make_interpolation<T>(const FvContext&, std::span<const scalar>, TokenCursor&); \
     template std::vector<T> interpolate<T>(const VolField<T>&, const InterpolationScheme<T>&);                        \
-    template void register_interpolation_schemes<T>(InterpolationRegistry<T>&);
+    template void register_interpolation_schemes<T>(InterpolationRegistry<T>&);                                   \
+    template std::unique_ptr<InterpolationScheme<T>> make_upwind<T>(std::span<const scalar>);
 FROUDE_INSTANTIATE(scalar)
 FROUDE_INSTANTIATE(Vec3)
 #undef FROUDE_INSTANTIATE

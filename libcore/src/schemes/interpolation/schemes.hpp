@@ -11,6 +11,7 @@ template <class T> void register_limited(InterpolationRegistry<T>& r);
 template <class T> void register_skew_corrected(InterpolationRegistry<T>& r);
 
 /// Upwind owner weights of faces start ... start + n: 1 where the flux leaves the owner, else 0.
+template <class T> std::unique_ptr<InterpolationScheme<T>> make_upwind_scheme(std::span<const scalar> flux);
 std::vector<scalar> upwind_weights(std::span<const scalar> flux, std::size_t start, std::size_t n);
 
 /// The face flux an upwind-biased scheme needs; InputError if the term has none.

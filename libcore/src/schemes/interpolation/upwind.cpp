@@ -30,6 +30,11 @@ std::vector<scalar> upwind_weights(std::span<const scalar> flux, std::size_t sta
 }
 
 template <class T>
+std::unique_ptr<InterpolationScheme<T>> make_upwind_scheme(std::span<const scalar> flux) {
+    return std::make_unique<Upwind<T>>(flux);
+}
+
+template <class T>
 void register_upwind(InterpolationRegistry<T>& r) {
     r.add("upwind", [](const FvContext&, std::span<const scalar> flux, TokenCursor& spec) -> std::unique_ptr<InterpolationScheme<T>> {
         return std::make_unique<Upwind<T>>(require_flux(flux, spec, "upwind"));
@@ -37,6 +42,8 @@ void register_upwind(InterpolationRegistry<T>& r) {
 }
 
 template void register_upwind<scalar>(InterpolationRegistry<scalar>&);
+template std::unique_ptr<InterpolationScheme<scalar>> make_upwind_scheme<scalar>(std::span<const scalar>);
+template std::unique_ptr<InterpolationScheme<Vec3>> make_upwind_scheme<Vec3>(std::span<const scalar>);
 template void register_upwind<Vec3>(InterpolationRegistry<Vec3>&);
 
 }  // namespace froude::detail

@@ -28,6 +28,7 @@ struct BcContext {
     double delta_t = 0;
     std::span<const scalar> flux;  ///< volumetric flux phi on every mesh face (outward on boundary faces); empty if none
     const VolField<Vec3>* U = nullptr;  ///< the velocity, for pressure conditions that need it (totalPressure); may be null
+    const VolField<scalar>* rho = nullptr;  ///< the density where pressures are in Pa (two-phase); null for kinematic pressure
     /// phi on the faces of patch `p` (empty if no flux was given).
     std::span<const scalar> patch_flux(const Patch& p) const {
         return flux.empty() ? flux : flux.subspan(static_cast<std::size_t>(p.start), static_cast<std::size_t>(p.size));
@@ -60,6 +61,10 @@ public:
     virtual void evaluate(std::span<const T> cells, const BcContext& ctx) = 0;
     virtual BcCoeffs<T> value_coeffs() const = 0;
     virtual BcCoeffs<T> gradient_coeffs() const = 0;
+    /// The normal gradient on the faces from the owner cells' values (OpenFOAM's snGrad()): the
+    /// gradient coefficients applied; for conditions without them (calculated) the difference of
+    /// the face and cell values times the patch deltaCoeffs.
+    virtual std::vector<T> sn_grad(std::span<const T> cells) const;
 
     /// True if the condition fixes the face value (fixedValue and its kin, and as in OpenFOAM the
     /// mixed conditions inletOutlet, pressureInletOutletVelocity): the pressure level is then set,

@@ -11,7 +11,7 @@ public:
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
-
+    std::vector<T> sn_grad(std::span<const T> cells) const override;
 };
 
 extern template class Calculated<scalar>;

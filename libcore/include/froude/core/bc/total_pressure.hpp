@@ -1,7 +1,8 @@
 #pragma once
-// totalPressure (incompressible, kinematic): p = p0 - 0.5 |U|^2 on faces where the flux enters
-// (phi < 0), p = p0 where it leaves; U and phi from the update context. `p0` is the total
-// pressure per face. Compressible forms (rho, psi, gamma) arrive with the solvers that need them.
+// totalPressure: p = p0 - 0.5 rho |U|^2 on faces where the flux enters (phi < 0), p = p0 where it
+// leaves; U, phi and (for a pressure in Pa: two-phase solvers) rho from the update context, rho = 1
+// without (kinematic pressure). `p0` is the total pressure per face. Compressible forms (psi,
+// gamma) arrive with the solvers that need them.
 #include "froude/core/bc/fixed_value.hpp"
 
 namespace froude {

@@ -58,6 +58,10 @@ std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const
 /// grad_b = grad_P + n (snGrad_b - n . grad_P), as OpenFOAM's Gauss gradient does.
 std::vector<Vec3> div_dev2_transpose(const FvContext& fv, scalar nu, const VolField<Vec3>& U, const std::string& grad_key,
                                      const std::string& div_key);
+/// The same with a coefficient per cell and boundary face (interFoam's rho nuEff): the stress
+/// mu dev2(T(grad U)) is formed in the cells and interpolated.
+std::vector<Vec3> div_dev2_transpose(const FvContext& fv, const VolField<scalar>& mu, const VolField<Vec3>& U, const std::string& grad_key,
+                                     const std::string& div_key);
 
 /// sum over each cell's faces of |phi| (for the Courant number), per cell.
 std::vector<scalar> surface_sum_mag(const FvContext& fv, std::span<const scalar> phi);

@@ -50,6 +50,10 @@ using InterpolationRegistry = Registry<InterpolationScheme<T>, const FvContext&,
 template <class T>
 std::unique_ptr<InterpolationScheme<T>> make_interpolation(const FvContext& fv, std::span<const scalar> flux, TokenCursor& spec);
 
+/// First-order upwind by `flux` (all faces), for code that fixes its scheme (MULES' predictor).
+template <class T>
+std::unique_ptr<InterpolationScheme<T>> make_upwind(std::span<const scalar> flux);
+
 /// Face values of `vf` on every face: interpolated on internal and coupled faces, the BC's values on
 /// other boundary faces (zero on empty patches).
 template <class T>

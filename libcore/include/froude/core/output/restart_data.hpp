@@ -1,0 +1,46 @@
+#pragma once
+// Helpers for exact restarts from froude/<time>.h5: fields and arrays of any value type flattened
+// to doubles and back, and a field's cell and patch values set from its stored FieldData.
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "froude/core/field/vol_field.hpp"
+#include "froude/core/output/field_data.hpp"
+#include "froude/core/util/error.hpp"
+
+namespace froude {
+
+template <class T>
+std::vector<double> flatten(std::span<const T> v) {
+    constexpr auto nc = static_cast<std::size_t>(n_components_v<T>);
+    std::vector<double> out(v.size() * nc);
+    for (std::size_t i = 0; i < v.size(); ++i)
+        for (std::size_t c = 0; c < nc; ++c) out[nc * i + c] = component(v[i], static_cast<int>(c));
+    return out;
+}
+
+template <class T>
+std::vector<T> unflatten(const std::vector<double>& v) {
+    constexpr auto nc = static_cast<std::size_t>(n_components_v<T>);
+    std::vector<T> out(v.size() / nc);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        for (std::size_t c = 0; c < nc; ++c) component(out[i], static_cast<int>(c)) = v[nc * i + c];
+    return out;
+}
+
+/// Cell values `cells` and each patch's values from `patch(p)` into f (sizes checked).
+template <class T>
+void assign_values(VolField<T>& f, std::span<const T> cells, const std::function<std::vector<T>(std::size_t)>& patch) {
+    FROUDE_REQUIRE(cells.size() == f.cells().size(), f.name() + ": restart data of another mesh");
+    std::copy(cells.begin(), cells.end(), f.cells().begin());
+    for (std::size_t p = 0; p < f.n_patches(); ++p) f.boundary(p).restore_values(patch(p));
+}
+
+/// The values of stored field data (to_field_data) into f.
+template <class T>
+void assign_values(VolField<T>& f, const FieldData& d) {
+    assign_values<T>(f, unflatten<T>(d.values), [&](std::size_t p) { return unflatten<T>(d.patches[p].values); });
+}
+
+}  // namespace froude

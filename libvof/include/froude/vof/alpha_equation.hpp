@@ -1,0 +1,63 @@
+#pragma once
+// Transport of the phase fraction alpha1 with interface compression (OpenFOAM v1912's alphaEqn.H
+// for interFoam):
+//     ddt(alpha) + div(phi alpha) + div(phir alpha (1 - alpha)) = 0,   phir = cAlpha |phi/|S_f|| nHatf,
+// the compression flux phir zero on non-coupled boundary faces. The high-order flux is
+//     F = flux(phi, alpha, div(phi,alpha)) + flux(-flux(-phir, 1 - alpha, div(phirb,alpha)), alpha, div(phirb,alpha)),
+// bounded by MULES: explicitly (MULES::explicitSolve, nAlphaCorr passes from alpha^n), or with
+// MULESCorr a bounded implicit Euler-upwind predictor corrected by the limited difference
+// (CMULES, nAlphaCorr passes, the second and later under-relaxed by 1/2). Afterwards the mass flux
+// of the momentum equation is rhoPhi = F (rho1 - rho2) + phi rho2.
+// Keys of the `"alpha.water.*"` solver dictionary: nAlphaCorr, nAlphaSubCycles (1 only, for now),
+// cAlpha, MULESCorr, nLimiterIter and the limiter's keys (mules.hpp), and the linear solver's for
+// the predictor. Euler ddt(alpha) only (CrankNicolson later).
+#include <vector>
+
+#include "froude/core/output/log.hpp"
+#include "froude/vof/interface_properties.hpp"
+#include "froude/vof/mules.hpp"
+#include "froude/vof/two_phase_mixture.hpp"
+
+namespace froude {
+
+struct AlphaControls {
+    int n_alpha_corr = 1;
+    int n_alpha_subcycles = 1;
+    scalar c_alpha = 0;
+    bool mules_corr = false;
+    mules::Controls limiter;
+    /// Reads the keys of the phase fraction's solver dictionary (InputError naming the key).
+    static AlphaControls from_dict(const Dict& d);
+};
+
+class AlphaEquation {
+public:
+    /// `solvers`: fvSolution's solvers dictionary. Checks the ddt(alpha) scheme.
+    AlphaEquation(const FvContext& fv, const Dict& solvers, const TwoPhaseMixture& mixture, Log& log);
+
+    const AlphaControls& controls() const { return controls_; }
+
+    /// Advances alpha1 over the current step with the volumetric flux phi, updating the interface
+    /// (nHatf, K) as it goes; `final` selects the Final solver of the predictor.
+    void solve(VolField<scalar>& alpha1, std::span<const scalar> phi, InterfaceProperties& interface, bool final, const BcContext& ctx);
+
+    /// The limited flux of alpha1 of the last solve (all faces).
+    std::span<const scalar> alpha_phi() const { return alpha_phi_; }
+    /// rhoPhi = alphaPhi (rho1 - rho2) + phi rho2 of the last solve (all faces).
+    std::span<const scalar> rho_phi() const { return rho_phi_; }
+    /// Sets rhoPhi = interpolate(rho) phi before the first step (interFoam's createFields).
+    void set_rho_phi(std::vector<scalar> rho_phi) { rho_phi_ = std::move(rho_phi); }
+
+    /// "Phase-1 volume fraction = 0.130194  Min(alpha.water) = 0  Max(alpha.water) = 1"
+    std::string summary(const VolField<scalar>& alpha1) const;
+
+private:
+    const FvContext& fv_;
+    const Dict& solvers_;
+    const TwoPhaseMixture& mixture_;
+    Log& log_;
+    AlphaControls controls_;
+    std::vector<scalar> alpha_phi_, rho_phi_;
+};
+
+}  // namespace froude

@@ -1,0 +1,87 @@
+#pragma once
+// Two incompressible, immiscible phases with a sharp interface (OpenFOAM v1912's interFoam,
+// laminar): the phase fraction alpha of phase 1 (alpha_equation.hpp), the mixture density
+// rho = alpha rho1 + (1 - alpha) rho2, and in PIMPLE loops
+//     ddt(rho U) + div(rhoPhi U) - div(mu (grad U + T(grad U))) = -grad(p_rgh) - (g . x) grad(rho) + f_sigma
+//     p = p_rgh + rho g . x     (gh = g . x - ghRef, ghRef = -|g| hRef)
+// with the pressure equation on p_rgh:
+//     laplacian(rAUf, p_rgh) = div(phiHbyA),
+//     phiHbyA = S_f . (H/A)_f + (rho/A)_f ddtCorr + phig,  phig = (f_sigma - ghf snGrad(rho)) rAUf |S_f|,
+// then phi = phiHbyA - pEqn.flux(), U = H/A + (1/A) reconstruct((phig - pEqn.flux())/rAUf).
+// Reads alpha.<phase1>, U, p_rgh (and phi if present) from the start time, constant/g,
+// constant/hRef (optional) and constant/transportProperties; writes U, p_rgh, p, alpha, phi.
+#include <string>
+#include <vector>
+
+#include "froude/core/algorithms/pimple_control.hpp"
+#include "froude/core/algorithms/pressure_velocity.hpp"
+#include "froude/core/bc/register_bcs.hpp"
+#include "froude/core/fvm/fv_matrix.hpp"
+#include "froude/core/io/case.hpp"
+#include "froude/core/output/log.hpp"
+#include "froude/vof/alpha_equation.hpp"
+
+namespace froude {
+
+class TwoPhaseFlow {
+public:
+    TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs, const std::string& time_name, Log& log);
+
+    /// Keeps the old-time levels (U, phi, alpha, rho); call at the start of every time step.
+    void start_step();
+    /// Advances alpha over the step and updates rho, rhoPhi and the interface (every outer iteration).
+    void solve_alpha(bool final_outer);
+    /// Assembles (and with momentumPredictor solves) the momentum equation.
+    void predict_momentum(bool final_outer);
+    /// One pressure corrector on p_rgh (pFinal on the last of the final outer iteration).
+    void correct_pressure(bool final_corrector);
+
+    CourantNumber courant() const { return courant_number(fv_, phi_.faces()); }
+    /// The Courant number in cells near the interface (0.01 <= alpha <= 0.99).
+    CourantNumber interface_courant() const;
+    void check_finite() const;
+    /// The phase-1 volume over the whole mesh (all processes), m^3.
+    scalar phase_volume() const;
+
+    void write(const Time& time, int precision, bool binary) const;
+    /// Continues exactly from froude/<time>.h5 if it holds restart data; false if there is none.
+    bool restore(const std::string& time_name, Time& time);
+
+    VolField<Vec3>& U() { return U_; }
+    VolField<scalar>& p_rgh() { return p_rgh_; }
+    VolField<scalar>& p() { return p_; }
+    VolField<scalar>& alpha() { return alpha1_; }
+    const TwoPhaseMixture& mixture() const { return mixture_; }
+    const AlphaEquation& alpha_equation() const { return alpha_eqn_; }
+
+private:
+    SolverControls controls(const std::string& field, bool final) const;
+    BcContext bc_context() const;
+    void update_rho();
+    void update_p();
+    void declare_inputs();
+    Case& case_;
+    const FvContext& fv_;
+    const PimpleControl& control_;
+    Log& log_;
+    TwoPhaseMixture mixture_;
+    VolField<Vec3> U_;
+    VolField<scalar> p_rgh_;
+    VolField<scalar> alpha1_;
+    SurfaceField<scalar> phi_;
+    SurfaceField<scalar> rho_phi_;
+    VolField<scalar> rho_;
+    VolField<scalar> gh_;
+    VolField<scalar> p_;
+    std::vector<scalar> ghf_;
+    AlphaEquation alpha_eqn_;
+    InterfaceProperties interface_;
+    Vec3 g_{};
+    bool p_fixed_level_ = false;
+    label p_ref_cell_ = -1;
+    scalar p_ref_value_ = 0;
+    scalar cumulative_cont_err_ = 0;
+    std::vector<FvMatrix<Vec3>> UEqn_;  ///< the current momentum matrix (0 or 1 element)
+};
+
+}  // namespace froude

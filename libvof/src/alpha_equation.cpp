@@ -1,0 +1,152 @@
+#include "froude/vof/alpha_equation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "froude/core/field/calculated_field.hpp"
+#include "froude/core/fvc/fvc.hpp"
+#include "froude/core/fvm/fvm.hpp"
+#include "froude/core/io/writer.hpp"
+
+namespace froude {
+
+AlphaControls AlphaControls::from_dict(const Dict& d) {
+    AlphaControls c;
+    c.n_alpha_corr = d.get<label>("nAlphaCorr");
+    if (c.n_alpha_corr < 1) d.at("nAlphaCorr").fail("must be at least 1", "nAlphaCorr >= 1");
+    c.n_alpha_subcycles = d.get<label>("nAlphaSubCycles");
+    if (c.n_alpha_subcycles != 1) {
+        d.at("nAlphaSubCycles").fail("sub-cycling the phase fraction is not available yet", "nAlphaSubCycles 1 (reduce maxAlphaCo instead)");
+    }
+    c.c_alpha = d.get<scalar>("cAlpha");
+    if (c.c_alpha < 0) d.at("cAlpha").fail("must not be negative", "cAlpha >= 0 (1 usual; 0 no compression)");
+    c.mules_corr = d.get_or<bool>("MULESCorr", false);
+    if (d.get_or<bool>("alphaApplyPrevCorr", false)) d.at("alphaApplyPrevCorr").fail("not available yet", "alphaApplyPrevCorr no");
+    for (const char* key : {"icAlpha", "scAlpha"}) {
+        if (d.get_or<scalar>(key, 0.0) != 0) d.at(key).fail("isotropic and shear compression are not available yet", std::string(key) + " 0");
+    }
+    c.limiter = mules::Controls::from_dict(d);
+    return c;
+}
+
+namespace {
+
+/// The phase fraction's solver dictionary (exact name, then pattern), as OpenFOAM's solverDict.
+const Dict& solver_dict(const Dict& solvers, const std::string& name) {
+    const Entry* e = solvers.find(name);
+    if (!e || !e->is_dict()) {
+        solvers.at(name);  // the missing-key error, naming fvSolution's solvers
+        e->fail("expected a dictionary of the phase fraction's controls", "\"" + name + ".*\" { nAlphaCorr 2; nAlphaSubCycles 1; cAlpha 1; ... }");
+    }
+    return e->dict();
+}
+
+}  // namespace
+
+AlphaEquation::AlphaEquation(const FvContext& fv, const Dict& solvers, const TwoPhaseMixture& mixture, Log& log)
+    : fv_(fv), solvers_(solvers), mixture_(mixture), log_(log),
+      controls_(AlphaControls::from_dict(solver_dict(solvers, mixture.alpha1_name()))) {
+    const DdtScheme& ddt = fv.ddt_scheme("ddt(alpha)");
+    if (ddt.n_old_times() != 1 || dynamic_cast<const CrankNicolson*>(&ddt)) {
+        fv.schemes().lookup(SchemeSection::ddt, "ddt(alpha)").fail("the phase fraction is advanced with Euler only (for now)", "Euler");
+    }
+    if (controls_.mules_corr) SolverControls::from_dict(solvers, mixture.alpha1_name(), true);
+    // The convection schemes, checked now (an upwind-biased one needs some flux to be built).
+    const std::vector<scalar> no_flux(static_cast<std::size_t>(fv.mesh().n_faces()), 0.0);
+    fv.convection_scheme<scalar>("div(phi,alpha)", no_flux, nullptr);
+    fv.convection_scheme<scalar>("div(phirb,alpha)", no_flux, nullptr);
+}
+
+std::string AlphaEquation::summary(const VolField<scalar>& alpha1) const {
+    const auto a = alpha1.cells();
+    const auto V = fv_.mesh().cell_volumes();
+    scalar av = 0, vol = 0, lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        av += a[i] * V[i];
+        vol += V[i];
+        lo = std::min(lo, a[i]);
+        hi = std::max(hi, a[i]);
+    }
+    const Communicator& comm = fv_.comm();
+    const int d = log_.precision();
+    return "Phase-1 volume fraction = " + format_scalar(comm.sum(av) / comm.sum(vol), d) + "  Min(" + alpha1.name() +
+           ") = " + format_scalar(comm.min(lo), d) + "  Max(" + alpha1.name() + ") = " + format_scalar(comm.max(hi), d);
+}
+
+void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi, InterfaceProperties& interface, bool final,
+                          const BcContext& ctx) {
+    const PolyMesh& mesh = fv_.mesh();
+    const auto n_faces = static_cast<std::size_t>(mesh.n_faces());
+    // Compression coefficient per face, zero on non-coupled boundary faces.
+    std::vector<scalar> phic(n_faces, 0.0);
+    const auto magSf = mesh.face_mag_areas();
+    for (std::size_t f = 0; f < static_cast<std::size_t>(mesh.n_internal_faces()); ++f) phic[f] = controls_.c_alpha * std::abs(phi[f] / magSf[f]);
+    for (std::size_t p = 0; p < alpha1.n_patches(); ++p) {
+        if (!alpha1.boundary(p).coupled()) continue;
+        const Patch& patch = mesh.patches()[p];
+        for (auto f = static_cast<std::size_t>(patch.start); f < static_cast<std::size_t>(patch.start + patch.size); ++f) {
+            phic[f] = controls_.c_alpha * std::abs(phi[f] / magSf[f]);
+        }
+    }
+    const std::vector<scalar> alpha0(alpha1.old_time(1).begin(), alpha1.old_time(1).end());
+    const mules::Bounds bounds{0, 1};
+
+    if (controls_.mules_corr) {
+        // The bounded predictor: implicit Euler, upwind.
+        const auto upwind = make_upwind<scalar>(phi);
+        auto eqn = fvm::ddt(fv_, alpha1, "ddt(alpha)") + fvm::div(fv_, phi, alpha1, *upwind);
+        for (const auto& r : eqn.solve(SolverControls::from_dict(solvers_, alpha1.name(), final), ctx)) log_.solve(r);
+        log_.line(summary(alpha1));
+        alpha_phi_ = eqn.flux();
+        interface.correct(alpha1);
+    }
+
+    for (int corr = 0; corr < controls_.n_alpha_corr; ++corr) {
+        const auto nHatf = interface.nHatf();
+        std::vector<scalar> minus_phir(n_faces);
+        for (std::size_t f = 0; f < n_faces; ++f) minus_phir[f] = -phic[f] * nHatf[f];
+        std::vector<scalar> alpha2_cells(alpha1.cells().size());
+        for (std::size_t i = 0; i < alpha2_cells.size(); ++i) alpha2_cells[i] = 1 - alpha1.cells()[i];
+        auto alpha2 = calculated_field<scalar>("alpha." + mixture_.phase2().name, mesh, std::move(alpha2_cells));
+        for (std::size_t p = 0; p < alpha2.n_patches(); ++p) {
+            if (alpha2.boundary(p).coupled() || alpha2.boundary(p).size() == 0) continue;
+            std::vector<scalar> b(alpha1.boundary(p).values().begin(), alpha1.boundary(p).values().end());
+            for (auto& v : b) v = 1 - v;
+            alpha2.boundary(p).restore_values(b);
+        }
+        // F = phi alpha_f + phir alpha2_f alpha_f (the compression term by div(phirb,alpha)).
+        std::vector<scalar> compression = fvc::flux(fv_, minus_phir, alpha2, "div(phirb,alpha)");
+        for (auto& v : compression) v = -v;
+        compression = fvc::flux(fv_, compression, alpha1, "div(phirb,alpha)");
+        std::vector<scalar> high = fvc::flux(fv_, phi, alpha1, "div(phi,alpha)");
+        for (std::size_t f = 0; f < n_faces; ++f) high[f] += compression[f];
+
+        if (controls_.mules_corr) {
+            std::vector<scalar> corr_flux(n_faces);
+            for (std::size_t f = 0; f < n_faces; ++f) corr_flux[f] = high[f] - alpha_phi_[f];
+            const std::vector<scalar> alpha10(alpha1.cells().begin(), alpha1.cells().end());
+            log_.line("MULES: Correcting " + alpha1.name());
+            mules::correct(fv_, alpha1, high, corr_flux, {}, bounds, controls_.limiter, ctx);
+            // The second and later corrections are under-relaxed by one half.
+            const scalar w = corr == 0 ? 1.0 : 0.5;
+            if (corr > 0) {
+                auto a = alpha1.cells();
+                for (std::size_t i = 0; i < a.size(); ++i) a[i] = 0.5 * a[i] + 0.5 * alpha10[i];
+                alpha1.correct_boundary(ctx);
+            }
+            for (std::size_t f = 0; f < n_faces; ++f) alpha_phi_[f] += w * corr_flux[f];
+        } else {
+            alpha_phi_ = std::move(high);
+            log_.line("MULES: Solving for " + alpha1.name());
+            mules::explicit_solve(fv_, alpha1, alpha0, phi, alpha_phi_, {}, bounds, controls_.limiter, ctx);
+        }
+        interface.correct(alpha1);
+    }
+
+    const scalar rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
+    rho_phi_.resize(n_faces);
+    for (std::size_t f = 0; f < n_faces; ++f) rho_phi_[f] = alpha_phi_[f] * (rho1 - rho2) + phi[f] * rho2;
+    log_.line(summary(alpha1));
+}
+
+}  // namespace froude

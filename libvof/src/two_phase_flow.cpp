@@ -1,0 +1,373 @@
+#include "froude/vof/two_phase_flow.hpp"
+
+#include <cmath>
+
+#include "froude/core/field/calculated_field.hpp"
+#include "froude/core/field/field_io.hpp"
+#include "froude/core/fvc/fvc.hpp"
+#include "froude/core/fvm/fvm.hpp"
+#include "froude/core/io/file_io.hpp"
+#include "froude/core/io/token_cursor.hpp"
+#include "froude/core/io/writer.hpp"
+#include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/output/restart_data.hpp"
+#include "froude/core/output/xdmf_writer.hpp"
+
+namespace froude {
+
+namespace {
+
+/// The phase fraction field of phase 1, with an error naming the file the phases entry implies.
+VolField<scalar> read_alpha(Case& cs, const TwoPhaseMixture& mixture, const std::string& time_name, const PolyMesh& mesh,
+                            const BcRegistries& bcs) {
+    const std::string name = mixture.alpha1_name();
+    const std::string rel = time_name + "/" + name;
+    if (!cs.has_file(rel)) {
+        cs.dict("constant/transportProperties")
+            .at("phases")
+            .fail("phase '" + mixture.phase1().name + "' has no phase-fraction field: " + (cs.time_root() / rel).string() + " is missing",
+                  "the file " + rel + " (copy " + name + ".orig and run setFields)");
+    }
+    return vol_field_from_file<scalar>(name, cs.dict(rel), mesh, bcs);
+}
+
+/// `value` of a uniformDimensioned field file (constant/g, constant/hRef).
+template <class T>
+T uniform_value(const Dict& d) {
+    const Entry& e = d.at("value");
+    TokenCursor c(e.tokens(), e);
+    const T v = c.read_value<T>();
+    c.expect_end();
+    return v;
+}
+
+/// Values of `vf` everywhere a boundary condition does not already give them: calculated fields'
+/// boundary values from a function of the face index.
+template <class F>
+void set_boundary(VolField<scalar>& vf, F&& value_at_face) {
+    const PolyMesh& mesh = vf.mesh();
+    for (std::size_t p = 0; p < vf.n_patches(); ++p) {
+        if (vf.boundary(p).coupled() || vf.boundary(p).size() == 0) continue;
+        const Patch& patch = mesh.patches()[p];
+        std::vector<scalar> v(vf.boundary(p).size());
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = value_at_face(p, i, static_cast<std::size_t>(patch.start) + i);
+        vf.boundary(p).restore_values(v);
+    }
+}
+
+}  // namespace
+
+TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
+                           const std::string& time_name, Log& log)
+    : case_(cs),
+      fv_(fv),
+      control_(control),
+      log_(log),
+      mixture_(cs.dict("constant/transportProperties")),
+      U_(vol_field_from_file<Vec3>("U", cs.dict(time_name + "/U"), fv.mesh(), bcs)),
+      p_rgh_(vol_field_from_file<scalar>("p_rgh", cs.dict(time_name + "/p_rgh"), fv.mesh(), bcs)),
+      alpha1_(read_alpha(cs, mixture_, time_name, fv.mesh(), bcs)),
+      phi_("phi", fv.mesh(), DimensionSet{{0, 3, -1, 0, 0, 0, 0}}, std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_faces()))),
+      rho_phi_("rhoPhi", fv.mesh(), DimensionSet{{1, 0, -1, 0, 0, 0, 0}}, std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_faces()))),
+      rho_(calculated_field<scalar>("rho", fv.mesh(), std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_cells())),
+                                    DimensionSet{{1, -3, 0, 0, 0, 0, 0}})),
+      gh_(calculated_field<scalar>("gh", fv.mesh(), std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_cells())))),
+      p_(calculated_field<scalar>("p", fv.mesh(), std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_cells())),
+                                  DimensionSet{{1, -1, -2, 0, 0, 0, 0}})),
+      alpha_eqn_(fv, cs.dict("system/fvSolution").sub("solvers"), mixture_, log),
+      interface_(fv, mixture_.sigma(), alpha_eqn_.controls().c_alpha) {
+    const PolyMesh& mesh = fv.mesh();
+    if (cs.has_file(time_name + "/phi")) {
+        phi_ = read_surface_field("phi", cs.dict(time_name + "/phi"), mesh);
+    } else {
+        log_.line("Reading/calculating face flux field phi");
+        auto flux = fvc::flux(fv_, U_, "flux(U)");
+        std::copy(flux.begin(), flux.end(), phi_.faces().begin());
+    }
+    if (cs.has_file("constant/turbulenceProperties")) {
+        const Dict& tp = cs.dict("constant/turbulenceProperties");
+        tp.get_choice("simulationType", {"laminar"});
+        if (const Dict* l = tp.sub_or_null("laminar")) l->mark_all_read();
+    }
+    interface_.correct(alpha1_);
+    update_rho();
+    // rhoPhi before the first alpha solve: interpolate(rho) phi.
+    const auto rho_f = fvc::interpolate(fv_, rho_, "interpolate(rho)");
+    for (std::size_t f = 0; f < rho_f.size(); ++f) rho_phi_.faces()[f] = rho_f[f] * phi_.faces()[f];
+
+    // Gravity potential: gh = g . x - ghRef with ghRef = -|g| hRef.
+    g_ = uniform_value<Vec3>(cs.dict("constant/g"));
+    const scalar h_ref = cs.has_file("constant/hRef") ? uniform_value<scalar>(cs.dict("constant/hRef")) : 0.0;
+    const scalar gh_ref = -mag(g_) * h_ref;
+    const auto C = mesh.cell_centres();
+    for (std::size_t i = 0; i < C.size(); ++i) gh_.cells()[i] = dot(g_, C[i]) - gh_ref;
+    const auto Cf = mesh.face_centres();
+    ghf_.resize(Cf.size());
+    for (std::size_t f = 0; f < Cf.size(); ++f) ghf_[f] = dot(g_, Cf[f]) - gh_ref;
+    set_boundary(gh_, [&](std::size_t, std::size_t, std::size_t f) { return ghf_[f]; });
+
+    p_fixed_level_ = fv.comm().any(p_rgh_.has_fixed_level());
+    std::vector<label> global_cells;
+    if (fv.comm().parallel()) global_cells = read_label_list_file(cs.time_root() / "constant" / "polyMesh" / "cellProcAddressing");
+    std::tie(p_ref_cell_, p_ref_value_) = control_.pressure_reference(!p_fixed_level_, fv.comm(), global_cells);
+    p_rgh_.correct_boundary(bc_context());
+    update_p();
+    declare_inputs();
+}
+
+void TwoPhaseFlow::declare_inputs() {
+    // The scheme and solver entries the loop uses, checked before the first step.
+    for (const char* key : {"ddt(rho,U)", "ddt(U)"}) {
+        const DdtScheme& s = fv_.ddt_scheme(key);
+        if (s.n_old_times() != 1 || dynamic_cast<const CrankNicolson*>(&s)) {
+            fv_.schemes().lookup(SchemeSection::ddt, key).fail("the two-phase solver advances in time with Euler only (for now)", "Euler");
+        }
+    }
+    const auto mu = calculated_field<scalar>("(rho*nuEff)", fv_.mesh(), std::vector<scalar>(alpha1_.cells().size(), 1.0));
+    fvm::div(fv_, rho_phi_, U_, "div(rhoPhi,U)");
+    fvm::laplacian(fv_, mu, U_, "laplacian((rho*nuEff),U)");
+    fvc::div_dev2_transpose(fv_, mu, U_, "grad(U)", "div(((rho*nuEff)*dev2(T(grad(U)))))");
+    fvm::laplacian(fv_, std::vector<scalar>(phi_.faces().size(), 1.0), p_rgh_, "laplacian(rAUf,p_rgh)");
+    fv_.interpolation_scheme<Vec3>("flux(HbyA)");
+    fv_.interpolation_scheme<scalar>("interpolate(rAU)");
+    fv_.interpolation_scheme<scalar>("interpolate((rho*rAU))");
+    fvc::sn_grad(fv_, rho_, "snGrad(rho)");
+    if (control_.momentum_predictor()) {
+        controls("U", false);
+        controls("U", true);
+        fvc::sn_grad(fv_, p_rgh_, "snGrad(p_rgh)");
+    }
+    if (control_.n_outer() > 1 || control_.n_correctors() > 1 || control_.n_non_orth() > 0) controls("p_rgh", false);
+    controls("p_rgh", true);
+    for (const bool final : {false, true}) {
+        control_.equation_relaxation("U", final);
+        if (const auto f = control_.field_relaxation("p_rgh", final); f && *f != 1) {
+            control_.dict().fail("relaxing p_rgh is not available yet", "no p_rgh factor in relaxationFactors { fields }");
+        }
+    }
+}
+
+SolverControls TwoPhaseFlow::controls(const std::string& field, bool final) const {
+    return SolverControls::from_dict(case_.dict("system/fvSolution").sub("solvers"), field, final);
+}
+
+BcContext TwoPhaseFlow::bc_context() const {
+    BcContext ctx{fv_.time().value(), fv_.time().delta_t(), phi_.faces(), &U_};
+    ctx.rho = &rho_;
+    return ctx;
+}
+
+void TwoPhaseFlow::update_rho() {
+    auto r = rho_.cells();
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = mixture_.rho(alpha1_.cells()[i]);
+    for (std::size_t p = 0; p < rho_.n_patches(); ++p) {
+        if (rho_.boundary(p).coupled()) rho_.boundary(p).evaluate(rho_.cells(), {});
+    }
+    set_boundary(rho_, [&](std::size_t p, std::size_t i, std::size_t) { return mixture_.rho(alpha1_.boundary(p).values()[i]); });
+}
+
+void TwoPhaseFlow::update_p() {
+    // p = p_rgh + rho gh, cells and faces; with a free level, p takes pRefValue in the reference
+    // cell and p_rgh follows.
+    auto set_p = [&] {
+        for (std::size_t i = 0; i < p_.cells().size(); ++i) p_.cells()[i] = p_rgh_.cells()[i] + rho_.cells()[i] * gh_.cells()[i];
+        set_boundary(p_, [&](std::size_t p, std::size_t i, std::size_t f) {
+            return p_rgh_.boundary(p).values()[i] + rho_.boundary(p).values()[i] * ghf_[f];
+        });
+        for (std::size_t p = 0; p < p_.n_patches(); ++p) {
+            if (p_.boundary(p).coupled()) p_.boundary(p).evaluate(p_.cells(), {});
+        }
+    };
+    set_p();
+    if (p_fixed_level_) return;
+    const scalar in_ref = fv_.comm().sum(p_ref_cell_ >= 0 ? p_.cells()[static_cast<std::size_t>(p_ref_cell_)] : 0.0);
+    for (auto& v : p_.cells()) v += p_ref_value_ - in_ref;
+    for (std::size_t i = 0; i < p_rgh_.cells().size(); ++i) p_rgh_.cells()[i] = p_.cells()[i] - rho_.cells()[i] * gh_.cells()[i];
+    p_rgh_.correct_boundary(bc_context());
+    set_p();
+}
+
+void TwoPhaseFlow::start_step() {
+    U_.store_old_time(1);
+    phi_.store_old_time(1);
+    alpha1_.store_old_time(1);
+    rho_.store_old_time(1);
+}
+
+void TwoPhaseFlow::solve_alpha(bool final_outer) {
+    alpha1_.correct_boundary(bc_context());
+    alpha_eqn_.solve(alpha1_, phi_.faces(), interface_, final_outer, bc_context());
+    const auto rp = alpha_eqn_.rho_phi();
+    std::copy(rp.begin(), rp.end(), rho_phi_.faces().begin());
+    update_rho();
+}
+
+void TwoPhaseFlow::predict_momentum(bool final_outer) {
+    U_.correct_boundary(bc_context());
+    const PolyMesh& mesh = fv_.mesh();
+    std::vector<scalar> mu_cells(alpha1_.cells().size());
+    for (std::size_t i = 0; i < mu_cells.size(); ++i) mu_cells[i] = mixture_.rho_nu(alpha1_.cells()[i]);
+    auto mu = calculated_field<scalar>("(rho*nuEff)", mesh, std::move(mu_cells));
+    set_boundary(mu, [&](std::size_t p, std::size_t i, std::size_t) { return mixture_.rho_nu(alpha1_.boundary(p).values()[i]); });
+    UEqn_.clear();
+    UEqn_.push_back(fvm::ddt(fv_, rho_, U_, "ddt(rho,U)") + fvm::div(fv_, rho_phi_, U_, "div(rhoPhi,U)") -
+                    fvm::laplacian(fv_, mu, U_, "laplacian((rho*nuEff),U)"));
+    FvMatrix<Vec3>& UEqn = UEqn_.front();
+    auto d = fvc::div_dev2_transpose(fv_, mu, U_, "grad(U)", "div(((rho*nuEff)*dev2(T(grad(U)))))");
+    for (auto& v : d) v = -v;
+    UEqn.add_source(d);
+    if (const auto a = control_.equation_relaxation("U", final_outer)) UEqn.relax(*a);
+    if (control_.momentum_predictor()) {
+        // solve(UEqn == reconstruct((f_sigma - ghf snGrad(rho) - snGrad(p_rgh)) |S_f|))
+        const auto fs = interface_.surface_tension_force(alpha1_);
+        const auto sn_rho = fvc::sn_grad(fv_, rho_, "snGrad(rho)");
+        const auto sn_p = fvc::sn_grad(fv_, p_rgh_, "snGrad(p_rgh)");
+        const auto magSf = mesh.face_mag_areas();
+        std::vector<scalar> force(fs.size());
+        for (std::size_t f = 0; f < force.size(); ++f) force[f] = (fs[f] - ghf_[f] * sn_rho[f] - sn_p[f]) * magSf[f];
+        auto rhs = fvc::reconstruct(fv_, force);
+        for (auto& v : rhs) v = -v;
+        const std::vector<Vec3> saved = UEqn.source();
+        UEqn.add_source(rhs);
+        for (const auto& r : UEqn.solve(controls("U", final_outer), bc_context())) log_.solve(r);
+        UEqn.source() = saved;
+    }
+}
+
+void TwoPhaseFlow::correct_pressure(bool final_corrector) {
+    p_rgh_.correct_boundary(bc_context());
+    const PolyMesh& mesh = fv_.mesh();
+    const FvMatrix<Vec3>& UEqn = UEqn_.front();
+    const auto n = static_cast<std::size_t>(mesh.n_cells());
+    const auto n_faces = static_cast<std::size_t>(mesh.n_faces());
+    std::vector<scalar> rAU_cells = UEqn.A();
+    for (auto& a : rAU_cells) a = 1.0 / a;
+    const auto rAU = calculated_field<scalar>("rAU", mesh, rAU_cells);
+    const auto rAUf = fvc::interpolate(fv_, rAU, "interpolate(rAU)");
+
+    std::vector<Vec3> HbyA_cells = UEqn.H();
+    for (std::size_t i = 0; i < n; ++i) HbyA_cells[i] *= rAU_cells[i];
+    VolField<Vec3> HbyA = calculated_field<Vec3>("HbyA", mesh, std::move(HbyA_cells));
+    constrain_hbya(HbyA, U_);
+
+    std::vector<scalar> phiHbyA = fvc::flux(fv_, HbyA, "flux(HbyA)");
+    std::vector<scalar> rho_rAU(n);
+    for (std::size_t i = 0; i < n; ++i) rho_rAU[i] = rho_.cells()[i] * rAU_cells[i];
+    auto rho_rAU_field = calculated_field<scalar>("(rho*rAU)", mesh, std::move(rho_rAU));
+    set_boundary(rho_rAU_field, [&](std::size_t p, std::size_t i, std::size_t) { return rho_.boundary(p).values()[i] * rAU.boundary(p).values()[i]; });
+    const auto rho_rAUf = fvc::interpolate(fv_, rho_rAU_field, "interpolate((rho*rAU))");
+    const auto ddtCorr = fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
+    for (std::size_t f = 0; f < n_faces; ++f) phiHbyA[f] += rho_rAUf[f] * ddtCorr[f];
+    if (!p_fixed_level_) adjust_phi(phiHbyA, U_, fv_.comm());
+
+    // Gravity and surface tension as face fluxes.
+    const auto fs = interface_.surface_tension_force(alpha1_);
+    const auto sn_rho = fvc::sn_grad(fv_, rho_, "snGrad(rho)");
+    const auto magSf = mesh.face_mag_areas();
+    std::vector<scalar> phig(n_faces);
+    for (std::size_t f = 0; f < n_faces; ++f) phig[f] = (fs[f] - ghf_[f] * sn_rho[f]) * rAUf[f] * magSf[f];
+    for (const Patch& p : mesh.patches()) {
+        if (FvContext::is_empty(p)) std::fill(phig.begin() + p.start, phig.begin() + p.start + p.size, 0.0);
+    }
+    for (std::size_t f = 0; f < n_faces; ++f) phiHbyA[f] += phig[f];
+    constrain_pressure(p_rgh_, U_, phiHbyA, rAUf);
+
+    const auto div_phiHbyA = fvc::div(fv_, phiHbyA);
+    for (int corr = 0; corr <= control_.n_non_orth(); ++corr) {
+        const bool last = corr == control_.n_non_orth();
+        auto pEqn = fvm::laplacian(fv_, rAUf, p_rgh_, "laplacian(rAUf,p_rgh)") == div_phiHbyA;
+        // The reference cell keeps its current value (OpenFOAM's getRefCellValue).
+        if (p_ref_cell_ >= 0) pEqn.set_reference(p_ref_cell_, p_rgh_.cells()[static_cast<std::size_t>(p_ref_cell_)]);
+        else pEqn.set_reference(-1, 0);
+        for (const auto& r : pEqn.solve(controls("p_rgh", final_corrector && last), bc_context())) log_.solve(r);
+        if (last) {
+            const auto pf = pEqn.flux();
+            for (std::size_t f = 0; f < n_faces; ++f) phi_.faces()[f] = phiHbyA[f] - pf[f];
+            std::vector<scalar> accel(n_faces, 0.0);
+            for (std::size_t f = 0; f < n_faces; ++f) {
+                if (rAUf[f] != 0) accel[f] = (phig[f] - pf[f]) / rAUf[f];
+            }
+            for (const Patch& p : mesh.patches()) {
+                if (FvContext::is_empty(p)) std::fill(accel.begin() + p.start, accel.begin() + p.start + p.size, 0.0);
+            }
+            const auto rec = fvc::reconstruct(fv_, accel);
+            auto U = U_.cells();
+            for (std::size_t i = 0; i < n; ++i) U[i] = HbyA.cells()[i] + rAU_cells[i] * rec[i];
+            U_.correct_boundary(bc_context());
+        }
+    }
+
+    const ContinuityErrors ce = continuity_errors(fv_, phi_.faces());
+    cumulative_cont_err_ += ce.global;
+    const int digits = log_.precision();
+    log_.line("time step continuity errors : sum local = " + format_scalar(ce.sum_local, digits) + ", global = " +
+              format_scalar(ce.global, digits) + ", cumulative = " + format_scalar(cumulative_cont_err_, digits));
+    update_p();
+}
+
+CourantNumber TwoPhaseFlow::interface_courant() const {
+    return courant_number(fv_, phi_.faces(), InterfaceProperties::near_interface(alpha1_));
+}
+
+scalar TwoPhaseFlow::phase_volume() const {
+    const auto V = fv_.mesh().cell_volumes();
+    scalar v = 0;
+    for (std::size_t i = 0; i < V.size(); ++i) v += alpha1_.cells()[i] * V[i];
+    return fv_.comm().sum(v);
+}
+
+void TwoPhaseFlow::check_finite() const {
+    auto fail = [&](const std::string& field, std::size_t cell) {
+        throw NumericalError("the solution diverged: " + field + " is not finite in cell " + std::to_string(cell) + " at time " +
+                             fv_.time().name() + " (the last written time is kept; reduce deltaT, maxCo or maxAlphaCo)");
+    };
+    for (std::size_t i = 0; i < U_.cells().size(); ++i) {
+        const Vec3& u = U_.cells()[i];
+        if (!std::isfinite(u[0]) || !std::isfinite(u[1]) || !std::isfinite(u[2])) fail("U", i);
+        if (!std::isfinite(p_rgh_.cells()[i])) fail("p_rgh", i);
+        if (!std::isfinite(alpha1_.cells()[i])) fail(alpha1_.name(), i);
+    }
+}
+
+void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
+    const std::string name = time.name();
+    const auto dir = case_.time_root() / name;
+    std::filesystem::create_directories(dir);
+    write_file_atomic(dir / "U", write_vol_field(U_, name, precision, binary));
+    write_file_atomic(dir / "p_rgh", write_vol_field(p_rgh_, name, precision, binary));
+    write_file_atomic(dir / "p", write_vol_field(p_, name, precision, binary));
+    write_file_atomic(dir / alpha1_.name(), write_vol_field(alpha1_, name, precision, binary));
+    write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
+    TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_rgh_, 17), to_field_data(p_, 17), to_field_data(alpha1_, 17)}, {}};
+    d.restart.push_back({"state", {static_cast<double>(time.index()), time.delta_t(), time.delta_t0(), cumulative_cont_err_}});
+    d.restart.push_back({"phi", flatten(phi_.faces())});
+    write_time_h5(fv_.mesh(), case_.time_root(), d);
+}
+
+bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
+    const auto file = output_dir(case_.time_root()) / (time_name + ".h5");
+    if (!std::filesystem::exists(file)) return false;
+    const TimeData d = read_time_h5(file);
+    const NamedArray* state = d.find_restart("state");
+    const NamedArray* phi = d.find_restart("phi");
+    if (!state || !phi || state->values.size() != 4) return false;
+    for (const FieldData& f : d.fields) {
+        if (f.name == "U") assign_values(U_, f);
+        if (f.name == "p_rgh") assign_values(p_rgh_, f);
+        if (f.name == alpha1_.name()) assign_values(alpha1_, f);
+    }
+    FROUDE_REQUIRE(phi->values.size() == phi_.faces().size(), file.string() + ": phi of another mesh");
+    std::copy(phi->values.begin(), phi->values.end(), phi_.faces().begin());
+    const auto& st = state->values;
+    time.restore(std::lround(st[0]), st[1], st[2]);
+    cumulative_cont_err_ = st[3];
+    // What the constructor derived from the fields, again from the restored ones.
+    interface_.correct(alpha1_);
+    update_rho();
+    const auto rho_f = fvc::interpolate(fv_, rho_, "interpolate(rho)");
+    for (std::size_t f = 0; f < rho_f.size(); ++f) rho_phi_.faces()[f] = rho_f[f] * phi_.faces()[f];
+    update_p();
+    return true;
+}
+
+}  // namespace froude

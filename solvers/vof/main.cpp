@@ -1,0 +1,101 @@
+// froude vof: two incompressible immiscible phases with a sharp interface (OpenFOAM's interFoam
+// cases, laminar): phase fraction by MULES, p_rgh, PIMPLE, time step from maxCo and maxAlphaCo.
+#include <chrono>
+#include <ctime>
+
+#include "froude/core/io/run_context.hpp"
+#include "froude/core/io/run_control.hpp"
+#include "froude/core/io/time.hpp"
+#include "froude/core/io/writer.hpp"
+#include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/output/function_objects.hpp"
+#include "froude/core/parallel/parallel_run.hpp"
+#include "froude/vof/two_phase_flow.hpp"
+
+int main(int argc, char** argv) {
+    return froude::run_tool([&] {
+        auto run = froude::RunContext::from_command_line(argc, argv, "vof", "Two-phase incompressible flow with a sharp interface (interFoam cases).",
+                                                         [](froude::CommandLine& cl) { froude::add_parallel_option(cl); });
+        if (run.help_requested()) return 0;
+        const froude::Communicator& comm = froude::start_parallel(run);
+        froude::Case& cs = run.case_dir();
+        froude::Log& log = run.log();
+        const froude::Dict& control_dict = cs.dict("system/controlDict");
+        const auto control = froude::RunControl::from_dict(control_dict);
+        const double max_alpha_co = control_dict.get<double>("maxAlphaCo");
+        log.set_precision(control.write_precision);
+        const auto [t0, t0_name] = cs.start_time(control);
+        const froude::PolyMesh mesh = froude::read_poly_mesh(cs.time_root() / "constant" / "polyMesh");
+        froude::Time time(control, t0);
+        froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time, comm);
+        froude::BcRegistries bcs;
+        froude::register_bcs(bcs);
+        const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
+        if (pimple.mode() != froude::CouplingMode::pimple) {
+            cs.dict("system/fvSolution").at(pimple.dict_name()).fail("the two-phase solver runs PIMPLE", "a PIMPLE dictionary");
+        }
+        log.line(pimple.banner());
+        froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, t0_name, log);
+        if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
+        froude::FunctionObjects functions(control_dict, mesh, cs.root(), t0_name,
+                                          froude::FieldSet{{&flow.p_rgh(), &flow.p(), &flow.alpha()}, {&flow.U()}});
+        if (comm.parallel() && functions.size() > 0) {
+            control_dict.at("functions").fail("probes and fieldMinMax do not run in parallel yet", "no probes or fieldMinMax in a parallel run");
+        }
+        if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
+        run.check_inputs();
+
+        const int digits = log.precision();
+        auto fmt = [&](double v) { return froude::format_scalar(v, digits); };
+        const double volume0 = flow.phase_volume();
+        const auto wall0 = std::chrono::steady_clock::now();
+        // The first step shrinks to maxCo when the flow already moves (OpenFOAM's setInitialDeltaT).
+        if (control.adjust_time_step && time.index() == 0) {
+            if (const double co = flow.courant().max; co > 1e-15) {
+                time.set_delta_t(std::min(control.max_co * time.delta_t() / co, std::min(time.delta_t(), control.max_delta_t)));
+            }
+        }
+        log.line("\nStarting time loop\n");
+        while (true) {
+            const auto co = flow.courant();
+            const auto aco = flow.interface_courant();
+            log.line("Courant Number mean: " + fmt(co.mean) + " max: " + fmt(co.max));
+            log.line("Interface Courant Number mean: " + fmt(aco.mean) + " max: " + fmt(aco.max));
+            if (co.max > 1e3) {
+                throw froude::NumericalError("Courant number " + froude::format_scalar(co.max, 6) + " at time " + time.name() +
+                                             ": the solution diverges (the last written time is kept; reduce deltaT, maxCo or maxAlphaCo)");
+            }
+            if (control.adjust_time_step) {
+                const double f = std::min(control.max_co / (co.max + 1e-15), max_alpha_co / (aco.max + 1e-15));
+                time.set_delta_t(std::min(std::min(std::min(f, 1.0 + 0.1 * f), 1.2) * time.delta_t(), control.max_delta_t));
+                log.line("deltaT = " + fmt(time.delta_t()));
+            }
+            if (!time.advance()) break;
+            log.line("Time = " + time.name() + "\n");
+            flow.start_step();
+            froude::PimpleLoop outer(pimple);
+            while (outer.next({}, [&](const std::string& s) { log.line(s); })) {
+                flow.solve_alpha(outer.final());
+                flow.predict_momentum(outer.final());
+                for (int corr = 1; corr <= pimple.n_correctors(); ++corr) flow.correct_pressure(corr == pimple.n_correctors());
+            }
+            flow.check_finite();
+            const double volume = flow.phase_volume();
+            log.line("Phase-1 volume = " + fmt(volume) + " m^3, relative change since the start = " +
+                     fmt(volume0 > 0 ? (volume - volume0) / volume0 : 0.0));
+            if (froude::stop_requested(comm)) {
+                log.line("Stop requested (signal): writing time " + time.name());
+                time.request_write_and_stop();
+            }
+            functions.execute(time, log);
+            if (time.is_write_time()) flow.write(time, control.write_precision, control.write_binary);
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            log.line("ExecutionTime = " + froude::format_scalar(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6) +
+                     " s  ClockTime = " + std::to_string(std::lround(wall)) + " s\n");
+            log.progress(time.value(), t0, control.end_time, wall);
+            if (time.finished()) break;
+        }
+        for (const auto& line : fv.solver_setup_summary()) log.line(line);
+        return run.finish();
+    });
+}
