@@ -26,6 +26,79 @@ constexpr scalar small_sqr = 1e-30;     // SMALL*SMALL
 
 scalar at(std::span<const scalar> s, std::size_t i) { return s.empty() ? 0.0 : s[i]; }
 
+/// The iteration lets a cell's outflow of correction count on inflow its neighbours' limits later
+/// cut, so a few passes can leave cells slightly outside even the global bounds. This pass
+/// guarantees those: on the faces of a cell that leaves [psi_min, psi_max], lambda drops to
+/// Zalesak's non-compensating limit min(R-(donor), R+(receiver)), R+ = q_plus / inflow and
+/// R- = q_minus / outflow of the unlimited correction with q from the global bounds; Zalesak's
+/// limits alone bound every cell, so repeating until no cell leaves them ends. The local bounds
+/// stay the iteration's business, as in OpenFOAM's MULES (which stops after the passes).
+void enforce_bounds(const FvContext& fv, const VolField<scalar>& psi, std::span<const scalar> phi_corr, std::span<const scalar> q_plus,
+                    std::span<const scalar> q_minus, std::span<const scalar> sum_plus, std::span<const scalar> sum_minus,
+                    std::vector<scalar>& lambda) {
+    const PolyMesh& mesh = fv.mesh();
+    const auto n = q_plus.size();
+    const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+    const auto own = mesh.owner(), nei = mesh.neighbour();
+    // A cell already outside the bounds (the predictor's solver tolerance) may not move further out.
+    std::vector<scalar> r_plus(n), r_minus(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        r_plus[i] = std::clamp(std::max(q_plus[i], 0.0) / (sum_minus[i] + root_vsmall), 0.0, 1.0);
+        r_minus[i] = std::clamp(std::max(q_minus[i], 0.0) / (sum_plus[i] + root_vsmall), 0.0, 1.0);
+    }
+    std::vector<std::vector<scalar>> r_plus_across(psi.n_patches()), r_minus_across(psi.n_patches());
+    for (std::size_t p = 0; p < psi.n_patches(); ++p) {
+        if (const CoupledBoundary<scalar>* cb = psi.boundary(p).coupled()) {
+            r_plus_across[p] = cb->across(std::span<const scalar>(r_plus));
+            r_minus_across[p] = cb->across(std::span<const scalar>(r_minus));
+        }
+    }
+    for (int pass = 0; pass < 100; ++pass) {
+        // Net inflow of the limited correction per cell, and the cells outside their bounds.
+        std::vector<scalar> net_in(n, 0.0);
+        for (std::size_t f = 0; f < lambda.size(); ++f) {
+            const scalar lpc = lambda[f] * phi_corr[f];
+            net_in[static_cast<std::size_t>(own[f])] -= lpc;
+            if (f < n_int) net_in[static_cast<std::size_t>(nei[f])] += lpc;
+        }
+        std::vector<scalar> bad(n, 0.0);
+        bool any = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            const scalar slack = 1e-12 * (sum_plus[i] + sum_minus[i]);
+            if (net_in[i] > std::max(q_plus[i], 0.0) + slack || -net_in[i] > std::max(q_minus[i], 0.0) + slack) {
+                bad[i] = 1;
+                any = true;
+            }
+        }
+        if (!fv.comm().any(any)) return;
+        auto zalesak = [&](scalar corr, scalar rp_own, scalar rm_own, scalar rp_other, scalar rm_other) {
+            return corr > 0 ? std::min(rm_own, rp_other) : std::min(rp_own, rm_other);
+        };
+        for (std::size_t f = 0; f < n_int; ++f) {
+            const auto P = static_cast<std::size_t>(own[f]), N = static_cast<std::size_t>(nei[f]);
+            if (bad[P] > 0 || bad[N] > 0) lambda[f] = std::min(lambda[f], zalesak(phi_corr[f], r_plus[P], r_minus[P], r_plus[N], r_minus[N]));
+        }
+        for (std::size_t p = 0; p < psi.n_patches(); ++p) {
+            const Patch& patch = mesh.patches()[p];
+            if (FvContext::is_empty(patch)) continue;
+            const CoupledBoundary<scalar>* cb = psi.boundary(p).coupled();
+            const std::vector<scalar> bad_across = cb ? cb->across(std::span<const scalar>(bad)) : std::vector<scalar>{};
+            for (std::size_t i = 0; i < psi.boundary(p).size(); ++i) {
+                const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+                const auto P = static_cast<std::size_t>(own[f]);
+                if (phi_corr[f] == 0) continue;
+                if (cb) {
+                    if (bad[P] > 0 || bad_across[i] > 0) {
+                        lambda[f] = std::min(lambda[f], zalesak(phi_corr[f], r_plus[P], r_minus[P], r_plus_across[p][i], r_minus_across[p][i]));
+                    }
+                } else if (bad[P] > 0) {
+                    lambda[f] = std::min(lambda[f], phi_corr[f] > 0 ? r_minus[P] : r_plus[P]);
+                }
+            }
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<scalar> limiter(const FvContext& fv, const VolField<scalar>& psi, std::span<const scalar> base,
@@ -74,6 +147,7 @@ std::vector<scalar> limiter(const FvContext& fv, const VolField<scalar>& psi, st
         }
     }
     const scalar range = bounds.max - bounds.min;
+    std::vector<scalar> q_plus_global(n), q_minus_global(n);  // as q_plus, q_minus for the global bounds
     for (std::size_t i = 0; i < n; ++i) {
         psi_maxn[i] = std::min(psi_maxn[i] + controls.extrema_coeff * range, bounds.max);
         psi_minn[i] = std::max(psi_minn[i] - controls.extrema_coeff * range, bounds.min);
@@ -89,6 +163,8 @@ std::vector<scalar> limiter(const FvContext& fv, const VolField<scalar>& psi, st
         const scalar q_minus = V[i] * (at(sources.Su, i) - a * psi_minn[i] + rdt * base[i]) - sum_bd[i];
         psi_maxn[i] = q_plus;  // the arrays hold q_plus, q_minus from here on
         psi_minn[i] = q_minus;
+        q_plus_global[i] = V[i] * (a * bounds.max - at(sources.Su, i) - rdt * base[i]) + sum_bd[i];
+        q_minus_global[i] = V[i] * (at(sources.Su, i) - a * bounds.min + rdt * base[i]) - sum_bd[i];
     }
 
     std::vector<scalar> lambda_minus(n), lambda_plus(n);  // limits on a cell's inflow / outflow of correction
@@ -139,6 +215,7 @@ std::vector<scalar> limiter(const FvContext& fv, const VolField<scalar>& psi, st
             }
         }
     }
+    enforce_bounds(fv, psi, phi_corr, q_plus_global, q_minus_global, sum_plus, sum_minus, lambda);
     return lambda;
 }
 

@@ -25,3 +25,9 @@ if(FROUDE_MPIRUN)
         set_tests_properties(core_mpi_np${np} PROPERTIES LABELS "fast" TIMEOUT 120 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     endforeach()
 endif()
+
+# libvof: MULES, mixture, interface.
+file(GLOB FROUDE_VOF_TESTS CONFIGURE_DEPENDS vof/test_*.cpp)
+add_executable(test_vof ${FROUDE_VOF_TESTS})
+target_link_libraries(test_vof PRIVATE froude::vof GTest::gtest_main froude_warnings)
+gtest_discover_tests(test_vof PROPERTIES LABELS "fast" DISCOVERY_TIMEOUT 60)
