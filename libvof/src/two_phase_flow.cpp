@@ -97,6 +97,10 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
 
     // Gravity potential: gh = g . x - ghRef with ghRef = -|g| hRef.
     g_ = uniform_value<Vec3>(cs.dict("constant/g"));
+    if (const Entry* dims = cs.dict("constant/g").find("dimensions")) {
+        TokenCursor c(dims->tokens(), *dims);
+        c.read_dimensions();
+    }
     const scalar h_ref = cs.has_file("constant/hRef") ? uniform_value<scalar>(cs.dict("constant/hRef")) : 0.0;
     const scalar gh_ref = -mag(g_) * h_ref;
     const auto C = mesh.cell_centres();
@@ -132,11 +136,14 @@ void TwoPhaseFlow::declare_inputs() {
     fv_.interpolation_scheme<scalar>("interpolate(rAU)");
     fv_.interpolation_scheme<scalar>("interpolate((rho*rAU))");
     fvc::sn_grad(fv_, rho_, "snGrad(rho)");
+    // U's solver even without momentumPredictor (interFoam cases carry it); pcorr's is for the
+    // flux correction of moving meshes (read, unused on a static mesh).
+    controls("U", false);
     if (control_.momentum_predictor()) {
-        controls("U", false);
         controls("U", true);
         fvc::sn_grad(fv_, p_rgh_, "snGrad(p_rgh)");
     }
+    if (case_.dict("system/fvSolution").sub("solvers").find("pcorr")) controls("pcorr", false);
     if (control_.n_outer() > 1 || control_.n_correctors() > 1 || control_.n_non_orth() > 0) controls("p_rgh", false);
     controls("p_rgh", true);
     for (const bool final : {false, true}) {

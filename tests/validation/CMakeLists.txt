@@ -82,3 +82,8 @@ set_tests_properties(validation_decompose_cavity PROPERTIES LABELS "validation" 
 add_test(NAME validation_parallel_cavity
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/parallel)
 set_tests_properties(validation_parallel_cavity PROPERTIES LABELS "validation" TIMEOUT 600)
+
+# The VOF solver on OpenFOAM's damBreak tutorial against interFoam v1912 (front, height, bounds).
+add_test(NAME validation_damBreak_interFoam
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreak/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/damBreak)
+set_tests_properties(validation_damBreak_interFoam PROPERTIES LABELS "validation" TIMEOUT 300)
