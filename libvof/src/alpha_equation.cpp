@@ -96,8 +96,15 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
         const auto upwind = make_upwind<scalar>(phi);
         auto eqn = fvm::ddt(fv_, alpha1, "ddt(alpha)") + fvm::div(fv_, phi, alpha1, *upwind);
         for (const auto& r : eqn.solve(SolverControls::from_dict(solvers_, alpha1.name(), final), ctx)) log_.solve(r);
-        log_.line(summary(alpha1));
         alpha_phi_ = eqn.flux();
+        // The fraction rebuilt from the predictor's own fluxes, alpha0 - dt div(alphaPhi): it then
+        // conserves the phase volume to round-off rather than to the linear solver's tolerance
+        // (the two differ by the solver's residual; interFoam keeps the solved field).
+        const auto div = fvc::div(fv_, alpha_phi_);
+        const scalar dt = fv_.time().delta_t();
+        for (std::size_t i = 0; i < div.size(); ++i) alpha1.cells()[i] = alpha0[i] - dt * div[i];
+        alpha1.correct_boundary(ctx);
+        log_.line(summary(alpha1));
         interface.correct(alpha1);
     }
 

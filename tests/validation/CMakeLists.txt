@@ -87,3 +87,18 @@ set_tests_properties(validation_parallel_cavity PROPERTIES LABELS "validation" T
 add_test(NAME validation_damBreak_interFoam
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreak/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/damBreak)
 set_tests_properties(validation_damBreak_interFoam PROPERTIES LABELS "validation" TIMEOUT 300)
+
+# Collapsing columns in a closed tank: fronts against interFoam, Koshizuka & Oka (1996) and
+# Martin & Moyce (1952); boundedness and volume conservation. 20 cells per column width in CI,
+# 40 on demand (where the Martin & Moyce 10 % target is enforced: not met yet, see VALIDATION.md).
+foreach(kind mm2 square)
+    add_test(NAME validation_damBreak_column_${kind}_20
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakColumn/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/column-${kind}-20 ${kind} 20)
+    set_tests_properties(validation_damBreak_column_${kind}_20 PROPERTIES LABELS "validation" TIMEOUT 300)
+endforeach()
+add_test(NAME validation_damBreak_martin_moyce_40
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakColumn/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/column-mm2-40 mm2 40 experiment)
+set_tests_properties(validation_damBreak_martin_moyce_40 PROPERTIES LABELS "validation-full" TIMEOUT 1800)
+add_test(NAME validation_damBreak_koshizuka_oka_40
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakColumn/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/column-square-40 square 40)
+set_tests_properties(validation_damBreak_koshizuka_oka_40 PROPERTIES LABELS "validation-full" TIMEOUT 1800)
