@@ -2,6 +2,9 @@
 // defaultFieldValues everywhere, then each region's fieldValues in the cells it selects (regions
 // in order, later ones win). Fields are read from and written back to the start time's directory;
 // every patch value takes its cell's value, as OpenFOAM's setFields does.
+// Froude's addition: `volumeFractions yes;` in a boxToCell region (one box) gives the cells the box
+// cuts the fraction of their volume inside it, f v + (1 - f) v_old, for scalar values (a free
+// surface at rest then starts exactly level); vector values go to the cells whose centres are inside.
 #include <iostream>
 
 #include "froude/core/bc/register_bcs.hpp"
@@ -62,8 +65,9 @@ public:
         opts.keep_unknown_bcs = true;
         return fields.emplace(name, vol_field_from_file<T>(name, case_.dict(rel), mesh_, bcs_, opts)).first->second;
     }
-    void set(const FieldValue& v, const std::vector<label>* cells, const Entry& where) {
+    void set(const FieldValue& v, const std::vector<label>* cells, const Entry& where, const std::vector<scalar>* fractions = nullptr) {
         if (v.vector) assign(get<Vec3>(v.field, where), v.v, cells);
+        else if (fractions) blend(get<scalar>(v.field, where), v.s, *fractions);
         else assign(get<scalar>(v.field, where), v.s, cells);
         std::cout << "    Setting internal values of " << (v.vector ? "volVectorField " : "volScalarField ") << v.field << "\n";
     }
@@ -90,6 +94,10 @@ private:
     std::map<std::string, VolField<T>>& store() {
         if constexpr (std::is_same_v<T, scalar>) return scalars_;
         else return vectors_;
+    }
+    static void blend(VolField<scalar>& f, scalar value, const std::vector<scalar>& fractions) {
+        auto c = f.cells();
+        for (std::size_t i = 0; i < c.size(); ++i) c[i] = fractions[i] * value + (1 - fractions[i]) * c[i];
     }
     template <class T>
     static void assign(VolField<T>& f, const T& value, const std::vector<label>* cells) {
@@ -132,8 +140,21 @@ int main(int argc, char** argv) {
         for (const froude::NamedDict& region : froude::read_named_dicts(dict.at("regions"), "boxToCell { box (0 0 0) (1 1 1); fieldValues (...); }")) {
             const auto source = sources.create_checked(region.name, dict.at("regions"), region.dict, region.dict);
             const std::vector<froude::label> cells = source->select(mesh);
-            std::cout << "    " << region.name << ": " << cells.size() << " cells\n";
-            for (const auto& v : read_field_values(region.dict.at("fieldValues"))) fields.set(v, &cells, region.dict.at("fieldValues"));
+            std::vector<froude::scalar> fractions;
+            if (region.dict.get_or<bool>("volumeFractions", false)) {
+                if (source->half_spaces().empty()) {
+                    region.dict.at("volumeFractions").fail("volume fractions need a region that is one convex shape", "a boxToCell with one box");
+                }
+                fractions = source->volume_fractions(mesh);
+                std::size_t cut = 0;
+                for (const auto f : fractions) cut += (f > 0 && f < 1) ? 1 : 0;
+                std::cout << "    " << region.name << ": " << cells.size() << " cells (centres inside), " << cut << " cut cells with volume fractions\n";
+            } else {
+                std::cout << "    " << region.name << ": " << cells.size() << " cells\n";
+            }
+            for (const auto& v : read_field_values(region.dict.at("fieldValues"))) {
+                fields.set(v, &cells, region.dict.at("fieldValues"), fractions.empty() ? nullptr : &fractions);
+            }
             std::vector<const froude::Entry*> unread;
             region.dict.collect_unread(unread);
             for (const froude::Entry* u : unread) u->fail("unknown key '" + u->key() + "' in " + region.name, "the keys of " + region.name + " (froude help)");

@@ -1,6 +1,7 @@
 #include "froude/core/mesh/cell_sources.hpp"
 
 #include "froude/core/io/token_cursor.hpp"
+#include "froude/core/util/error.hpp"
 
 namespace froude {
 
@@ -11,6 +12,33 @@ std::vector<label> CellSource::select(const PolyMesh& mesh) const {
         if (contains(C[c])) cells.push_back(static_cast<label>(c));
     }
     return cells;
+}
+
+std::vector<scalar> CellSource::volume_fractions(const PolyMesh& mesh) const {
+    const std::vector<HalfSpace> region = half_spaces();
+    FROUDE_REQUIRE(!region.empty(), "volume fractions need a convex region");
+    const auto offsets = mesh.cell_face_offsets();
+    const auto faces = mesh.cell_face_labels();
+    const auto pts = mesh.points();
+    std::vector<scalar> fraction(static_cast<std::size_t>(mesh.n_cells()), 0.0);
+    for (std::size_t c = 0; c < fraction.size(); ++c) {
+        // Whole cells in or out by their points; only the cut ones are clipped.
+        bool all_in = true, all_out_of_one = false;
+        for (const HalfSpace& h : region) {
+            bool any_in = false;
+            for (label k = offsets[c]; k < offsets[c + 1]; ++k) {
+                for (const label p : mesh.face(faces[static_cast<std::size_t>(k)])) {
+                    const bool in = dot(h.normal, pts[static_cast<std::size_t>(p)]) <= h.offset;
+                    any_in = any_in || in;
+                    all_in = all_in && in;
+                }
+            }
+            if (!any_in) all_out_of_one = true;
+        }
+        if (all_out_of_one) continue;
+        fraction[c] = all_in ? 1.0 : std::min(1.0, clipped_volume(mesh, static_cast<label>(c), region) / mesh.cell_volumes()[c]);
+    }
+    return fraction;
 }
 
 namespace {
@@ -42,6 +70,18 @@ public:
             boxes_.push_back({lo, hi});
         } while (many && !cur.accept_punct(')'));
         cur.expect_end();
+    }
+    std::vector<HalfSpace> half_spaces() const override {
+        if (boxes_.size() != 1) return {};
+        const auto& [lo, hi] = boxes_.front();
+        std::vector<HalfSpace> h;
+        for (int k = 0; k < 3; ++k) {
+            Vec3 n{};
+            n[k] = 1;
+            h.push_back({n, hi[k]});
+            h.push_back({n * -1.0, -lo[k]});
+        }
+        return h;
     }
     bool contains(const Vec3& x) const override {
         for (const auto& [lo, hi] : boxes_) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "froude/core/mesh/cell_clipping.hpp"
 #include "froude/core/mesh/poly_mesh.hpp"
 #include "froude/core/util/registry.hpp"
 
@@ -20,6 +21,11 @@ public:
     virtual bool contains(const Vec3& x) const = 0;
     /// The cells of `mesh` whose centres lie in the region, in increasing order.
     std::vector<label> select(const PolyMesh& mesh) const;
+    /// The region as half-spaces when it is one convex polyhedron (a single box), else empty.
+    virtual std::vector<HalfSpace> half_spaces() const { return {}; }
+    /// Per cell, the fraction of its volume inside the region (exact for planar-faced cells);
+    /// the region must be convex (half_spaces() not empty).
+    std::vector<scalar> volume_fractions(const PolyMesh& mesh) const;
 };
 
 /// Factory argument: the source's dictionary (`boxToCell { box (0 0 0) (1 1 1); }`).
