@@ -102,3 +102,8 @@ set_tests_properties(validation_damBreak_martin_moyce_40 PROPERTIES LABELS "vali
 add_test(NAME validation_damBreak_koshizuka_oka_40
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakColumn/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/column-square-40 square 40)
 set_tests_properties(validation_damBreak_koshizuka_oka_40 PROPERTIES LABELS "validation-full" TIMEOUT 1800)
+
+# Still water in a closed tank for 10 s: exact cut-cell volume from setFields, velocities at rest.
+add_test(NAME validation_hydrostatic_tank
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hydrostaticTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/hydrostaticTank)
+set_tests_properties(validation_hydrostatic_tank PROPERTIES LABELS "validation" TIMEOUT 300)
