@@ -52,3 +52,8 @@ set_tests_properties(flow_restart_and_signals PROPERTIES LABELS "regression" TIM
 add_test(NAME flow_divergence_stops
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/divergence.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/divergence)
 set_tests_properties(flow_divergence_stops PROPERTIES LABELS "regression" TIMEOUT 300)
+
+# Exact restart and SIGTERM handling of the two-phase solver (adjustable steps and write times).
+add_test(NAME vof_restart_and_signals
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_vof.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart-vof)
+set_tests_properties(vof_restart_and_signals PROPERTIES LABELS "regression" TIMEOUT 600)

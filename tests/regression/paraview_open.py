@@ -13,7 +13,10 @@ from paraview.simple import CellSize, IntegrateVariables, Xdmf3ReaderS
 xdmf = pathlib.Path(sys.argv[1])
 tree = ET.parse(xdmf)
 n_cells = int(tree.find(".//Topology").get("NumberOfElements"))
-fields = sorted({a.get("Name") for a in tree.iter("Attribute")})
+# The fields of the first time (later times may hold more: a solver writes derived fields, such as
+# the two-phase solver's p, that the initial time lacks).
+first = next((g for g in tree.iter("Grid") if g.get("GridType") == "Uniform"), tree.getroot())
+fields = sorted({a.get("Name") for a in first.iter("Attribute")})
 log = (xdmf.parent / "log.checkMesh").read_text()
 volume = float(re.search(r"Total volume = (\d+(?:\.\d+)?(?:e[-+]?\d+)?)", log).group(1))
 

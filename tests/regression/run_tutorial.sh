@@ -19,13 +19,14 @@ test -s "$case_dir/froude/0.h5"
 # Mesh statistics and quality as checkMesh printed them, without paths.
 sed -n '/^Mesh stats/,/^Mesh OK\|^Failed/p' "$case_dir/log.checkMesh" > "$work/checkMesh.txt"
 # For a tutorial that runs a solver: the solver's log lines of its last time step (residuals,
-# iterations, local continuity error; timings and the round-off-sized global errors removed).
+# iterations, local continuity error; timings and the round-off-sized global errors and phase
+# fraction minima removed).
 gold_files=(checkMesh.txt)
-for solver in flow; do
+for solver in flow vof; do
     if [ -f "$case_dir/log.$solver" ]; then
         last=$(grep '^Time = ' "$case_dir/log.$solver" | tail -1)
         awk -v last="$last" '$0 == last {keep = 1} keep && /^ExecutionTime/ {exit} keep' "$case_dir/log.$solver" |
-            sed 's/, global = .*//' > "$work/$solver.txt"
+            sed -e 's/, global = .*//' -e 's/Min(\([^)]*\)) = [-0-9.e+]*/Min(\1) = (round-off)/' > "$work/$solver.txt"
         gold_files+=("$solver.txt")
     fi
 done

@@ -276,7 +276,8 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
 
     // The same time at full precision for ParaView and for an exact restart.
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_, 17)}, {}};
-    d.restart.push_back({"state", {static_cast<double>(time.index()), time.delta_t(), time.delta_t0(), cumulative_cont_err_}});
+    d.restart.push_back({"time", time.state()});
+    d.restart.push_back({"state", {cumulative_cont_err_}});
     d.restart.push_back({"phi", flatten(phi_.faces())});
     if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) {
         d.restart.push_back({"U_0", flatten(U_.old_time(1))});
@@ -296,9 +297,10 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     const auto file = output_dir(case_.time_root()) / (time_name + ".h5");
     if (!std::filesystem::exists(file)) return false;
     const TimeData d = read_time_h5(file);
+    const NamedArray* time_state = d.find_restart("time");
     const NamedArray* state = d.find_restart("state");
     const NamedArray* phi = d.find_restart("phi");
-    if (!state || !phi || state->values.size() != 4) return false;
+    if (!time_state || !state || !phi || time_state->values.size() != 6 || state->values.size() != 1) return false;
     for (const FieldData& f : d.fields) {
         if (f.name == "U") assign_values<Vec3>(U_, unflatten<Vec3>(f.values), [&](std::size_t p) { return unflatten<Vec3>(f.patches[p].values); });
         if (f.name == "p") assign_values<scalar>(p_, f.values, [&](std::size_t p) { return f.patches[p].values; });
@@ -325,9 +327,8 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
         assign_values<Vec3>(U_, U_now, [&](std::size_t p) { return Ub_now[p]; });
         std::copy(phi_now.begin(), phi_now.end(), phi_.faces().begin());
     }
-    const auto& st = state->values;
-    time.restore(std::lround(st[0]), st[1], st[2]);
-    cumulative_cont_err_ = st[3];
+    time.restore(time_state->values);
+    cumulative_cont_err_ = state->values[0];
     // CrankNicolson's old derivatives (of U and phi), as OpenFOAM reads its ddt0 fields.
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (const NamedArray& a : d.restart) {

@@ -36,12 +36,21 @@ void Time::set_delta_t(double dt) {
     if (control_.write_control == WriteControl::adjustableRunTime) adjust_to_write_time();
 }
 
-void Time::restore(long index, double delta_t, double delta_t0) {
-    index_ = index;
-    start_index_ = index;
-    delta_t_ = delta_t;
-    last_step_ = delta_t0;
-    delta_t0_ = delta_t0;
+std::vector<double> Time::state() const {
+    return {static_cast<double>(index_), delta_t_, delta_t0_, value_, start_value_, static_cast<double>(write_time_index_)};
+}
+
+bool Time::restore(std::span<const double> s) {
+    if (s.size() != 6) return false;
+    index_ = std::lround(s[0]);
+    start_index_ = index_;
+    delta_t_ = s[1];
+    last_step_ = s[2];
+    delta_t0_ = s[2];
+    value_ = s[3];
+    start_value_ = s[4];
+    write_time_index_ = std::lround(s[5]);
+    return true;
 }
 
 bool Time::finished() const {

@@ -316,7 +316,12 @@ TEST(Ddt, CrankNicolsonEulerFirstThenOffCentredWithTheKeptDerivative) {
     ASSERT_EQ(state.count("q"), 1u);
     Discretisation r(square(2), "ddtSchemes { default CrankNicolson 0.9; }");
     const auto* cn2 = dynamic_cast<const CrankNicolson*>(&r.fv.ddt_scheme("ddt(T)"));
-    r.time.restore(3, dt, dt);
+    {
+        auto st = r.time.state();
+        st[0] = 3;
+        st[1] = st[2] = dt;
+        r.time.restore(st);
+    }
     cn2->restore("q", state.at("q"), r.time);
     r.time.advance();  // step 4 of the continued run
     s.time.advance();
@@ -473,7 +478,7 @@ TEST(Time, RestoreContinuesTheStepCounterAndStepSizes) {
     rc.write_control = WriteControl::timeStep;
     rc.write_interval = 3;
     Time t(rc, 1.0);
-    t.restore(7, 0.25, 0.2);
+    ASSERT_TRUE(t.restore(std::vector<double>{7, 0.25, 0.2, 1.0, 0.0, 0}));
     ASSERT_TRUE(t.advance());
     EXPECT_DOUBLE_EQ(t.value(), 1.25);
     EXPECT_DOUBLE_EQ(t.delta_t0(), 0.2);  // the step that led to the restored time

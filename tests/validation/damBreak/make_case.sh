@@ -3,6 +3,8 @@
 # of alpha.water added to controlDict's functions: a line of points 3 mm above the floor (the
 # obstacle's span left out) and one 3 mm from the left wall, every 5 mm, recorded every step.
 # The surge front and the water height on the left wall are read from them (front_height.py).
+# writePrecision 10 (the log's digits; the solution does not depend on it) so that the phase
+# fraction's excursions beyond [0, 1] show in the log.
 #   make_case.sh <case dir> [endTime]
 set -euo pipefail
 dir=$1 end=${2:-}
@@ -18,10 +20,11 @@ floor = [x / 1000 for x in range(2, 584, 5) if not 288 <= x <= 320]
 wall = [y / 1000 for y in range(3, 584, 5)]
 pts = "".join(f"            ({x:.3f} 0.003 0.0073)\n" for x in floor) + "".join(f"            (0.003 {y:.3f} 0.0073)\n" for y in wall)
 text = open(path).read()
+import re
 if end:
-    import re
     text = re.sub(r"\nendTime\s+[^;]+;", f"\nendTime         {end};", text)
 text = text.replace('#sinclude   "sampling"', "")
+text = re.sub(r"\nwritePrecision\s+[^;]+;", "\nwritePrecision  10;", text)
 text = text.rstrip()
 assert text.endswith("// ************************************************************************* //")
 text = text[: -len("// ************************************************************************* //")]

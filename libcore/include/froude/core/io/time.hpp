@@ -1,4 +1,6 @@
 #pragma once
+#include <span>
+#include <vector>
 // Simulated time: the current value, step index and time step, and OpenFOAM's write-time logic
 // (writeControl timeStep / runTime / adjustableRunTime, with the time step adjusted to land on
 // write times when asked).
@@ -32,9 +34,14 @@ public:
     bool advance();
     bool is_write_time() const { return write_time_; }
     bool finished() const;
-    /// Restores the step counter and step sizes of a run being continued, so that write times,
-    /// adjusted steps and two-level schemes carry on exactly (OpenFOAM's uniform/time).
-    void restore(long index, double delta_t, double delta_t0);
+    /// What continuing exactly needs, for the restart file: step counter, step sizes, the exact
+    /// time value (the directory name rounds it) and the run's write-time reference (its first
+    /// start and the index of the last write time), as numbers.
+    std::vector<double> state() const;
+    /// Restores state() of a run being continued, so that write times, adjusted steps and
+    /// two-level schemes carry on exactly as if it had never stopped (OpenFOAM's uniform/time,
+    /// and more: OpenFOAM re-counts write times from the restart). False if `s` is not a state.
+    bool restore(std::span<const double> s);
     /// Ask for a write at the current time and a stop (used on SIGINT/SIGTERM).
     void request_write_and_stop() { write_time_ = true; stop_requested_ = true; }
 

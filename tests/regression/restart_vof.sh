@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Restart and stop signals of the two-phase solver, on the damBreak tutorial (adjustable time
+# steps and write times):
+#   1. stopped at t = 0.1 (a write time) and continued (startFrom latestTime) to 0.2, it writes the
+#      same 0.2/{U,p_rgh,p,alpha.water,phi}, to the last bit, as an uninterrupted run;
+#   2. SIGTERM mid-run: exit status 0, the current time written; continued from there to 0.3 it
+#      again ends bit for bit where the uninterrupted run does.
+#   restart_vof.sh <froude command> <scratch dir>
+set -euo pipefail
+froude=$1 work=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$work"
+mkdir -p "$work"
+make_case() {  # make_case <dir> <endTime>
+    cp -r "$root/tutorials/damBreak" "$1"
+    cp "$1/0/alpha.water.orig" "$1/0/alpha.water"
+    sed -i -e "s/^endTime .*/endTime         $2;/" -e "s/^writePrecision .*/writePrecision  17;/" "$1/system/controlDict"
+    "$froude" blockMesh -case "$1" > "$1/log.blockMesh"
+    "$froude" setFields -case "$1" > "$1/log.setFields"
+}
+continue_to() { sed -i -e "s/^endTime .*/endTime         $2;/" -e "s/^startFrom .*/startFrom       latestTime;/" "$1/system/controlDict"; }
+same() {  # same <dir a> <dir b> <time>
+    for f in U p_rgh p alpha.water phi; do
+        if ! cmp -s "$1/$3/$f" "$2/$3/$f"; then
+            echo "FAIL: $1/$3/$f and $2/$3/$f differ"
+            python3 "$root/tests/validation/compare_fields.py" "$1/$3/$f" "$2/$3/$f" 0 || true
+            exit 1
+        fi
+    done
+    echo "PASS: $3/{U,p_rgh,p,alpha.water,phi} identical in $(basename "$1") and $(basename "$2")"
+}
+make_case "$work/whole" 0.3
+"$froude" vof -case "$work/whole" > "$work/whole/log.vof"
+make_case "$work/split" 0.1
+"$froude" vof -case "$work/split" > "$work/split/log.vof.1"
+continue_to "$work/split" 0.2
+"$froude" vof -case "$work/split" > "$work/split/log.vof.2"
+grep -q "Continuing exactly from froude/0.1.h5" "$work/split/log.vof.2"
+same "$work/whole" "$work/split" 0.2
+
+sig=$work/signal
+make_case "$sig" 0.3
+"$froude" vof -case "$sig" > "$sig/log.vof" 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do
+    grep -q "^Time = 0.0[2-9]" "$sig/log.vof" 2>/dev/null && break
+    sleep 0.02
+done
+kill -TERM "$pid"
+status=0
+wait "$pid" || status=$?
+[ "$status" = 0 ] || { echo "FAIL: exit status $status after SIGTERM"; exit 1; }
+grep -q "Stop requested" "$sig/log.vof" || { echo "FAIL: no stop message (did the run end first?)"; tail -5 "$sig/log.vof"; exit 1; }
+stopped=$(grep "Stop requested" "$sig/log.vof" | sed 's/.*writing time //')
+[ -f "$sig/$stopped/alpha.water" ] || { echo "FAIL: time $stopped not written"; exit 1; }
+echo "PASS: SIGTERM -> exit 0, time $stopped written"
+continue_to "$sig" 0.3
+"$froude" vof -case "$sig" > "$sig/log.vof.2"
+same "$work/whole" "$sig" 0.3
