@@ -30,8 +30,11 @@ def read_field(path):
     fields = {}
     m = re.search(r"internalField\s+(.*?);\s*\n\s*boundaryField", text, re.S)
     fields["internalField"] = values(m.group(1))
-    for pm in re.finditer(r"(\w+)\s*\{[^{}]*?\bvalue\s+(.*?);\s*\}", text[m.end():], re.S):
-        fields[pm.group(1)] = values(pm.group(2))
+    # Each patch's `value` entry alone (a patch may hold other entries after it, e.g. gradient).
+    for pm in re.finditer(r"(\w+)\s*\{([^{}]*)\}", text[m.end():], re.S):
+        vm = re.search(r"\bvalue\s+(uniform\s+[^;]*|nonuniform\s+List<\w+>\s*\d+\s*\(.*?\)\s*)\s*;", pm.group(2), re.S)
+        if vm:
+            fields[pm.group(1)] = values(vm.group(1))
     return fields
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation: `froude flow -parallel` reproduces the serial cavity.
+# Validation: `froude flow -parallel` and `froude vof -parallel` reproduce the serial runs.
 #  1. The cavity tutorial (PISO, PCG/DIC for p, symGaussSeidel for U) with tolerances tightened to
 #     1e-13 runs serially and, after decomposePar, under mpirun on 2 ranks (simple 2 1 1),
 #     3 ranks (hierarchical 3 1 1), 4 ranks (simple 2 2 1: a cell touching three other
@@ -9,7 +9,8 @@
 #     The channel tutorial (SIMPLE, relaxation, upwind) on 2 ranks (METIS) and 3 (hierarchical):
 #     the same after 100 iterations; and on triangular prisms with alternating diagonals
 #     (non-orthogonal faces between processors) on 2 ranks (scotch) and 3 (METIS); and a mesh of
-#     polyhedra (the dual of a cube) on 3 (scotch) and 2 (METIS).
+#     polyhedra (the dual of a cube) on 3 (scotch) and 2 (METIS); the damBreak tutorial (two-phase,
+#     to 0.05 s) on 2 (scotch) and 3 (hierarchical).
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
 #     the serial run's t = 0.2 (phi too) decomposed and continued on 3 ranks gives its t = 0.5;
 #     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
@@ -24,6 +25,7 @@ mpirun=(mpirun --oversubscribe)
 rm -rf "$work"
 mkdir -p "$work"
 status=0
+solver=flow fields="U p"  # what run_parallel runs and against_serial compares
 
 serial=$work/serial
 cp -r "$root/tutorials/cavity" "$serial"
@@ -48,7 +50,7 @@ run_parallel() {  # <serial case> <name> <n> <method> [<n1 n2 n3>]: decompose a 
     cp -r "$1/system" "$1/constant" "$1/0" "$c/"
     decompose_dict "$3" "$4" "${5:-}" > "$c/system/decomposeParDict"
     "$froude" decomposePar -case "$c" > "$c/log.decomposePar"
-    "${mpirun[@]}" -np "$3" "$froude" flow -case "$c" -parallel > "$c/log.flow" 2>&1 || { echo "FAIL: $2: the parallel run failed"; tail -5 "$c/log.flow"; return 1; }
+    "${mpirun[@]}" -np "$3" "$froude" "$solver" -case "$c" -parallel > "$c/log.$solver" 2>&1 || { echo "FAIL: $2: the parallel run failed"; tail -5 "$c/log.$solver"; return 1; }
     "$froude" reconstructPar -case "$c" -latestTime > "$c/log.reconstructPar"
 }
 
@@ -58,7 +60,8 @@ against_serial() {  # <serial case> <time> <name:n:method:split>...: each parall
     for spec in "$@"; do
         IFS=: read -r name n method split <<< "$spec"
         if run_parallel "$serial_case" "$name" "$n" "$method" "$split"; then
-            python3 "$here/compare_fields.py" "$work/$name" "$serial_case" "$time" 1e-8 U p || status=1
+            # shellcheck disable=SC2086
+            python3 "$here/compare_fields.py" "$work/$name" "$serial_case" "$time" 1e-8 $fields || status=1
         else
             status=1
         fi
@@ -105,6 +108,23 @@ cp -r "$root/tests/data/polyDual" "$polydual"
 rm -f "$polydual/regenerate.sh" "$polydual/README.md"
 "$froude" flow -case "$polydual" > "$polydual/log.flow"
 against_serial "$polydual" 0.1 "polydual-np3scotch:3:scotch:" "polydual-np2metis:2:metis:"
+
+# The two-phase solver: the damBreak tutorial (MULES with compression, p_rgh, linearUpwind for U;
+# `Gauss linear` for div(phi,alpha), vanLeer not crossing processors yet) to t = 0.05 s, before
+# the front strikes the obstacle: from there the limiter's switches amplify the solvers'
+# round-off differences (3e-13 at 0.05 s, 1e-8 at 0.1 s on 2 ranks).
+dambreak=$work/dambreak-serial
+cp -r "$root/tutorials/damBreak" "$dambreak"
+cp "$dambreak/0/alpha.water.orig" "$dambreak/0/alpha.water"
+sed -i 's/div(phi,alpha)  Gauss vanLeer;/div(phi,alpha)  Gauss linear;/' "$dambreak/system/fvSchemes"
+sed -i -e 's/^\(\s*tolerance\s\+\).*;/\11e-14;/' -e 's/^\(\s*relTol\s\+\).*;/\10;/' "$dambreak/system/fvSolution"
+sed -i -e 's/^\(endTime\s\+\).*;/\10.05;/' -e 's/^\(writePrecision\s\+\).*;/\117;/' -e 's/^#sinclude.*//' "$dambreak/system/controlDict"
+"$froude" blockMesh -case "$dambreak" > "$dambreak/log.blockMesh"
+"$froude" setFields -case "$dambreak" > "$dambreak/log.setFields"
+"$froude" vof -case "$dambreak" > "$dambreak/log.vof"
+solver=vof fields="U p_rgh alpha.water"
+against_serial "$dambreak" 0.05 "dambreak-np2scotch:2:scotch:" "dambreak-np3:3:hierarchical:3 1 1"
+solver=flow fields="U p"
 
 # The channel's own scheme, bounded Gauss linearUpwind grad(U) (the upwind cell and its gradient
 # from across processor faces): 2 ranks by METIS.
