@@ -2,7 +2,7 @@
 # A collapsing water column in a closed 2-D tank (walls all round, so the water volume must stay
 # constant), in the classical experiments' non-dimensional set-up:
 #   mm2     Martin & Moyce (1952): column a wide and 2a high (n^2 = 2), a = 2.25 in = 0.05715 m,
-#           tank 7a long and 2.5a high;
+#           tank 9a long and 2.5a high (the front reaches 7a, the last measured point, at T = 5.1);
 #   square  Koshizuka & Oka (1996): square column, a = L = 0.146 m, tank 4.5a long and 1.5a high.
 # Schemes and solver settings are the damBreak tutorial's, but p_rgh is solved to 1e-9 (not 1e-7):
 # the flux's divergence error feeds the phase fraction (an incompressible flux that is not quite
@@ -15,7 +15,7 @@ dir=$1 kind=$2 n=$3
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 case $kind in
-    mm2) a=0.05715 height=2 length=7 top=2.5 tend=0.28 ;;
+    mm2) a=0.05715 height=2 length=9 top=2.5 tend=0.28 ;;
     square) a=0.146 height=1 length=4.5 top=1.5 tend=0.28 ;;
     *) echo "make_case.sh: unknown column '$kind' (mm2 or square)" >&2; exit 1 ;;
 esac
