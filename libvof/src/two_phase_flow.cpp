@@ -346,29 +346,18 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     write_file_atomic(dir / alpha1_.name(), write_vol_field(alpha1_, name, precision, binary));
     write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_rgh_, 17), to_field_data(p_, 17), to_field_data(alpha1_, 17)}, {}};
-    d.restart.push_back({"time", time.state()});
-    d.restart.push_back({"state", {cumulative_cont_err_}});
-    d.restart.push_back({"phi", flatten(phi_.faces())});
+    add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
     write_time_h5(fv_.mesh(), case_.time_root(), d);
 }
 
 bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
-    const auto file = output_dir(case_.time_root()) / (time_name + ".h5");
-    if (!std::filesystem::exists(file)) return false;
-    const TimeData d = read_time_h5(file);
-    const NamedArray* time_state = d.find_restart("time");
-    const NamedArray* state = d.find_restart("state");
-    const NamedArray* phi = d.find_restart("phi");
-    if (!time_state || !state || !phi || time_state->values.size() != 6 || state->values.size() != 1) return false;
-    for (const FieldData& f : d.fields) {
+    const auto restart = read_restart_state(case_.time_root(), time_name, time, cumulative_cont_err_, phi_.faces());
+    if (!restart) return false;
+    for (const FieldData& f : restart->fields) {
         if (f.name == "U") assign_values(U_, f);
         if (f.name == "p_rgh") assign_values(p_rgh_, f);
         if (f.name == alpha1_.name()) assign_values(alpha1_, f);
     }
-    FROUDE_REQUIRE(phi->values.size() == phi_.faces().size(), file.string() + ": phi of another mesh");
-    std::copy(phi->values.begin(), phi->values.end(), phi_.faces().begin());
-    time.restore(time_state->values);
-    cumulative_cont_err_ = state->values[0];
     // What the constructor derived from the fields, again from the restored ones.
     interface_.correct(alpha1_);
     update_rho();

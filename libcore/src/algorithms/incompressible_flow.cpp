@@ -276,9 +276,7 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
 
     // The same time at full precision for ParaView and for an exact restart.
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_, 17)}, {}};
-    d.restart.push_back({"time", time.state()});
-    d.restart.push_back({"state", {cumulative_cont_err_}});
-    d.restart.push_back({"phi", flatten(phi_.faces())});
+    add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
     if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) {
         d.restart.push_back({"U_0", flatten(U_.old_time(1))});
         for (std::size_t p = 0; p < U_.n_patches(); ++p) d.restart.push_back({"U_0:" + U_.boundary(p).patch().name, flatten(U_.old_boundary(1, p))});
@@ -294,19 +292,14 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
 }
 
 bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
+    const auto restart = read_restart_state(case_.time_root(), time_name, time, cumulative_cont_err_, phi_.faces());
+    if (!restart) return false;
+    const TimeData& d = *restart;
     const auto file = output_dir(case_.time_root()) / (time_name + ".h5");
-    if (!std::filesystem::exists(file)) return false;
-    const TimeData d = read_time_h5(file);
-    const NamedArray* time_state = d.find_restart("time");
-    const NamedArray* state = d.find_restart("state");
-    const NamedArray* phi = d.find_restart("phi");
-    if (!time_state || !state || !phi || time_state->values.size() != 6 || state->values.size() != 1) return false;
     for (const FieldData& f : d.fields) {
-        if (f.name == "U") assign_values<Vec3>(U_, unflatten<Vec3>(f.values), [&](std::size_t p) { return unflatten<Vec3>(f.patches[p].values); });
-        if (f.name == "p") assign_values<scalar>(p_, f.values, [&](std::size_t p) { return f.patches[p].values; });
+        if (f.name == "U") assign_values(U_, f);
+        if (f.name == "p") assign_values(p_, f);
     }
-    FROUDE_REQUIRE(phi->values.size() == phi_.faces().size(), file.string() + ": phi of another mesh");
-    std::copy(phi->values.begin(), phi->values.end(), phi_.faces().begin());
     if (const NamedArray* U0 = d.find_restart("U_0")) {
         // Put the old level in place through the fields themselves: U := U^{n-1}, keep it as the
         // old time, then U := U^n again.
@@ -327,8 +320,6 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
         assign_values<Vec3>(U_, U_now, [&](std::size_t p) { return Ub_now[p]; });
         std::copy(phi_now.begin(), phi_now.end(), phi_.faces().begin());
     }
-    time.restore(time_state->values);
-    cumulative_cont_err_ = state->values[0];
     // CrankNicolson's old derivatives (of U and phi), as OpenFOAM reads its ddt0 fields.
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (const NamedArray& a : d.restart) {

@@ -1,10 +1,13 @@
 #pragma once
 // Helpers for exact restarts from froude/<time>.h5: fields and arrays of any value type flattened
 // to doubles and back, and a field's cell and patch values set from its stored FieldData.
+#include <filesystem>
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
+#include "froude/core/io/time.hpp"
 #include "froude/core/field/vol_field.hpp"
 #include "froude/core/output/field_data.hpp"
 #include "froude/core/util/error.hpp"
@@ -42,5 +45,15 @@ template <class T>
 void assign_values(VolField<T>& f, const FieldData& d) {
     assign_values<T>(f, unflatten<T>(d.values), [&](std::size_t p) { return unflatten<T>(d.patches[p].values); });
 }
+
+/// Adds the arrays every solver's restart carries: the time's state ("time"), the cumulative
+/// continuity error ("state") and the face flux ("phi").
+void add_restart_state(TimeData& d, const Time& time, scalar cumulative_cont_err, std::span<const scalar> phi);
+
+/// froude/<time_name>.h5 below `time_root`, when it holds the arrays add_restart_state wrote: the
+/// time, the cumulative continuity error and phi restored from it, its fields returned for the
+/// solver to take. nullopt when there is no such file (a run from OpenFOAM time directories).
+std::optional<TimeData> read_restart_state(const std::filesystem::path& time_root, const std::string& time_name, Time& time,
+                                           scalar& cumulative_cont_err, std::span<scalar> phi);
 
 }  // namespace froude
