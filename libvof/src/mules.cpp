@@ -168,8 +168,10 @@ std::vector<scalar> limiter(const FvContext& fv, const VolField<scalar>& psi, st
     }
 
     std::vector<scalar> lambda_minus(n), lambda_plus(n);  // limits on a cell's inflow / outflow of correction
+    std::vector<scalar> lim_out(n), lim_in(n);  // the limited correction's outflow and inflow per cell
     for (int iter = 0; iter < controls.n_limiter_iter; ++iter) {
-        std::vector<scalar> lim_out(n, 0.0), lim_in(n, 0.0);  // the limited correction's outflow and inflow per cell
+        std::fill(lim_out.begin(), lim_out.end(), 0.0);
+        std::fill(lim_in.begin(), lim_in.end(), 0.0);
         for (std::size_t f = 0; f < lambda.size(); ++f) {
             if (f >= n_int && phi_corr[f] == 0) continue;
             const scalar lpc = lambda[f] * phi_corr[f];
