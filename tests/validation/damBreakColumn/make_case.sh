@@ -3,7 +3,9 @@
 # constant), in the classical experiments' non-dimensional set-up:
 #   mm2     Martin & Moyce (1952): column a wide and 2a high (n^2 = 2), a = 2.25 in = 0.05715 m,
 #           tank 9a long and 2.5a high (the front reaches 7a, the last measured point, at T = 5.1);
-#   square  Koshizuka & Oka (1996): square column, a = L = 0.146 m, tank 4.5a long and 1.5a high.
+#   square  Koshizuka & Oka (1996): square column, a = L = 0.146 m, tank 4.5a long and 1.5a high;
+#   box3d   a 3-D case: the square column, half the tank's depth (a) deep, in a tank 3a x 1.5a x a
+#           (walls all round): the water spreads in three directions (checked for bounds and volume).
 # Schemes and solver settings are the damBreak tutorial's, but p_rgh is solved to 1e-9 (not 1e-7):
 # the flux's divergence error feeds the phase fraction (an incompressible flux that is not quite
 # divergence-free compresses it), and at 1e-7 alpha reaches 1.0003 here (interFoam: 1.00056).
@@ -15,18 +17,20 @@ dir=$1 kind=$2 n=$3
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 case $kind in
-    mm2) a=0.05715 height=2 length=9 top=2.5 tend=0.28 ;;
-    square) a=0.146 height=1 length=4.5 top=1.5 tend=0.28 ;;
-    *) echo "make_case.sh: unknown column '$kind' (mm2 or square)" >&2; exit 1 ;;
+    mm2) a=0.05715 height=2 length=9 top=2.5 tend=0.28 depth=0 ;;
+    square) a=0.146 height=1 length=4.5 top=1.5 tend=0.28 depth=0 ;;
+    box3d) a=0.146 height=1 length=3 top=1.5 tend=0.3 depth=1 ;;
+    *) echo "make_case.sh: unknown column '$kind' (mm2, square or box3d)" >&2; exit 1 ;;
 esac
 rm -rf "$dir"
 mkdir -p "$dir/0" "$dir/constant" "$dir/system"
 src=$root/tutorials/damBreak
 cp "$src/constant/transportProperties" "$src/constant/g" "$src/constant/turbulenceProperties" "$dir/constant/"
 cp "$src/system/fvSchemes" "$src/system/fvSolution" "$dir/system/"
-python3 - "$dir" "$a" "$height" "$length" "$top" "$n" "$tend" <<'PY'
+python3 - "$dir" "$a" "$height" "$length" "$top" "$n" "$tend" "$depth" <<'PY'
 import sys
 d, a, height, length, top, n, tend = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5]), int(sys.argv[6]), sys.argv[7]
+depth = float(sys.argv[8])  # in a; 0: one cell deep, 2-D
 header = lambda cls, obj, loc: f"""FoamFile
 {{
     version     2.0;
@@ -36,19 +40,22 @@ header = lambda cls, obj, loc: f"""FoamFile
     object      {obj};
 }}
 """
-L, H, dz = length * a, top * a, a / n
+L, H = length * a, top * a
+dz, nz = (depth * a, round(depth * n)) if depth > 0 else (a / n, 1)
 nx, ny = round(length * n), round(top * n)
+side = "wall" if depth > 0 else "empty"
 open(f"{d}/system/blockMeshDict", "w").write(header("dictionary", "blockMeshDict", "system") + f"""
 vertices ((0 0 0) ({L} 0 0) ({L} {H} 0) (0 {H} 0) (0 0 {dz}) ({L} 0 {dz}) ({L} {H} {dz}) (0 {H} {dz}));
-blocks (hex (0 1 2 3 4 5 6 7) ({nx} {ny} 1) simpleGrading (1 1 1));
+blocks (hex (0 1 2 3 4 5 6 7) ({nx} {ny} {nz}) simpleGrading (1 1 1));
 boundary
 (
     walls {{ type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }}
-    frontAndBack {{ type empty; faces ((0 3 2 1) (4 5 6 7)); }}
+    frontAndBack {{ type {side}; faces ((0 3 2 1) (4 5 6 7)); }}
 );
 """)
 dx = a / n
-probes = "".join(f"            ({(i + 0.5) * dx:.8g} {dx / 2:.8g} {dz / 2:.8g})\n" for i in range(nx))
+zp = dz / 2 if depth == 0 else dx / 2
+probes = "".join(f"            ({(i + 0.5) * dx:.8g} {dx / 2:.8g} {zp:.8g})\n" for i in range(nx))
 open(f"{d}/system/controlDict", "w").write(header("dictionary", "controlDict", "system") + f"""
 application     interFoam;
 startFrom       startTime;
@@ -91,7 +98,7 @@ regions
 (
     boxToCell
     {{
-        box (-1 -1 -1) ({a * (1 + 1e-9)} {height * a * (1 + 1e-9)} 1);
+        box (-1 -1 -1) ({a * (1 + 1e-9)} {height * a * (1 + 1e-9)} {dz / 2 * (1 + 1e-9) if depth > 0 else 1});
         fieldValues (volScalarFieldValue alpha.water 1);
     }}
 );
@@ -108,7 +115,7 @@ internalField   {value};
 boundaryField
 {{
     walls {{ {bc} }}
-    frontAndBack {{ type empty; }}
+    frontAndBack {{ {bc if depth > 0 else "type empty;"} }}
 }}
 """)
 PY
