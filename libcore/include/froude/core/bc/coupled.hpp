@@ -46,6 +46,8 @@ public:
     BcCoeffs<T> gradient_coeffs(bool non_orthogonal) const;
     /// dc (N - P) per face, without non-orthogonal correction.
     std::vector<T> sn_grad(std::span<const T> cells, bool non_orthogonal) const;
+    /// The same with the non-orthogonal delta coefficients (the cell across, not a boundary value).
+    std::vector<T> sn_grad(std::span<const T> cells) const override { return sn_grad(cells, true); }
 
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
 
