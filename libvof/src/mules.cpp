@@ -35,7 +35,7 @@ scalar at(std::span<const scalar> s, std::size_t i) { return s.empty() ? 0.0 : s
 /// stay the iteration's business, as in OpenFOAM's MULES (which stops after the passes).
 void enforce_bounds(const FvContext& fv, const VolField<scalar>& psi, std::span<const scalar> phi_corr, std::span<const scalar> q_plus,
                     std::span<const scalar> q_minus, std::span<const scalar> sum_plus, std::span<const scalar> sum_minus,
-                    std::vector<scalar>& lambda) {
+                    std::span<const scalar> range_volume_rate, std::vector<scalar>& lambda) {
     const PolyMesh& mesh = fv.mesh();
     const auto n = q_plus.size();
     const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
@@ -61,10 +61,13 @@ void enforce_bounds(const FvContext& fv, const VolField<scalar>& psi, std::span<
             net_in[static_cast<std::size_t>(own[f])] -= lpc;
             if (f < n_int) net_in[static_cast<std::size_t>(nei[f])] += lpc;
         }
+        // A cell is outside when it would leave the bounds by more than 1e-10 of their range: far
+        // above round-off, so that runs differing in round-off (serial and parallel) decide alike,
+        // and far below any visible excursion.
         std::vector<scalar> bad(n, 0.0);
         bool any = false;
         for (std::size_t i = 0; i < n; ++i) {
-            const scalar slack = 1e-12 * (sum_plus[i] + sum_minus[i]);
+            const scalar slack = 1e-10 * range_volume_rate[i];
             if (net_in[i] > std::max(q_plus[i], 0.0) + slack || -net_in[i] > std::max(q_minus[i], 0.0) + slack) {
                 bad[i] = 1;
                 any = true;
@@ -148,6 +151,7 @@ std::vector<scalar> limiter(const FvContext& fv, const VolField<scalar>& psi, st
     }
     const scalar range = bounds.max - bounds.min;
     std::vector<scalar> q_plus_global(n), q_minus_global(n);  // as q_plus, q_minus for the global bounds
+    std::vector<scalar> range_rate(n);  // V (1/dt - Sp) (max - min): the flux that moves a cell across the whole range
     for (std::size_t i = 0; i < n; ++i) {
         psi_maxn[i] = std::min(psi_maxn[i] + controls.extrema_coeff * range, bounds.max);
         psi_minn[i] = std::max(psi_minn[i] - controls.extrema_coeff * range, bounds.min);
@@ -164,6 +168,7 @@ std::vector<scalar> limiter(const FvContext& fv, const VolField<scalar>& psi, st
         psi_maxn[i] = q_plus;  // the arrays hold q_plus, q_minus from here on
         psi_minn[i] = q_minus;
         q_plus_global[i] = V[i] * (a * bounds.max - at(sources.Su, i) - rdt * base[i]) + sum_bd[i];
+        range_rate[i] = V[i] * a * range;
         q_minus_global[i] = V[i] * (at(sources.Su, i) - a * bounds.min + rdt * base[i]) - sum_bd[i];
     }
 
@@ -217,7 +222,7 @@ std::vector<scalar> limiter(const FvContext& fv, const VolField<scalar>& psi, st
             }
         }
     }
-    enforce_bounds(fv, psi, phi_corr, q_plus_global, q_minus_global, sum_plus, sum_minus, lambda);
+    enforce_bounds(fv, psi, phi_corr, q_plus_global, q_minus_global, sum_plus, sum_minus, range_rate, lambda);
     return lambda;
 }
 

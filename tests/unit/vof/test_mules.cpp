@@ -135,8 +135,9 @@ TEST(Mules, ExplicitSolveStaysBoundedAndConservesVolume) {
         mules::explicit_solve(c.fv, c.alpha, alpha0, c.phi, F, {}, {0, 1}, controls, c.ctx());
         out += c.outflow(F);
         const auto [lo, hi] = c.range();
-        ASSERT_GE(lo, -1e-12) << "step " << s;
-        ASSERT_LE(hi, 1 + 1e-12) << "step " << s;
+        // The limiter guarantees the bounds to 1e-10 of their range (mules.cpp's final pass).
+        ASSERT_GE(lo, -1e-10) << "step " << s;
+        ASSERT_LE(hi, 1 + 1e-10) << "step " << s;
     }
     // What left through the outflow sides (the diffused tail) and what stayed add up.
     EXPECT_NEAR(c.volume() + out, v0, 1e-15);
@@ -172,8 +173,8 @@ TEST(Mules, SemiImplicitCorrectionOfAnUpwindPredictorStaysBoundedAndConservesVol
             }
             out += c.outflow(F);
             const auto [lo, hi] = c.range();
-            EXPECT_GE(lo, -1e-14) << "step " << s;
-            EXPECT_LE(hi, 1 + 1e-14) << "step " << s;
+            EXPECT_GE(lo, -1e-10) << "step " << s;
+            EXPECT_LE(hi, 1 + 1e-10) << "step " << s;
         }
         EXPECT_NEAR(c.volume() + out, v0, 1e-15);
         return c.range().second;

@@ -10,11 +10,13 @@
 #     the same after 100 iterations; and on triangular prisms with alternating diagonals
 #     (non-orthogonal faces between processors) on 2 ranks (scotch) and 3 (METIS); and a mesh of
 #     polyhedra (the dual of a cube) on 3 (scotch) and 2 (METIS); the damBreak tutorial (two-phase,
-#     to 0.05 s) on 2 (scotch) and 3 (hierarchical).
+#     to 0.05 s, vanLeer for alpha) on 2 (scotch) and 3 (hierarchical); the cavity with
+#     limitedLinearV 1 on 3 (scotch) and 2 (METIS).
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
 #     the serial run's t = 0.2 (phi too) decomposed and continued on 3 ranks gives its t = 0.5;
 #     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
-#  3. Bad input: rank count not matching numberOfSubdomains; a processor directory missing.
+#  3. Bad input: rank count not matching numberOfSubdomains; a processor directory missing; a
+#     scheme that does not cross processors yet (skewCorrected).
 #   run.sh <froude command> <scratch dir>
 set -euo pipefail
 froude=$1 work=$2
@@ -109,14 +111,12 @@ rm -f "$polydual/regenerate.sh" "$polydual/README.md"
 "$froude" flow -case "$polydual" > "$polydual/log.flow"
 against_serial "$polydual" 0.1 "polydual-np3scotch:3:scotch:" "polydual-np2metis:2:metis:"
 
-# The two-phase solver: the damBreak tutorial (MULES with compression, p_rgh, linearUpwind for U;
-# `Gauss linear` for div(phi,alpha), vanLeer not crossing processors yet) to t = 0.05 s, before
-# the front strikes the obstacle: from there the limiter's switches amplify the solvers'
-# round-off differences (3e-13 at 0.05 s, 1e-8 at 0.1 s on 2 ranks).
+# The two-phase solver: the damBreak tutorial's own schemes (MULES with compression, vanLeer for
+# alpha, linearUpwind for U, p_rgh) to t = 0.05 s, before the front strikes the obstacle: from
+# there the limiters' switches amplify the solvers' round-off differences (1e-8 at 0.1 s).
 dambreak=$work/dambreak-serial
 cp -r "$root/tutorials/damBreak" "$dambreak"
 cp "$dambreak/0/alpha.water.orig" "$dambreak/0/alpha.water"
-sed -i 's/div(phi,alpha)  Gauss vanLeer;/div(phi,alpha)  Gauss linear;/' "$dambreak/system/fvSchemes"
 sed -i -e 's/^\(\s*tolerance\s\+\).*;/\11e-14;/' -e 's/^\(\s*relTol\s\+\).*;/\10;/' "$dambreak/system/fvSolution"
 sed -i -e 's/^\(endTime\s\+\).*;/\10.05;/' -e 's/^\(writePrecision\s\+\).*;/\117;/' -e 's/^#sinclude.*//' "$dambreak/system/controlDict"
 "$froude" blockMesh -case "$dambreak" > "$dambreak/log.blockMesh"
@@ -136,14 +136,25 @@ cp "$root/tutorials/channel/system/fvSchemes" "$channel_lu/system/fvSchemes"
 "$froude" flow -case "$channel_lu" > "$channel_lu/log.flow"
 against_serial "$channel_lu" 100 "channel-lu-np2metis:2:metis:"
 
-# limitedLinear is not available across processors yet (its limiter needs the gradient across): a
-# clear error at the fvSchemes entry.
+# The limited schemes across processors (limiter gradients and cells from the other side):
+# limitedLinearV 1 for the cavity's convection, 3 ranks by scotch, 2 by METIS.
+limited=$work/limited-serial
+rm -rf "$limited"
+cp -r "$serial" "$limited"
+rm -rf "$limited"/0.[0-9]* "$limited"/[1-9]* "$limited/froude"
+sed -i -e 's/div(phi,U)      Gauss linear;/div(phi,U)      Gauss limitedLinearV 1;/' "$limited/system/fvSchemes"
+grep -q "limitedLinearV" "$limited/system/fvSchemes" || { echo "FAIL: could not set limitedLinearV"; status=1; }
+"$froude" flow -case "$limited" > "$limited/log.flow"
+against_serial "$limited" 0.5 "limited-np3scotch:3:scotch:" "limited-np2metis:2:metis:"
+
+# skewCorrected is not available across processors yet (it needs the skew vectors of processor
+# faces): a clear error at the fvSchemes entry.
 c=$work/channel-lu-np2metis
-sed -i -e 's/bounded Gauss linearUpwind grad(U);/bounded Gauss limitedLinearV 1;/' "$c/system/fvSchemes"
-if "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$work/log.limitedLinear" 2>&1; then
-    echo "FAIL: limitedLinearV across processors did not stop"; status=1
-elif ! grep -q "fvSchemes:[0-9]*:.*interpolation scheme 'limitedLinearV' is not available across processor patches" "$work/log.limitedLinear"; then
-    echo "FAIL: the limitedLinearV error does not say why:"; cat "$work/log.limitedLinear"; status=1
+sed -i -e 's/bounded Gauss linearUpwind grad(U);/bounded Gauss skewCorrected linear;/' "$c/system/fvSchemes"
+if "${mpirun[@]}" -np 2 "$froude" flow -case "$c" -parallel > "$work/log.skewCorrected" 2>&1; then
+    echo "FAIL: skewCorrected across processors did not stop"; status=1
+elif ! grep -q "fvSchemes:[0-9]*:.*interpolation scheme 'skewCorrected' is not available across processor patches" "$work/log.skewCorrected"; then
+    echo "FAIL: the skewCorrected error does not say why:"; cat "$work/log.skewCorrected"; status=1
 fi
 
 # Restart: stop at 0.25 (endTime), continue to 0.5 from the written time; the fields equal the

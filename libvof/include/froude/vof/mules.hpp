@@ -9,7 +9,9 @@
 // patches, the global bounds beside other walls) and fall to the smallest, never past the global
 // bounds. Explicit form: psi^{n+1} from psi^n and F. Semi-implicit form (correct): psi already
 // holds an implicit bounded solution (Euler upwind), and the limited correction is added to it.
-// Coupled (processor) patch faces are limited as internal faces, with the cells across.
+// A final pass guarantees the global bounds to 1e-10 of their range (the iterations alone can
+// leave cells slightly outside). Coupled (processor) patch faces are limited as internal faces,
+// with the cells across.
 // Density is one (phase fractions); Euler time stepping.
 #include <span>
 #include <vector>
