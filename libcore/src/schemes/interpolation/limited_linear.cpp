@@ -60,6 +60,21 @@ std::vector<grad_t<Q>> limiter_gradient(const PolyMesh& mesh, const VolField<T>&
     return gauss_grad<Q>(mesh, qf);
 }
 
+/// Per coupled patch of vf, f(bc, p, i, face, owner cell) for each of its faces i; empty for the others.
+template <class T, class F>
+std::vector<std::vector<scalar>> per_coupled_face(const VolField<T>& vf, F&& f) {
+    std::vector<std::vector<scalar>> out(vf.n_patches());
+    const auto own = vf.mesh().owner();
+    for (std::size_t p = 0; p < vf.n_patches(); ++p) {
+        const CoupledBoundary<T>* cb = vf.boundary(p).coupled();
+        if (!cb) continue;
+        const auto start = static_cast<std::size_t>(cb->patch().start);
+        out[p].resize(cb->size());
+        for (std::size_t i = 0; i < cb->size(); ++i) out[p][i] = f(*cb, p, i, start + i, static_cast<std::size_t>(own[start + i]));
+    }
+    return out;
+}
+
 /// Values of `cells` across every coupled patch of vf (empty for the others).
 template <class T, class V>
 std::vector<std::vector<V>> across_all(const VolField<T>& vf, std::span<const V> cells) {
@@ -130,18 +145,9 @@ private:
             out.internal[f] = weight(flux_[f], lc[P], lc[N], grad[P], grad[N], C[N] - C[P], w_lin[f]);
         }
         const auto grad_across = across_all(vf, std::span<const Vec3>(grad));
-        for (std::size_t p = 0; p < vf.n_patches(); ++p) {
-            const CoupledBoundary<T>* cb = vf.boundary(p).coupled();
-            if (!cb) continue;
-            const auto start = static_cast<std::size_t>(cb->patch().start);
-            const auto wc = cb->weights();
-            const auto d = cb->deltas();
-            out.coupled[p].resize(wc.size());
-            for (std::size_t i = 0; i < wc.size(); ++i) {
-                const auto P = static_cast<std::size_t>(own[start + i]);
-                out.coupled[p][i] = weight(flux_[start + i], lc[P], lc_across[p][i], grad[P], grad_across[p][i], d[i], wc[i]);
-            }
-        }
+        out.coupled = per_coupled_face(vf, [&](const CoupledBoundary<T>& cb, std::size_t p, std::size_t i, std::size_t f, std::size_t P) {
+            return weight(flux_[f], lc[P], lc_across[p][i], grad[P], grad_across[p][i], cb.deltas()[i], cb.weights()[i]);
+        });
         return out;
     }
 
@@ -166,18 +172,9 @@ private:
             out.internal[f] = weight(flux_[f], U[P], U[N], grad[P], grad[N], C[N] - C[P], w_lin[f]);
         }
         const auto grad_across = across_all(vf, std::span<const Tensor>(grad));
-        for (std::size_t p = 0; p < vf.n_patches(); ++p) {
-            const CoupledBoundary<Vec3>* cb = vf.boundary(p).coupled();
-            if (!cb) continue;
-            const auto start = static_cast<std::size_t>(cb->patch().start);
-            const auto wc = cb->weights();
-            const auto d = cb->deltas();
-            out.coupled[p].resize(wc.size());
-            for (std::size_t i = 0; i < wc.size(); ++i) {
-                const auto P = static_cast<std::size_t>(own[start + i]);
-                out.coupled[p][i] = weight(flux_[start + i], U[P], U_across[p][i], grad[P], grad_across[p][i], d[i], wc[i]);
-            }
-        }
+        out.coupled = per_coupled_face(vf, [&](const CoupledBoundary<Vec3>& cb, std::size_t p, std::size_t i, std::size_t f, std::size_t P) {
+            return weight(flux_[f], U[P], U_across[p][i], grad[P], grad_across[p][i], cb.deltas()[i], cb.weights()[i]);
+        });
         return out;
     }
 
