@@ -109,6 +109,7 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
     ghf_.resize(Cf.size());
     for (std::size_t f = 0; f < Cf.size(); ++f) ghf_[f] = dot(g_, Cf[f]) - gh_ref;
     set_boundary(gh_, [&](std::size_t, std::size_t, std::size_t f) { return ghf_[f]; });
+    update_face_forces();
 
     p_fixed_level_ = fv.comm().any(p_rgh_.has_fixed_level());
     std::vector<label> global_cells;
@@ -207,6 +208,14 @@ void TwoPhaseFlow::solve_alpha(bool final_outer) {
     const auto rp = alpha_eqn_.rho_phi();
     std::copy(rp.begin(), rp.end(), rho_phi_.faces().begin());
     update_rho();
+    update_face_forces();
+}
+
+void TwoPhaseFlow::update_face_forces() {
+    // f_sigma - ghf snGrad(rho): fixed by alpha and rho, so the same in every corrector of an outer iteration.
+    face_forces_ = interface_.surface_tension_force(alpha1_);
+    const auto sn_rho = fvc::sn_grad(fv_, rho_, "snGrad(rho)");
+    for (std::size_t f = 0; f < face_forces_.size(); ++f) face_forces_[f] -= ghf_[f] * sn_rho[f];
 }
 
 void TwoPhaseFlow::predict_momentum(bool final_outer) {
@@ -226,12 +235,10 @@ void TwoPhaseFlow::predict_momentum(bool final_outer) {
     if (const auto a = control_.equation_relaxation("U", final_outer)) UEqn.relax(*a);
     if (control_.momentum_predictor()) {
         // solve(UEqn == reconstruct((f_sigma - ghf snGrad(rho) - snGrad(p_rgh)) |S_f|))
-        const auto fs = interface_.surface_tension_force(alpha1_);
-        const auto sn_rho = fvc::sn_grad(fv_, rho_, "snGrad(rho)");
         const auto sn_p = fvc::sn_grad(fv_, p_rgh_, "snGrad(p_rgh)");
         const auto magSf = mesh.face_mag_areas();
-        std::vector<scalar> force(fs.size());
-        for (std::size_t f = 0; f < force.size(); ++f) force[f] = (fs[f] - ghf_[f] * sn_rho[f] - sn_p[f]) * magSf[f];
+        std::vector<scalar> force(face_forces_.size());
+        for (std::size_t f = 0; f < force.size(); ++f) force[f] = (face_forces_[f] - sn_p[f]) * magSf[f];
         auto rhs = fvc::reconstruct(fv_, force);
         for (auto& v : rhs) v = -v;
         const std::vector<Vec3> saved = UEqn.source();
@@ -268,11 +275,9 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
     if (!p_fixed_level_) adjust_phi(phiHbyA, U_, fv_.comm());
 
     // Gravity and surface tension as face fluxes.
-    const auto fs = interface_.surface_tension_force(alpha1_);
-    const auto sn_rho = fvc::sn_grad(fv_, rho_, "snGrad(rho)");
     const auto magSf = mesh.face_mag_areas();
     std::vector<scalar> phig(n_faces);
-    for (std::size_t f = 0; f < n_faces; ++f) phig[f] = (fs[f] - ghf_[f] * sn_rho[f]) * rAUf[f] * magSf[f];
+    for (std::size_t f = 0; f < n_faces; ++f) phig[f] = face_forces_[f] * rAUf[f] * magSf[f];
     for (const Patch& p : mesh.patches()) {
         if (FvContext::is_empty(p)) std::fill(phig.begin() + p.start, phig.begin() + p.start + p.size, 0.0);
     }
@@ -361,6 +366,7 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
     // What the constructor derived from the fields, again from the restored ones.
     interface_.correct(alpha1_);
     update_rho();
+    update_face_forces();
     const auto rho_f = fvc::interpolate(fv_, rho_, "interpolate(rho)");
     for (std::size_t f = 0; f < rho_f.size(); ++f) rho_phi_.faces()[f] = rho_f[f] * phi_.faces()[f];
     update_p();

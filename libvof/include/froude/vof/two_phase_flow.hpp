@@ -58,6 +58,8 @@ private:
     SolverControls controls(const std::string& field, bool final) const;
     BcContext bc_context() const;
     void update_rho();
+    /// face_forces_ from the current alpha and rho.
+    void update_face_forces();
     void update_p();
     void declare_inputs();
     Case& case_;
@@ -74,6 +76,7 @@ private:
     VolField<scalar> gh_;
     VolField<scalar> p_;
     std::vector<scalar> ghf_;
+    std::vector<scalar> face_forces_;  ///< f_sigma - ghf snGrad(rho) per face (surface tension and gravity)
     AlphaEquation alpha_eqn_;
     InterfaceProperties interface_;
     Vec3 g_{};
