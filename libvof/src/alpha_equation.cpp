@@ -15,9 +15,7 @@ AlphaControls AlphaControls::from_dict(const Dict& d) {
     c.n_alpha_corr = d.get<label>("nAlphaCorr");
     if (c.n_alpha_corr < 1) d.at("nAlphaCorr").fail("must be at least 1", "nAlphaCorr >= 1");
     c.n_alpha_subcycles = d.get<label>("nAlphaSubCycles");
-    if (c.n_alpha_subcycles != 1) {
-        d.at("nAlphaSubCycles").fail("sub-cycling the phase fraction is not available yet", "nAlphaSubCycles 1 (reduce maxAlphaCo instead)");
-    }
+    if (c.n_alpha_subcycles < 1) d.at("nAlphaSubCycles").fail("must be at least 1", "nAlphaSubCycles >= 1 (1: no sub-cycling)");
     c.c_alpha = d.get<scalar>("cAlpha");
     if (c.c_alpha < 0) d.at("cAlpha").fail("must not be negative", "cAlpha >= 0 (1 usual; 0 no compression)");
     c.mules_corr = d.get_or<bool>("MULESCorr", false);

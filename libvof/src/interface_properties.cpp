@@ -1,9 +1,12 @@
 #include "froude/vof/interface_properties.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "froude/core/field/calculated_field.hpp"
 #include "froude/core/fvc/fvc.hpp"
+#include "froude/vof/bc/constant_alpha_contact_angle.hpp"
 
 namespace froude {
 
@@ -16,7 +19,7 @@ InterfaceProperties::InterfaceProperties(const FvContext& fv, scalar sigma, scal
     delta_n_ = 1e-8 / std::cbrt(mean);
 }
 
-void InterfaceProperties::correct(const VolField<scalar>& alpha1) {
+void InterfaceProperties::correct(VolField<scalar>& alpha1) {
     const PolyMesh& mesh = fv_.mesh();
     auto grad = calculated_field<Vec3>("grad(" + alpha1.name() + ")", mesh, fvc::grad(fv_, alpha1, "nHat"));
     const auto own = mesh.owner();
@@ -37,13 +40,45 @@ void InterfaceProperties::correct(const VolField<scalar>& alpha1) {
     }
     const auto gradf = fvc::interpolate(fv_, grad, "interpolate(" + grad.name() + ")");
     const auto Sf = mesh.face_areas();
+    std::vector<Vec3> nHatfv(gradf.size());
+    for (std::size_t f = 0; f < gradf.size(); ++f) nHatfv[f] = gradf[f] / (mag(gradf[f]) + delta_n_);
+    correct_contact_angles(alpha1, gradf, nHatfv);
     nHatf_.assign(gradf.size(), 0.0);
-    for (std::size_t f = 0; f < gradf.size(); ++f) nHatf_[f] = dot(gradf[f], Sf[f]) / (mag(gradf[f]) + delta_n_);
+    for (std::size_t f = 0; f < gradf.size(); ++f) nHatf_[f] = dot(nHatfv[f], Sf[f]);
     for (const Patch& p : mesh.patches()) {
         if (FvContext::is_empty(p)) std::fill(nHatf_.begin() + p.start, nHatf_.begin() + p.start + p.size, 0.0);
     }
     K_ = fvc::div(fv_, nHatf_);
     for (auto& k : K_) k = -k;
+}
+
+void InterfaceProperties::correct_contact_angles(VolField<scalar>& alpha1, std::span<const Vec3> gradf, std::span<Vec3> nHatfv) const {
+    const PolyMesh& mesh = fv_.mesh();
+    for (std::size_t p = 0; p < alpha1.n_patches(); ++p) {
+        auto* wall = dynamic_cast<ConstantAlphaContactAngle*>(&alpha1.boundary(p));
+        if (!wall) continue;
+        const Patch& patch = mesh.patches()[p];
+        const auto theta = wall->theta();
+        std::vector<scalar> gradient(wall->size());
+        for (std::size_t i = 0; i < gradient.size(); ++i) {
+            const auto f = static_cast<std::size_t>(patch.start) + i;
+            const Vec3 nf = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
+            const scalar th = theta[i] * std::numbers::pi / 180;
+            // Turn nHat in the plane of nHat and the wall normal until nHat . nf = cos(theta):
+            // nHat' = a nf + b nHat with a, b from the cosines of the old and new angles.
+            const Vec3 n = nHatfv[f];
+            const scalar a12 = std::clamp(dot(n, nf), -1.0, 1.0);
+            const scalar det = 1 - a12 * a12;
+            if (det > 1e-12) {
+                const scalar b1 = std::cos(th), b2 = std::cos(std::acos(a12) - th);
+                const scalar a = (b1 - a12 * b2) / det, b = (b2 - a12 * b1) / det;
+                const Vec3 turned = nf * a + n * b;
+                nHatfv[f] = turned / (mag(turned) + delta_n_);
+            }
+            gradient[i] = dot(nf, nHatfv[f]) * mag(gradf[f]);
+        }
+        wall->set_gradient(std::move(gradient), alpha1.cells());
+    }
 }
 
 std::vector<scalar> InterfaceProperties::surface_tension_force(const VolField<scalar>& alpha1) const {

@@ -89,6 +89,7 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
         tp.get_choice("simulationType", {"laminar"});
         if (const Dict* l = tp.sub_or_null("laminar")) l->mark_all_read();
     }
+    keep_viscosity_alpha();
     interface_.correct(alpha1_);
     update_rho();
     // rhoPhi before the first alpha solve: interpolate(rho) phi.
@@ -160,8 +161,20 @@ SolverControls TwoPhaseFlow::controls(const std::string& field, bool final) cons
 }
 
 BcContext TwoPhaseFlow::bc_context() const {
-    BcContext ctx{fv_.time().value(), fv_.time().delta_t(), phi_.faces(), &U_};
+    BcContext ctx;
+    ctx.time = fv_.time().value();
+    ctx.delta_t = fv_.time().delta_t();
+    ctx.flux = phi_.faces();
+    ctx.U = &U_;
     ctx.rho = &rho_;
+    ctx.comm = &fv_.comm();
+    ctx.ghf = ghf_;
+    ctx.scalar_field = [this](const std::string& name) -> const VolField<scalar>* {
+        for (const VolField<scalar>* f : {&alpha1_, &rho_, &p_rgh_, &p_}) {
+            if (f->name() == name) return f;
+        }
+        return nullptr;
+    };
     return ctx;
 }
 
@@ -202,13 +215,46 @@ void TwoPhaseFlow::start_step() {
     rho_.store_old_time(1);
 }
 
-void TwoPhaseFlow::solve_alpha(bool final_outer) {
+void TwoPhaseFlow::solve_alpha(Time& time, bool final_outer) {
+    FROUDE_REQUIRE(&time == &fv_.time(), "solve_alpha takes the clock of the solver's FvContext");
     alpha1_.correct_boundary(bc_context());
-    alpha_eqn_.solve(alpha1_, phi_.faces(), interface_, final_outer, bc_context());
-    const auto rp = alpha_eqn_.rho_phi();
-    std::copy(rp.begin(), rp.end(), rho_phi_.faces().begin());
+    const int n_sub = alpha_eqn_.controls().n_alpha_subcycles;
+    if (n_sub == 1) {
+        alpha_eqn_.solve(alpha1_, phi_.faces(), interface_, final_outer, bc_context());
+        const auto rp = alpha_eqn_.rho_phi();
+        std::copy(rp.begin(), rp.end(), rho_phi_.faces().begin());
+    } else {
+        // interFoam's alphaEqnSubCycle: n equal sub-steps, each from the last one's alpha; the
+        // momentum equation takes the sub-steps' mean mass flux; alpha's old level is the step's
+        // start again afterwards (for the next outer iteration).
+        auto step_start = alpha1_.old_level(1);
+        std::vector<scalar> rho_phi_sum(rho_phi_.faces().size(), 0.0);
+        time.begin_sub_cycle(n_sub);
+        while (time.next_sub_step()) {
+            if (time.sub_step() > 1) alpha1_.store_old_time(1);
+            alpha_eqn_.solve(alpha1_, phi_.faces(), interface_, final_outer, bc_context());
+            const auto rp = alpha_eqn_.rho_phi();
+            for (std::size_t f = 0; f < rp.size(); ++f) rho_phi_sum[f] += rp[f] / n_sub;
+        }
+        time.end_sub_cycle();
+        alpha1_.set_old_level(1, std::move(step_start));
+        std::copy(rho_phi_sum.begin(), rho_phi_sum.end(), rho_phi_.faces().begin());
+    }
+    // interFoam's mixture.correct() after the phase fraction: the viscosity from alpha as it is,
+    // then the interface once more (which moves the face values of contact-angle walls only: the
+    // viscosity keeps the values from before, as interFoam's calcNu does).
+    keep_viscosity_alpha();
+    interface_.correct(alpha1_);
     update_rho();
     update_face_forces();
+}
+
+void TwoPhaseFlow::keep_viscosity_alpha() {
+    viscosity_alpha_b_.resize(alpha1_.n_patches());
+    for (std::size_t p = 0; p < alpha1_.n_patches(); ++p) {
+        const auto b = alpha1_.boundary(p).values();
+        viscosity_alpha_b_[p].assign(b.begin(), b.end());
+    }
 }
 
 void TwoPhaseFlow::update_face_forces() {
@@ -224,7 +270,7 @@ void TwoPhaseFlow::predict_momentum(bool final_outer) {
     std::vector<scalar> mu_cells(alpha1_.cells().size());
     for (std::size_t i = 0; i < mu_cells.size(); ++i) mu_cells[i] = mixture_.rho_nu(alpha1_.cells()[i]);
     auto mu = calculated_field<scalar>("(rho*nuEff)", mesh, std::move(mu_cells));
-    set_boundary(mu, [&](std::size_t p, std::size_t i, std::size_t) { return mixture_.rho_nu(alpha1_.boundary(p).values()[i]); });
+    set_boundary(mu, [&](std::size_t p, std::size_t i, std::size_t) { return mixture_.rho_nu(viscosity_alpha_b_[p][i]); });
     UEqn_.clear();
     UEqn_.push_back(fvm::ddt(fv_, rho_, U_, "ddt(rho,U)") + fvm::div(fv_, rho_phi_, U_, "div(rhoPhi,U)") -
                     fvm::laplacian(fv_, mu, U_, "laplacian((rho*nuEff),U)"));

@@ -10,6 +10,7 @@
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
+#include "froude/vof/bc/register_vof_bcs.hpp"
 #include "froude/vof/two_phase_flow.hpp"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
         froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time, comm);
         froude::BcRegistries bcs;
         froude::register_bcs(bcs);
+        froude::register_vof_bcs(bcs);
         const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
         if (pimple.mode() != froude::CouplingMode::pimple) {
             cs.dict("system/fvSolution").at(pimple.dict_name()).fail("the two-phase solver runs PIMPLE", "a PIMPLE dictionary");
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
             flow.start_step();
             froude::PimpleLoop outer(pimple);
             while (outer.next({}, [&](const std::string& s) { log.line(s); })) {
-                flow.solve_alpha(outer.final());
+                flow.solve_alpha(time, outer.final());
                 flow.predict_momentum(outer.final());
                 for (int corr = 1; corr <= pimple.n_correctors(); ++corr) flow.correct_pressure(corr == pimple.n_correctors());
             }

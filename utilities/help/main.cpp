@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "froude/core/bc/register_bcs.hpp"
+#include "froude/vof/bc/register_vof_bcs.hpp"
 #include "froude/core/field/function1.hpp"
 #include "froude/core/schemes/ddt/ddt_scheme.hpp"
 #include "froude/core/schemes/grad/grad_scheme.hpp"
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
     if (topic == "bc") {
         froude::BcRegistries r;
         froude::register_bcs(r);
+        froude::register_vof_bcs(r);
         std::vector<std::string> names = r.vector_bcs.names();
         for (const auto& n : r.scalar_bcs.names())
             if (!r.vector_bcs.contains(n)) names.push_back(n);

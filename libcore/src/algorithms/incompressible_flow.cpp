@@ -113,7 +113,14 @@ SolverControls IncompressibleFlow::controls(const std::string& field, bool final
 }
 
 BcContext IncompressibleFlow::bc_context() const {
-    return {fv_.time().value(), fv_.time().delta_t(), phi_.faces(), &U_};
+    BcContext ctx;
+    ctx.time = fv_.time().value();
+    ctx.delta_t = fv_.time().delta_t();
+    ctx.flux = phi_.faces();
+    ctx.U = &U_;
+    ctx.comm = &fv_.comm();
+    ctx.scalar_field = [this](const std::string& name) -> const VolField<scalar>* { return name == p_.name() ? &p_ : nullptr; };
+    return ctx;
 }
 
 void IncompressibleFlow::start_step() {

@@ -2,8 +2,11 @@
 
 #include "froude/core/field/field_values.hpp"
 #include "froude/core/io/writer.hpp"
+#include "froude/core/parallel/communicator.hpp"
 
 namespace froude {
+
+scalar BcContext::sum(scalar v) const { return comm ? comm->sum(v) : v; }
 
 template <class T>
 BoundaryCondition<T>::BoundaryCondition(const PolyMesh& mesh, label patch, const Dict& params)

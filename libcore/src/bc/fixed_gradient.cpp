@@ -7,10 +7,15 @@ namespace froude {
 
 template <class T>
 FixedGradient<T>::FixedGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
+    : FixedGradient(mesh, patch, params, cells, true) {}
+
+template <class T>
+FixedGradient<T>::FixedGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells, bool gradient_required)
     : BoundaryCondition<T>(mesh, patch, params) {
-    gradient_ = read_field_values<T>(params.at("gradient"), this->size());
+    const Entry* g = gradient_required ? &params.at("gradient") : params.find("gradient");
+    gradient_ = g ? read_field_values<T>(*g, this->size()) : std::vector<T>(this->size());
     this->params_.remove("gradient");
-    evaluate(cells, {});
+    FixedGradient<T>::evaluate(cells, {});
 }
 
 template <class T>

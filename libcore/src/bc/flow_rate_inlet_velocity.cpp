@@ -18,6 +18,7 @@ void FlowRateInletVelocity::evaluate(std::span<const Vec3>, const BcContext& ctx
     const auto start = static_cast<std::size_t>(patch().start);
     scalar area = 0;
     for (std::size_t i = 0; i < size(); ++i) area += mesh_.face_mag_areas()[start + i];
+    area = ctx.sum(area);  // the whole patch's, over all processes
     const scalar Un = area > 0 ? flow_rate_->value(ctx.time) / area : 0;
     const auto& n = unit_normals();
     for (std::size_t i = 0; i < size(); ++i) values_[i] = n[i] * -Un;

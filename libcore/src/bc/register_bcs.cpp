@@ -11,6 +11,7 @@
 #include "froude/core/bc/fixed_gradient.hpp"
 #include "froude/core/bc/fixed_value.hpp"
 #include "froude/core/bc/inlet_outlet.hpp"
+#include "froude/core/bc/mixed.hpp"
 #include "froude/core/bc/no_slip.hpp"
 #include "froude/core/bc/symmetry.hpp"
 #include "froude/core/bc/uniform_fixed_value.hpp"
@@ -52,6 +53,10 @@ void register_for(BcRegistry<T>& r) {
     add<OutletInlet, T>(r, "outletInlet", with_value(ParamSchema("outletInlet", "outletValue where the flux leaves, zero gradient where it enters")
                                                           .required("outletValue", ParamKind::field, "value on outflow faces")
                                                           .optional("phi", ParamKind::word, "phi", "name of the flux field")));
+    add<Mixed, T>(r, "mixed", with_value(ParamSchema("mixed", "blend of a fixed value and a fixed gradient per face")
+                                              .required("refValue", ParamKind::field, "the value where valueFraction is 1")
+                                              .required("refGradient", ParamKind::field, "the normal gradient where valueFraction is 0")
+                                              .required("valueFraction", ParamKind::field, "0 (gradient) to 1 (value) per face")));
     add<Processor, T>(r, "processor", with_value(ParamSchema("processor", "faces shared with another process (decomposePar); values exchanged each evaluation")));
     add<UniformFixedValue, T>(r, "uniformFixedValue", with_value(ParamSchema("uniformFixedValue", "uniform fixed value, a function of time")
                                                                       .required("uniformValue", ParamKind::function1, "the value at time t")));

@@ -53,6 +53,12 @@ VolField<T> build_vol_field(const std::string& name, DimensionSet dims, std::vec
         const Patch& patch = mesh.patches()[p];
         const Entry* e = find_patch_entry(bf, patch);
         try {
+            if (!e && patch.type == "empty") {
+                // As OpenFOAM: an empty patch without an entry takes the empty condition.
+                const Dict implied = parse_dictionary("type empty;", "<" + name + " boundaryField " + patch.name + ">");
+                boundary.push_back(registry.create("empty", implied.at("type"), mesh, static_cast<label>(p), implied, cells));
+                continue;
+            }
             if (!e) {
                 InputErrorInfo info;
                 info.pos = bf.pos();

@@ -34,7 +34,7 @@ void VolField<T>::correct_boundary(const BcContext& ctx) {
 template <class T>
 void VolField<T>::store_old_time(int levels) {
     FROUDE_REQUIRE(levels >= 1, "at least one old-time level");
-    Level now{cells_, {}};
+    TimeLevel now{cells_, {}};
     for (const auto& bc : boundary_) now.boundary.emplace_back(bc->values().begin(), bc->values().end());
     old_.insert(old_.begin(), std::move(now));
     if (static_cast<int>(old_.size()) > levels) old_.resize(static_cast<std::size_t>(levels));
@@ -45,6 +45,22 @@ std::span<const T> VolField<T>::old_time(int level) const {
     FROUDE_REQUIRE(level >= 1 && level <= static_cast<int>(old_.size()),
                    name_ + ": old-time level " + std::to_string(level) + " not stored");
     return old_[static_cast<std::size_t>(level - 1)].cells;
+}
+
+template <class T>
+const typename VolField<T>::TimeLevel& VolField<T>::old_level(int level) const {
+    FROUDE_REQUIRE(level >= 1 && level <= static_cast<int>(old_.size()),
+                   name_ + ": old-time level " + std::to_string(level) + " not stored");
+    return old_[static_cast<std::size_t>(level - 1)];
+}
+
+template <class T>
+void VolField<T>::set_old_level(int level, TimeLevel values) {
+    FROUDE_REQUIRE(level >= 1 && level <= static_cast<int>(old_.size()),
+                   name_ + ": old-time level " + std::to_string(level) + " not stored");
+    FROUDE_REQUIRE(values.cells.size() == cells_.size() && values.boundary.size() == boundary_.size(),
+                   name_ + ": old-time level of another size");
+    old_[static_cast<std::size_t>(level - 1)] = std::move(values);
 }
 
 template <class T>

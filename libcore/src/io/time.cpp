@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "froude/core/util/error.hpp"
+
 namespace froude {
 
 Time::Time(const RunControl& control, double start_value)
@@ -45,7 +47,7 @@ bool Time::restore(std::span<const double> s) {
     index_ = std::lround(s[0]);
     start_index_ = index_;
     delta_t_ = s[1];
-    last_step_ = s[2];
+    last_step_ = s[1];  // the step that reached the saved time: the next step's deltaT0
     delta_t0_ = s[2];
     value_ = s[3];
     start_value_ = s[4];
@@ -54,7 +56,9 @@ bool Time::restore(std::span<const double> s) {
 }
 
 bool Time::finished() const {
-    return stop_requested_ || value_ >= control_.end_time - 0.5 * delta_t_;
+    // As OpenFOAM's Time::run(), with the step that reached the current time: a step proposed
+    // since (set_delta_t) does not end the run early.
+    return stop_requested_ || value_ >= control_.end_time - 0.5 * last_step_;
 }
 
 bool Time::advance() {
@@ -89,6 +93,37 @@ bool Time::advance() {
     }
     if (value_ >= control_.end_time - 0.5 * delta_t_) write_time_ = true;
     return true;
+}
+
+void Time::begin_sub_cycle(int n) {
+    FROUDE_REQUIRE(n >= 1, "at least one sub-step");
+    FROUDE_REQUIRE(n_sub_steps_ == 0, "sub-cycles do not nest");
+    n_sub_steps_ = n;
+    sub_step_ = 0;
+    whole_value_ = value_;
+    whole_delta_t_ = delta_t_;
+    whole_delta_t0_ = delta_t0_;
+    delta_t_ = whole_delta_t_ / n;
+    delta_t0_ = delta_t_;
+    value_ = whole_value_ - whole_delta_t_;
+}
+
+bool Time::next_sub_step() {
+    FROUDE_REQUIRE(n_sub_steps_ > 0, "next_sub_step outside a sub-cycle");
+    if (sub_step_ == n_sub_steps_) return false;
+    ++sub_step_;
+    // The last sub-step lands exactly on the whole step's time.
+    value_ = sub_step_ == n_sub_steps_ ? whole_value_ : whole_value_ - whole_delta_t_ + sub_step_ * delta_t_;
+    return true;
+}
+
+void Time::end_sub_cycle() {
+    FROUDE_REQUIRE(n_sub_steps_ > 0, "end_sub_cycle outside a sub-cycle");
+    value_ = whole_value_;
+    delta_t_ = whole_delta_t_;
+    delta_t0_ = whole_delta_t0_;
+    n_sub_steps_ = 0;
+    sub_step_ = 0;
 }
 
 }  // namespace froude

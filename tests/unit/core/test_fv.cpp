@@ -481,11 +481,75 @@ TEST(Time, RestoreContinuesTheStepCounterAndStepSizes) {
     ASSERT_TRUE(t.restore(std::vector<double>{7, 0.25, 0.2, 1.0, 0.0, 0}));
     ASSERT_TRUE(t.advance());
     EXPECT_DOUBLE_EQ(t.value(), 1.25);
-    EXPECT_DOUBLE_EQ(t.delta_t0(), 0.2);  // the step that led to the restored time
+    EXPECT_DOUBLE_EQ(t.delta_t0(), 0.25);  // the step that reached the restored time
     EXPECT_EQ(t.index(), 8);
     ASSERT_TRUE(t.advance());
     EXPECT_DOUBLE_EQ(t.delta_t0(), 0.25);
     EXPECT_TRUE(t.is_write_time());       // index 9: every third step, as if never stopped
+}
+
+TEST(Time, RestoredClockFollowsTheUninterruptedOneWithChangingSteps) {
+    RunControl rc;
+    rc.delta_t = 0.01;
+    rc.end_time = 1;
+    rc.write_control = WriteControl::adjustableRunTime;
+    rc.write_interval = 0.1;
+    Time a(rc, 0.0);
+    auto propose = [](long i) { return 0.01 * (1.0 + 0.15 * static_cast<double>(i % 4)); };
+    for (int i = 0; i < 5; ++i) {
+        a.set_delta_t(propose(a.index()));
+        ASSERT_TRUE(a.advance());
+    }
+    Time b(rc, 0.0);
+    ASSERT_TRUE(b.restore(a.state()));
+    for (int i = 0; i < 12; ++i) {
+        a.set_delta_t(propose(a.index()));
+        b.set_delta_t(propose(b.index()));
+        ASSERT_EQ(a.advance(), b.advance());
+        EXPECT_EQ(a.value(), b.value());
+        EXPECT_EQ(a.delta_t(), b.delta_t());
+        EXPECT_EQ(a.delta_t0(), b.delta_t0()) << "step " << a.index();
+        EXPECT_EQ(a.is_write_time(), b.is_write_time());
+    }
+}
+
+TEST(Time, SubCycleSplitsTheStepAndRestoresIt) {
+    RunControl rc;
+    rc.delta_t = 0.3;
+    rc.end_time = 10;
+    Time t(rc, 0.0);
+    ASSERT_TRUE(t.advance());
+    ASSERT_TRUE(t.advance());
+    const std::vector<double> before = t.state();
+    t.begin_sub_cycle(3);
+    std::vector<double> values;
+    while (t.next_sub_step()) {
+        EXPECT_DOUBLE_EQ(t.delta_t(), 0.1);
+        values.push_back(t.value());
+    }
+    ASSERT_EQ(values.size(), 3U);
+    EXPECT_DOUBLE_EQ(values[0], 0.4);
+    EXPECT_DOUBLE_EQ(values[1], 0.5);
+    EXPECT_EQ(values[2], before[3]);  // exactly the whole step's time value
+    EXPECT_EQ(t.sub_step(), 3);
+    t.end_sub_cycle();
+    EXPECT_FALSE(t.sub_cycling());
+    EXPECT_EQ(t.state(), before);
+}
+
+TEST(Time, EndTimeIsJudgedByTheStepThatReachedTheTime) {
+    // OpenFOAM's run(): at 0.945 the proposed step 0.12 would put endTime 1 within half a step,
+    // but the step that reached 0.945 was 0.1 (1 - 0.05 > 0.945), so one more step is taken.
+    RunControl rc;
+    rc.delta_t = 0.1;
+    rc.max_delta_t = 1;
+    rc.end_time = 1.0;
+    Time t(rc, 0.845);
+    ASSERT_TRUE(t.advance());
+    EXPECT_FALSE(t.finished());
+    t.set_delta_t(0.12);
+    EXPECT_TRUE(t.advance());
+    EXPECT_TRUE(t.finished());
 }
 
 TEST(FunctionObjects, FindCellOnDistortedCellsAndOutside) {

@@ -8,9 +8,9 @@
 // MULESCorr a bounded implicit Euler-upwind predictor corrected by the limited difference
 // (CMULES, nAlphaCorr passes, the second and later under-relaxed by 1/2). Afterwards the mass flux
 // of the momentum equation is rhoPhi = F (rho1 - rho2) + phi rho2.
-// Keys of the `"alpha.water.*"` solver dictionary: nAlphaCorr, nAlphaSubCycles (1 only, for now),
-// cAlpha, MULESCorr, nLimiterIter and the limiter's keys (mules.hpp), and the linear solver's for
-// the predictor. Euler ddt(alpha) only (CrankNicolson later).
+// Keys of the `"alpha.water.*"` solver dictionary: nAlphaCorr, nAlphaSubCycles (the sub-cycling
+// itself is TwoPhaseFlow::solve_alpha's), cAlpha, MULESCorr, nLimiterIter and the limiter's keys
+// (mules.hpp), and the linear solver's for the predictor. Euler ddt(alpha) only (CrankNicolson later).
 #include <vector>
 
 #include "froude/core/output/log.hpp"

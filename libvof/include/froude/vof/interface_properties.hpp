@@ -6,7 +6,9 @@
 // deltaN = 1e-8 / (mean cell volume)^(1/3). grad alpha by gradSchemes' `nHat`; on boundary faces
 // (grad alpha)_b is the owner cell's gradient with its normal part taken from the boundary
 // condition. cAlpha (the compression coefficient) is read from the phase fraction's solver
-// dictionary, as OpenFOAM does. Contact angles come later.
+// dictionary, as OpenFOAM does. On walls with constantAlphaContactAngle the face normal is turned
+// to the contact angle (it then bends K in the wall cells) and the wall's alpha gradient follows
+// it (OpenFOAM's correctContactAngle).
 #include <vector>
 
 #include "froude/core/field/vol_field.hpp"
@@ -18,8 +20,9 @@ class InterfaceProperties {
 public:
     InterfaceProperties(const FvContext& fv, scalar sigma, scalar c_alpha);
 
-    /// Recomputes nHatf and K from alpha (OpenFOAM's correct()).
-    void correct(const VolField<scalar>& alpha1);
+    /// Recomputes nHatf and K from alpha (OpenFOAM's correct()); sets the gradient of alpha's
+    /// contact-angle walls.
+    void correct(VolField<scalar>& alpha1);
 
     scalar c_alpha() const { return c_alpha_; }
     scalar sigma() const { return sigma_; }
@@ -33,6 +36,9 @@ public:
     static std::vector<scalar> near_interface(const VolField<scalar>& alpha1);
 
 private:
+    /// Turns the face normals nHatfv on contact-angle walls and gives those walls their gradient.
+    void correct_contact_angles(VolField<scalar>& alpha1, std::span<const Vec3> gradf, std::span<Vec3> nHatfv) const;
+
     const FvContext& fv_;
     scalar sigma_, c_alpha_, delta_n_;
     std::vector<scalar> nHatf_, K_;

@@ -29,8 +29,9 @@ public:
 
     /// Keeps the old-time levels (U, phi, alpha, rho); call at the start of every time step.
     void start_step();
-    /// Advances alpha over the step and updates rho, rhoPhi and the interface (every outer iteration).
-    void solve_alpha(bool final_outer);
+    /// Advances alpha over the step and updates rho, rhoPhi and the interface (every outer
+    /// iteration). `time` is the clock of the FvContext: nAlphaSubCycles > 1 splits its step.
+    void solve_alpha(Time& time, bool final_outer);
     /// Assembles (and with momentumPredictor solves) the momentum equation.
     void predict_momentum(bool final_outer);
     /// One pressure corrector on p_rgh (pFinal on the last of the final outer iteration).
@@ -58,6 +59,8 @@ private:
     SolverControls controls(const std::string& field, bool final) const;
     BcContext bc_context() const;
     void update_rho();
+    /// viscosity_alpha_b_ from alpha's current face values.
+    void keep_viscosity_alpha();
     /// face_forces_ from the current alpha and rho.
     void update_face_forces();
     void update_p();
@@ -77,6 +80,7 @@ private:
     VolField<scalar> p_;
     std::vector<scalar> ghf_;
     std::vector<scalar> face_forces_;  ///< f_sigma - ghf snGrad(rho) per face (surface tension and gravity)
+    std::vector<std::vector<scalar>> viscosity_alpha_b_;  ///< alpha's face values the viscosity takes (per patch)
     AlphaEquation alpha_eqn_;
     InterfaceProperties interface_;
     Vec3 g_{};

@@ -6,6 +6,7 @@
 // component by component. It gets time and fluxes through its update context, never from a
 // global registry. Coupled patches (processor; later cyclic, overset) derive from CoupledBoundary
 // (coupled.hpp), where the boundary coefficients multiply the cell value on the other side.
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -21,6 +22,7 @@ template <class T>
 class VolField;
 template <class T>
 class CoupledBoundary;
+class Communicator;
 
 /// What a boundary condition may look at when it updates.
 struct BcContext {
@@ -29,9 +31,25 @@ struct BcContext {
     std::span<const scalar> flux;  ///< volumetric flux phi on every mesh face (outward on boundary faces); empty if none
     const VolField<Vec3>* U = nullptr;  ///< the velocity, for pressure conditions that need it (totalPressure); may be null
     const VolField<scalar>* rho = nullptr;  ///< the density where pressures are in Pa (two-phase); null for kinematic pressure
+    /// The run's processes: a patch of a decomposed case is spread over them, so sums over a
+    /// patch (its area, a flow rate) reduce over all; null = this process alone.
+    const Communicator* comm = nullptr;
+    /// gh = g . Cf - ghRef on every mesh face (two-phase solvers: the p_rgh conditions); empty without gravity.
+    std::span<const scalar> ghf{};
+    /// The solver's cell-centred scalar field of that name (e.g. the phase fraction a velocity
+    /// condition weighs by), or null if it has none; unset = no fields to look up.
+    std::function<const VolField<scalar>*(const std::string&)> scalar_field{};
+
     /// phi on the faces of patch `p` (empty if no flux was given).
-    std::span<const scalar> patch_flux(const Patch& p) const {
-        return flux.empty() ? flux : flux.subspan(static_cast<std::size_t>(p.start), static_cast<std::size_t>(p.size));
+    std::span<const scalar> patch_flux(const Patch& p) const { return on_patch(flux, p); }
+    /// gh on the faces of patch `p` (empty without gravity).
+    std::span<const scalar> patch_ghf(const Patch& p) const { return on_patch(ghf, p); }
+    /// `v` summed over all processes (OpenFOAM's gSum of a patch quantity).
+    scalar sum(scalar v) const;
+
+private:
+    static std::span<const scalar> on_patch(std::span<const scalar> all, const Patch& p) {
+        return all.empty() ? all : all.subspan(static_cast<std::size_t>(p.start), static_cast<std::size_t>(p.size));
     }
 };
 

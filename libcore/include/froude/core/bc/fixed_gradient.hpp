@@ -14,6 +14,9 @@ public:
     std::string write(int precision, bool binary) const override;
 
 protected:
+    /// For conditions that compute their gradient: `gradient` may be absent (zero then).
+    FixedGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells, bool gradient_required);
+
     std::vector<T> gradient_;
 };
 

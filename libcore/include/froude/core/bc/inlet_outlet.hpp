@@ -1,20 +1,17 @@
 #pragma once
 // inletOutlet: fixed value `inletValue` where the flux enters (phi < 0), zero gradient where it leaves;
 // OpenFOAM's mixed condition with valueFraction = 1 - pos0(phi).
-#include "froude/core/bc/boundary_condition.hpp"
+#include "froude/core/bc/mixed.hpp"
 
 namespace froude {
 
 template <class T>
-class InletOutlet : public BoundaryCondition<T> {
+class InletOutlet : public Mixed<T> {
 public:
     InletOutlet(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells);
     void evaluate(std::span<const T> cells, const BcContext& ctx) override;
-    BcCoeffs<T> value_coeffs() const override;
-    BcCoeffs<T> gradient_coeffs() const override;
-    /// As OpenFOAM's mixed conditions: they fix the level (and zero the ddt flux correction) but
-    /// take assigned values (so HbyA is not forced to U here).
-    bool fixes_value() const override { return true; }
+    /// Unlike plain mixed conditions, OpenFOAM's inletOutlet takes assigned values (so HbyA is
+    /// not forced to U here).
     bool assignable() const override { return true; }
 
 protected:
@@ -22,8 +19,6 @@ protected:
     InletOutlet(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells, const char* value_key,
                 bool fixed_on_outflow);
 
-    std::vector<T> inlet_value_;    ///< the fixed value (inletValue, or outletValue for outletInlet)
-    std::vector<scalar> fraction_;  ///< 1 where the value is fixed, 0 where zero gradient
     bool fixed_on_outflow_ = false;
 };
 

@@ -26,7 +26,7 @@ private:
 };
 
 /// Adds fixedValue, zeroGradient, fixedGradient, calculated, noSlip, slip, symmetry,
-/// symmetryPlane, empty, inletOutlet, outletInlet, uniformFixedValue; for vectors
+/// symmetryPlane, empty, inletOutlet, outletInlet, mixed, uniformFixedValue; for vectors
 /// movingWallVelocity, flowRateInletVelocity, pressureInletOutletVelocity; for scalars
 /// totalPressure, fixedFluxPressure.
 void register_bcs(BcRegistries& r);

@@ -51,17 +51,23 @@ public:
     std::span<const T> old_boundary(int level, std::size_t patch) const;
     int n_old_times() const { return static_cast<int>(old_.size()); }
 
+    /// One stored time level: cell values and each patch's face values.
+    struct TimeLevel {
+        std::vector<T> cells;
+        std::vector<std::vector<T>> boundary;
+    };
+    /// The level `level` steps back, whole, and its replacement: a sub-cycle advances the old
+    /// level with its sub-steps and puts the step's start back afterwards.
+    const TimeLevel& old_level(int level) const;
+    void set_old_level(int level, TimeLevel values);
+
 private:
     std::string name_;
     const PolyMesh* mesh_;
     DimensionSet dims_;
     std::vector<T> cells_;
     Boundary boundary_;
-    struct Level {
-        std::vector<T> cells;
-        std::vector<std::vector<T>> boundary;
-    };
-    std::vector<Level> old_;  ///< old_[0] is one step back
+    std::vector<TimeLevel> old_;  ///< old_[0] is one step back
 };
 
 /// Face field (one value per mesh face, internal faces first), e.g. the flux phi.

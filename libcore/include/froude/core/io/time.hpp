@@ -33,6 +33,7 @@ public:
     /// Steps forward; false when endTime has been reached (nothing is advanced then).
     bool advance();
     bool is_write_time() const { return write_time_; }
+    /// True once endTime is within half of the step that reached the current time (or a stop was asked).
     bool finished() const;
     /// What continuing exactly needs, for the restart file: step counter, step sizes, the exact
     /// time value (the directory name rounds it) and the run's write-time reference (its first
@@ -42,6 +43,18 @@ public:
     /// two-level schemes carry on exactly as if it had never stopped (OpenFOAM's uniform/time,
     /// and more: OpenFOAM re-counts write times from the restart). False if `s` is not a state.
     bool restore(std::span<const double> s);
+    /// OpenFOAM's subCycle: splits the step just taken, [t - dt, t], into `n` equal sub-steps.
+    /// Until end_sub_cycle(), value() and delta_t() are those of the sub-step reached by the last
+    /// next_sub_step() (the first call reaches t - dt + dt/n, the n-th exactly t).
+    void begin_sub_cycle(int n);
+    /// Moves to the next sub-step; false after the last one.
+    bool next_sub_step();
+    /// The sub-step reached, 1..n (0 before the first next_sub_step()).
+    int sub_step() const { return sub_step_; }
+    /// Back to the whole step, exactly as before begin_sub_cycle().
+    void end_sub_cycle();
+    bool sub_cycling() const { return n_sub_steps_ > 0; }
+
     /// Ask for a write at the current time and a stop (used on SIGINT/SIGTERM).
     void request_write_and_stop() { write_time_ = true; stop_requested_ = true; }
 
@@ -59,6 +72,9 @@ private:
     long write_time_index_ = 0;
     bool write_time_ = false;
     bool stop_requested_ = false;
+    int n_sub_steps_ = 0;  ///< 0 when not sub-cycling
+    int sub_step_ = 0;
+    double whole_value_ = 0, whole_delta_t_ = 0, whole_delta_t0_ = 0;
 };
 
 }  // namespace froude
