@@ -11,6 +11,11 @@ mkdir -p "$work/tutorials" "$work/scripts"
 cp -r "$src" "$work/tutorials/"
 cp "$(dirname "$0")/../../scripts/tutorial-functions" "$work/scripts/"
 case_dir="$work/tutorials/$name"
+# A long tutorial runs here to the endTime in gold/<tutorial>/endTime (its first steps), the case
+# files otherwise as shipped.
+if [ -f "$gold/endTime" ]; then
+    sed -i -E "s/^endTime[[:space:]]+[^;]+;/endTime         $(cat "$gold/endTime");/" "$case_dir/system/controlDict"
+fi
 FROUDE=$froude "$case_dir/Allrun"
 # The XDMF index and the HDF5 files it points to must exist.
 test -s "$case_dir/$name.xdmf"

@@ -106,6 +106,15 @@ add_test(NAME validation_damBreak_koshizuka_oka_40
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakColumn/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/column-square-40 square 40)
 set_tests_properties(validation_damBreak_koshizuka_oka_40 PROPERTIES LABELS "validation-full" TIMEOUT 1800)
 
+# Capillary rise (OpenFOAM's capillaryRise tutorial: contact angle, sub-cycled alpha) against
+# interFoam v1912: the first 0.03 s in CI, the whole 0.5 s (two oscillations) on demand.
+add_test(NAME validation_capillaryRise_interFoam
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capillaryRise/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/capillaryRise 0.03)
+set_tests_properties(validation_capillaryRise_interFoam PROPERTIES LABELS "validation" TIMEOUT 600)
+add_test(NAME validation_capillaryRise_interFoam_full
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capillaryRise/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/capillaryRise-full 0.5)
+set_tests_properties(validation_capillaryRise_interFoam_full PROPERTIES LABELS "validation-full" TIMEOUT 5400)
+
 # Still water in a closed tank for 10 s: exact cut-cell volume from setFields, velocities at rest.
 add_test(NAME validation_hydrostatic_tank
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hydrostaticTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/hydrostaticTank)

@@ -1,5 +1,6 @@
 #include "froude/core/field/field_io.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "froude/core/bc/generic.hpp"
@@ -49,9 +50,11 @@ VolField<T> build_vol_field(const std::string& name, DimensionSet dims, std::vec
     const BcRegistry<T>& registry = bcs.get<T>();
     typename VolField<T>::Boundary boundary;
     std::vector<InputError> errors;
+    std::vector<const Entry*> matched;
     for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
         const Patch& patch = mesh.patches()[p];
         const Entry* e = find_patch_entry(bf, patch);
+        matched.push_back(e);
         try {
             if (!e && patch.type == "empty") {
                 // As OpenFOAM: an empty patch without an entry takes the empty condition.
@@ -84,6 +87,13 @@ VolField<T> build_vol_field(const std::string& name, DimensionSet dims, std::vec
     }
     if (errors.size() == 1) throw errors.front();
     if (!errors.empty()) throw InputErrors(std::move(errors));
+    // Entries for patches this mesh does not have (a tutorial's leftover `defaultFaces`) are
+    // ignored, as OpenFOAM does: they cannot set anything, and a misspelt patch is reported above
+    // as the patch without a condition.
+    for (const std::string& key : bf.keys()) {
+        const Entry* e = bf.find(key);
+        if (e && e->is_dict() && std::find(matched.begin(), matched.end(), e) == matched.end()) e->dict().mark_all_read();
+    }
     return VolField<T>(name, mesh, dims, std::move(cells), std::move(boundary));
 }
 
