@@ -6,6 +6,7 @@
 
 #include "froude/core/field/calculated_field.hpp"
 #include "froude/core/fvc/fvc.hpp"
+#include "froude/core/util/error.hpp"
 #include "froude/vof/bc/constant_alpha_contact_angle.hpp"
 
 namespace froude {
@@ -50,6 +51,13 @@ void InterfaceProperties::correct(VolField<scalar>& alpha1) {
     }
     K_ = fvc::div(fv_, nHatf_);
     for (auto& k : K_) k = -k;
+}
+
+void InterfaceProperties::restore(std::span<const double> nHatf, std::span<const double> K) {
+    FROUDE_REQUIRE(nHatf.size() == static_cast<std::size_t>(fv_.mesh().n_faces()) && K.size() == static_cast<std::size_t>(fv_.mesh().n_cells()),
+                   "restart interface data of another mesh");
+    nHatf_.assign(nHatf.begin(), nHatf.end());
+    K_.assign(K.begin(), K.end());
 }
 
 void InterfaceProperties::correct_contact_angles(VolField<scalar>& alpha1, std::span<const Vec3> gradf, std::span<Vec3> nHatfv) const {

@@ -398,6 +398,13 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_rgh_, 17), to_field_data(p_, 17), to_field_data(alpha1_, 17)}, {}};
     add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
+    add_bc_states(d, U_);
+    add_bc_states(d, p_rgh_);
+    add_bc_states(d, alpha1_);
+    // The interface as the last correction left it: recomputing it from the restored alpha
+    // would move the contact-angle walls once more.
+    d.restart.push_back({"interface:nHatf", flatten(interface_.nHatf())});
+    d.restart.push_back({"interface:K", flatten(interface_.K())});
     write_time_h5(fv_.mesh(), case_.time_root(), d);
 }
 
@@ -409,8 +416,17 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
         if (f.name == "p_rgh") assign_values(p_rgh_, f);
         if (f.name == alpha1_.name()) assign_values(alpha1_, f);
     }
-    // What the constructor derived from the fields, again from the restored ones.
-    interface_.correct(alpha1_);
+    for (VolField<scalar>* f : {&p_rgh_, &alpha1_}) restore_bc_states(*restart, *f);
+    restore_bc_states(*restart, U_);
+    // What the constructor derived from the fields, again from the restored ones; the interface
+    // as it was (older restart files without it: recomputed).
+    const NamedArray* nHatf = restart->find_restart("interface:nHatf");
+    const NamedArray* K = restart->find_restart("interface:K");
+    if (nHatf && K) {
+        interface_.restore(nHatf->values, K->values);
+    } else {
+        interface_.correct(alpha1_);
+    }
     update_rho();
     update_face_forces();
     const auto rho_f = fvc::interpolate(fv_, rho_, "interpolate(rho)");

@@ -1,24 +1,33 @@
 #!/usr/bin/env bash
 # Restart and stop signals of the two-phase solver, on the damBreak tutorial (adjustable time
 # steps and write times):
-#   1. stopped at t = 0.1 (a write time) and continued (startFrom latestTime) to 0.2, it writes the
-#      same 0.2/{U,p_rgh,p,alpha.water,phi}, to the last bit, as an uninterrupted run;
+#   1. stopped at t = 0.1 (a write time, written with the tutorial's 6 digits) and continued
+#      (startFrom latestTime) to 0.2, it writes the same 0.2/{U,p_rgh,p,alpha.water,phi}, to the
+#      last bit, as an uninterrupted run;
 #   2. SIGTERM mid-run: exit status 0, the current time written; continued from there to 0.3 it
-#      again ends bit for bit where the uninterrupted run does.
+#      again ends bit for bit where the uninterrupted run does;
+#   3. the same as 1 on the capillaryRise tutorial (contact-angle walls, sub-cycled alpha), stopped
+#      at 0.0003 s and continued to 0.0006 s.
+# The time compared is written with 17 digits (writePrecision does not change the solution).
 #   restart_vof.sh <froude command> <scratch dir>
 set -euo pipefail
 froude=$1 work=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$work"
 mkdir -p "$work"
-make_case() {  # make_case <dir> <endTime>
-    cp -r "$root/tutorials/damBreak" "$1"
+make_case() {  # make_case <dir> <endTime> [tutorial [writeInterval]]
+    cp -r "$root/tutorials/${3:-damBreak}" "$1"
     cp "$1/0/alpha.water.orig" "$1/0/alpha.water"
     sed -i -e "s/^endTime .*/endTime         $2;/" -e "s/^writePrecision .*/writePrecision  17;/" "$1/system/controlDict"
+    [ -z "${4:-}" ] || sed -i -e "s/^writeInterval .*/writeInterval   $4;/" "$1/system/controlDict"
     "$froude" blockMesh -case "$1" > "$1/log.blockMesh"
     "$froude" setFields -case "$1" > "$1/log.setFields"
 }
-continue_to() { sed -i -e "s/^endTime .*/endTime         $2;/" -e "s/^startFrom .*/startFrom       latestTime;/" "$1/system/controlDict"; }
+first_part_digits() { sed -i -e "s/^writePrecision .*/writePrecision  6;/" "$1/system/controlDict"; }
+continue_to() {
+    sed -i -e "s/^endTime .*/endTime         $2;/" -e "s/^startFrom .*/startFrom       latestTime;/" \
+        -e "s/^writePrecision .*/writePrecision  17;/" "$1/system/controlDict"
+}
 same() {  # same <dir a> <dir b> <time>
     for f in U p_rgh p alpha.water phi; do
         if ! cmp -s "$1/$3/$f" "$2/$3/$f"; then
@@ -32,6 +41,7 @@ same() {  # same <dir a> <dir b> <time>
 make_case "$work/whole" 0.3
 "$froude" vof -case "$work/whole" > "$work/whole/log.vof"
 make_case "$work/split" 0.1
+first_part_digits "$work/split"
 "$froude" vof -case "$work/split" > "$work/split/log.vof.1"
 continue_to "$work/split" 0.2
 "$froude" vof -case "$work/split" > "$work/split/log.vof.2"
@@ -57,3 +67,13 @@ echo "PASS: SIGTERM -> exit 0, time $stopped written"
 continue_to "$sig" 0.3
 "$froude" vof -case "$sig" > "$sig/log.vof.2"
 same "$work/whole" "$sig" 0.3
+
+make_case "$work/capillary-whole" 0.0006 capillaryRise 0.0003
+"$froude" vof -case "$work/capillary-whole" > "$work/capillary-whole/log.vof"
+make_case "$work/capillary-split" 0.0003 capillaryRise 0.0003
+first_part_digits "$work/capillary-split"
+"$froude" vof -case "$work/capillary-split" > "$work/capillary-split/log.vof.1"
+continue_to "$work/capillary-split" 0.0006
+"$froude" vof -case "$work/capillary-split" > "$work/capillary-split/log.vof.2"
+grep -q "Continuing exactly from froude/0.0003.h5" "$work/capillary-split/log.vof.2"
+same "$work/capillary-whole" "$work/capillary-split" 0.0006

@@ -284,6 +284,8 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     // The same time at full precision for ParaView and for an exact restart.
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_, 17)}, {}};
     add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
+    add_bc_states(d, U_);
+    add_bc_states(d, p_);
     if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) {
         d.restart.push_back({"U_0", flatten(U_.old_time(1))});
         for (std::size_t p = 0; p < U_.n_patches(); ++p) d.restart.push_back({"U_0:" + U_.boundary(p).patch().name, flatten(U_.old_boundary(1, p))});
@@ -307,6 +309,8 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
         if (f.name == "U") assign_values(U_, f);
         if (f.name == "p") assign_values(p_, f);
     }
+    restore_bc_states(d, U_);
+    restore_bc_states(d, p_);
     if (const NamedArray* U0 = d.find_restart("U_0")) {
         // Put the old level in place through the fields themselves: U := U^{n-1}, keep it as the
         // old time, then U := U^n again.

@@ -2,6 +2,7 @@
 
 #include "bc_common.hpp"
 #include "froude/core/field/field_values.hpp"
+#include "froude/core/util/error.hpp"
 
 namespace froude {
 
@@ -45,6 +46,23 @@ std::string FixedGradient<T>::write(int precision, bool binary) const {
     key.resize(16, ' ');
     return BoundaryCondition<T>::write(precision, binary) + "        " + key +
            write_field_values<T>(gradient_, precision, binary) + ";\n";
+}
+
+template <class T>
+std::vector<double> FixedGradient<T>::restart_state() const {
+    std::vector<double> out;
+    out.reserve(gradient_.size() * static_cast<std::size_t>(n_components_v<T>));
+    for (const T& g : gradient_)
+        for (int c = 0; c < n_components_v<T>; ++c) out.push_back(component(g, c));
+    return out;
+}
+
+template <class T>
+void FixedGradient<T>::restore_restart_state(std::span<const double> state) {
+    FROUDE_REQUIRE(state.size() == gradient_.size() * static_cast<std::size_t>(n_components_v<T>),
+                   this->patch().name + ": restart gradient of another size");
+    for (std::size_t i = 0; i < gradient_.size(); ++i)
+        for (int c = 0; c < n_components_v<T>; ++c) component(gradient_[i], c) = state[i * static_cast<std::size_t>(n_components_v<T>) + static_cast<std::size_t>(c)];
 }
 
 template class FixedGradient<scalar>;

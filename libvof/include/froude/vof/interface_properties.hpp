@@ -24,6 +24,9 @@ public:
     /// contact-angle walls.
     void correct(VolField<scalar>& alpha1);
 
+    /// Takes back nHatf and K saved by an earlier run (exact restart).
+    void restore(std::span<const double> nHatf, std::span<const double> K);
+
     scalar c_alpha() const { return c_alpha_; }
     scalar sigma() const { return sigma_; }
     /// n_f . S_f on every face (zero on empty patches).

@@ -100,6 +100,11 @@ public:
 
     /// Sets the face values saved by an earlier run (restart); sizes must match.
     void restore_values(std::span<const T> values);
+    /// What else an exact restart needs of this condition beyond its face values (a gradient the
+    /// solver computed: fixedFluxPressure, contact angles), flattened; empty for most.
+    virtual std::vector<double> restart_state() const { return {}; }
+    /// Takes back restart_state() of an earlier run.
+    virtual void restore_restart_state(std::span<const double> /*state*/) {}
 
     /// The boundaryField entries of this patch, values included, in OpenFOAM syntax.
     virtual std::string write(int precision, bool binary) const;

@@ -12,6 +12,9 @@ public:
     BcCoeffs<T> value_coeffs() const override;
     BcCoeffs<T> gradient_coeffs() const override;
     std::string write(int precision, bool binary) const override;
+    /// The gradient, to full precision (the time directory's text rounds it).
+    std::vector<double> restart_state() const override;
+    void restore_restart_state(std::span<const double> state) override;
 
 protected:
     /// For conditions that compute their gradient: `gradient` may be absent (zero then).

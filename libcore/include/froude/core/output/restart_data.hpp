@@ -46,6 +46,25 @@ void assign_values(VolField<T>& f, const FieldData& d) {
     assign_values<T>(f, unflatten<T>(d.values), [&](std::size_t p) { return unflatten<T>(d.patches[p].values); });
 }
 
+/// Adds the restart_state() of each of f's boundary conditions that has one, as "bc:<field>:<patch>".
+template <class T>
+void add_bc_states(TimeData& d, const VolField<T>& f) {
+    for (std::size_t p = 0; p < f.n_patches(); ++p) {
+        std::vector<double> s = f.boundary(p).restart_state();
+        if (!s.empty()) d.restart.push_back({"bc:" + f.name() + ":" + f.boundary(p).patch().name, std::move(s)});
+    }
+}
+
+/// Gives f's boundary conditions back the states add_bc_states() stored (those present).
+template <class T>
+void restore_bc_states(const TimeData& d, VolField<T>& f) {
+    for (std::size_t p = 0; p < f.n_patches(); ++p) {
+        if (const NamedArray* a = d.find_restart("bc:" + f.name() + ":" + f.boundary(p).patch().name)) {
+            f.boundary(p).restore_restart_state(a->values);
+        }
+    }
+}
+
 /// Adds the arrays every solver's restart carries: the time's state ("time"), the cumulative
 /// continuity error ("state") and the face flux ("phi").
 void add_restart_state(TimeData& d, const Time& time, scalar cumulative_cont_err, std::span<const scalar> phi);
