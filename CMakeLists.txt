@@ -33,6 +33,7 @@ include(cmake/FroudeTargets.cmake)
 find_package(ZLIB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
 # hypre (BoomerAMG, GAMG's mapping) is built with OpenMPI on Debian; SuiteSparse gives the direct solvers.
 find_package(MPI REQUIRED COMPONENTS C)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)

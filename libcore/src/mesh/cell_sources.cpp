@@ -1,6 +1,9 @@
 #include "froude/core/mesh/cell_sources.hpp"
 
+#include <filesystem>
+
 #include "froude/core/io/token_cursor.hpp"
+#include "froude/core/mesh/surface_side.hpp"
 #include "froude/core/util/error.hpp"
 
 namespace froude {
@@ -121,6 +124,79 @@ private:
     scalar radius_;
 };
 
+/// surfaceToCell: cells by the side of a closed STL surface their points lie on. A cell is inside
+/// when all its points are inside (or on) the surface, outside when all are outside (or on), cut
+/// otherwise; the side holding outsidePoints is the outside (so a surface may enclose either).
+/// `file` is relative to the case directory (or starts with $FOAM_CASE or <case>).
+class SurfaceToCell final : public CellSource {
+public:
+    explicit SurfaceToCell(const Dict& d)
+        : include_inside_(d.get<bool>("includeInside")), include_outside_(d.get<bool>("includeOutside")), include_cut_(d.get<bool>("includeCut")) {
+        const Entry& file = d.at("file");
+        std::string name = file.get<std::string>();
+        for (const char* prefix : {"$FOAM_CASE/", "<case>/"}) {
+            if (name.starts_with(prefix)) name = name.substr(std::string(prefix).size());
+        }
+        std::filesystem::path path(name);
+        if (path.is_relative()) {
+            // The dictionary is <case>/system/<dict>: the case directory is two levels up.
+            const std::filesystem::path dict_file(d.top().pos().file);
+            path = dict_file.parent_path().parent_path() / path;
+        }
+        if (!std::filesystem::exists(path)) file.fail("no surface file " + path.string(), "an STL file, relative to the case directory");
+        surface_ = std::make_unique<SurfaceSide>(read_stl(path), path.string());
+        const Entry& outside = d.at("outsidePoints");
+        TokenCursor cur(outside.tokens(), outside);
+        cur.expect_punct('(');
+        int in = 0, out = 0;
+        while (!cur.accept_punct(')')) {
+            const Side s = surface_->side(cur.read_value<Vec3>());
+            if (s == Side::on) outside.fail("an outside point lies on the surface", "points off the surface, on its outside");
+            (s == Side::inside ? in : out) += 1;
+        }
+        cur.expect_end();
+        if (in + out == 0) outside.fail("no outside points", "outsidePoints ((x y z) ...);");
+        if (in > 0 && out > 0) outside.fail("outside points on both sides of the surface", "points on one side only: the one to call outside");
+        flipped_ = in > 0;
+        if (const Entry* e = d.find("nearDistance"); e && e->get<scalar>() > 0) e->fail("selecting cells near the surface is not available yet", "nearDistance -1");
+        if (const Entry* e = d.find("curvature"); e && e->get<scalar>() > -1) e->fail("selecting cells by surface curvature is not available yet", "curvature -100");
+        d.get_or<bool>("useSurfaceOrientation", false);
+    }
+    bool contains(const Vec3& x) const override {
+        const Side s = surface_->side(x);
+        const bool inside = s == Side::on || ((s == Side::inside) != flipped_);
+        return inside ? include_inside_ : include_outside_;
+    }
+    std::vector<label> select(const PolyMesh& mesh) const override {
+        const auto pts = mesh.points();
+        std::vector<signed char> side(pts.size());  // +1 inside, -1 outside, 0 on
+        for (std::size_t p = 0; p < pts.size(); ++p) {
+            const Side s = surface_->side(pts[p]);
+            side[p] = s == Side::on ? 0 : ((s == Side::inside) != flipped_ ? 1 : -1);
+        }
+        const auto offsets = mesh.cell_face_offsets();
+        const auto faces = mesh.cell_face_labels();
+        std::vector<label> cells;
+        for (std::size_t c = 0; c + 1 < offsets.size(); ++c) {
+            bool any_in = false, any_out = false;
+            for (label k = offsets[c]; k < offsets[c + 1]; ++k) {
+                for (const label p : mesh.face(faces[static_cast<std::size_t>(k)])) {
+                    any_in = any_in || side[static_cast<std::size_t>(p)] > 0;
+                    any_out = any_out || side[static_cast<std::size_t>(p)] < 0;
+                }
+            }
+            const bool take = any_in && any_out ? include_cut_ : any_out ? include_outside_ : include_inside_;
+            if (take) cells.push_back(static_cast<label>(c));
+        }
+        return cells;
+    }
+
+private:
+    std::unique_ptr<SurfaceSide> surface_;
+    bool include_inside_, include_outside_, include_cut_;
+    bool flipped_ = false;  ///< the outside points lie in the surface's bounded region
+};
+
 }  // namespace
 
 void register_cell_sources(CellSourceRegistry& r) {
@@ -135,6 +211,16 @@ void register_cell_sources(CellSourceRegistry& r) {
           ParamSchema("sphereToCell", "cells whose centres lie in the sphere")
               .required("centre", ParamKind::vector3, "centre", "m")
               .required("radius", ParamKind::number, "radius", "m"));
+    r.add("surfaceToCell", [](const Dict& d) -> std::unique_ptr<CellSource> { return std::make_unique<SurfaceToCell>(d); },
+          ParamSchema("surfaceToCell", "cells inside, outside or cut by a closed STL surface (by their points)")
+              .required("file", ParamKind::word, "the STL file, relative to the case directory")
+              .required("outsidePoints", ParamKind::vector_list, "points on the side called outside", "m")
+              .required("includeInside", ParamKind::switch_value, "select the cells inside")
+              .required("includeOutside", ParamKind::switch_value, "select the cells outside")
+              .required("includeCut", ParamKind::switch_value, "select the cells the surface cuts")
+              .optional("nearDistance", ParamKind::number, "-1", "(not available: -1)")
+              .optional("curvature", ParamKind::number, "-100", "(not available: -100)")
+              .optional("useSurfaceOrientation", ParamKind::switch_value, "no", "(the side is found geometrically)"));
 }
 
 }  // namespace froude

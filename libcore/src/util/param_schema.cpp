@@ -11,6 +11,7 @@ std::string to_string(ParamKind k) {
         case ParamKind::integer: return "integer";
         case ParamKind::switch_value: return "switch";
         case ParamKind::vector3: return "vector";
+        case ParamKind::vector_list: return "list of vectors";
         case ParamKind::field: return "field";
         case ParamKind::function1: return "function of time";
         case ParamKind::dict: return "dictionary";
@@ -50,6 +51,10 @@ void check_kind(const Entry& e, ParamKind kind) {
         case ParamKind::integer: cur.read_label(); break;
         case ParamKind::switch_value: cur.read_bool(); break;
         case ParamKind::vector3: cur.read_value<Vec3>(); break;
+        case ParamKind::vector_list:
+            cur.expect_punct('(');
+            while (!cur.accept_punct(')')) cur.read_value<Vec3>();
+            break;
         case ParamKind::field: {
             const std::string w = cur.peek().is_word() ? cur.peek().text : std::string();
             if (w != "uniform" && w != "nonuniform") cur.fail("'uniform value' or 'nonuniform List<...> N(...)'");

@@ -4,6 +4,9 @@
 //   boxToCell       box (min) (max);  or  boxes ((min) (max) (min) (max) ...);
 //   cylinderToCell  p1 (x y z); p2 (x y z); radius r;   (the finite cylinder on the axis p1-p2)
 //   sphereToCell    centre (x y z); radius r;
+//   surfaceToCell   file "constant/triSurface/x.stl"; outsidePoints ((x y z)); includeInside yes;
+//                   includeOutside no; includeCut no;   (cells by their points' side of a closed
+//                   surface: inside when all points are inside, cut when they are on both sides)
 // Registered by name like every other model; an unknown source lists the known ones.
 #include <memory>
 #include <vector>
@@ -20,7 +23,7 @@ public:
     /// True if the point lies in the region (boundary included).
     virtual bool contains(const Vec3& x) const = 0;
     /// The cells of `mesh` whose centres lie in the region, in increasing order.
-    std::vector<label> select(const PolyMesh& mesh) const;
+    virtual std::vector<label> select(const PolyMesh& mesh) const;
     /// The region as half-spaces when it is one convex polyhedron (a single box), else empty.
     virtual std::vector<HalfSpace> half_spaces() const { return {}; }
     /// Per cell, the fraction of its volume inside the region (exact for planar-faced cells);
@@ -31,7 +34,7 @@ public:
 /// Factory argument: the source's dictionary (`boxToCell { box (0 0 0) (1 1 1); }`).
 using CellSourceRegistry = Registry<CellSource, const Dict&>;
 
-/// Registers boxToCell, cylinderToCell, sphereToCell.
+/// Registers boxToCell, cylinderToCell, sphereToCell, surfaceToCell.
 void register_cell_sources(CellSourceRegistry& r);
 
 }  // namespace froude

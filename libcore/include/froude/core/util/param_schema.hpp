@@ -17,6 +17,7 @@ enum class ParamKind {
     integer,       ///< an integer
     switch_value,  ///< true/false, on/off, yes/no
     vector3,       ///< (x y z)
+    vector_list,   ///< ((x y z) (x y z) ...)
     field,         ///< `uniform v` or `nonuniform List<T> N(...)`
     function1,     ///< a function of time (constant, table, sine, ramps, scale)
     dict,          ///< a sub-dictionary
