@@ -99,6 +99,9 @@ endforeach()
 add_test(NAME validation_damBreak_box3d
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakColumn/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/column-box3d box3d 8)
 set_tests_properties(validation_damBreak_box3d PROPERTIES LABELS "validation" TIMEOUT 300)
+add_test(NAME validation_damBreak_obstacle3d
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakColumn/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/column-obstacle3d obstacle3d 12)
+set_tests_properties(validation_damBreak_obstacle3d PROPERTIES LABELS "validation" TIMEOUT 300)
 add_test(NAME validation_damBreak_martin_moyce_40
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/damBreakColumn/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/column-mm2-40 mm2 40 experiment)
 set_tests_properties(validation_damBreak_martin_moyce_40 PROPERTIES LABELS "validation-full" TIMEOUT 1800)

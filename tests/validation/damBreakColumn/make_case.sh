@@ -5,7 +5,10 @@
 #           tank 9a long and 2.5a high (the front reaches 7a, the last measured point, at T = 5.1);
 #   square  Koshizuka & Oka (1996): square column, a = L = 0.146 m, tank 4.5a long and 1.5a high;
 #   box3d   a 3-D case: the square column, half the tank's depth (a) deep, in a tank 3a x 1.5a x a
-#           (walls all round): the water spreads in three directions (checked for bounds and volume).
+#           (walls all round): the water spreads in three directions (checked for bounds and volume);
+#   obstacle3d  box3d with an obstacle on the floor in the middle of the tank (OpenFOAM's
+#           damBreakWithObstacle in spirit): a block 0.25a long, 0.25a high and 0.5a deep at
+#           x = 1.5a, the mesh 17 blocks around it, its faces walls (blockMesh's defaultPatch).
 # Schemes and solver settings are the damBreak tutorial's, but p_rgh is solved to 1e-9 (not 1e-7):
 # the flux's divergence error feeds the phase fraction (an incompressible flux that is not quite
 # divergence-free compresses it), and at 1e-7 alpha reaches 1.0003 here (interFoam: 1.00056).
@@ -20,17 +23,19 @@ case $kind in
     mm2) a=0.05715 height=2 length=9 top=2.5 tend=0.28 depth=0 ;;
     square) a=0.146 height=1 length=4.5 top=1.5 tend=0.28 depth=0 ;;
     box3d) a=0.146 height=1 length=3 top=1.5 tend=0.3 depth=1 ;;
-    *) echo "make_case.sh: unknown column '$kind' (mm2, square or box3d)" >&2; exit 1 ;;
+    obstacle3d) a=0.146 height=1 length=3 top=1.5 tend=0.4 depth=1 ;;
+    *) echo "make_case.sh: unknown column '$kind' (mm2, square, box3d or obstacle3d)" >&2; exit 1 ;;
 esac
 rm -rf "$dir"
 mkdir -p "$dir/0" "$dir/constant" "$dir/system"
 src=$root/tutorials/damBreak
 cp "$src/constant/transportProperties" "$src/constant/g" "$src/constant/turbulenceProperties" "$dir/constant/"
 cp "$src/system/fvSchemes" "$src/system/fvSolution" "$dir/system/"
-python3 - "$dir" "$a" "$height" "$length" "$top" "$n" "$tend" "$depth" <<'PY'
+python3 - "$dir" "$a" "$height" "$length" "$top" "$n" "$tend" "$depth" "$kind" <<'PY'
 import sys
 d, a, height, length, top, n, tend = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5]), int(sys.argv[6]), sys.argv[7]
 depth = float(sys.argv[8])  # in a; 0: one cell deep, 2-D
+obstacle = sys.argv[9] == "obstacle3d"
 header = lambda cls, obj, loc: f"""FoamFile
 {{
     version     2.0;
@@ -44,7 +49,33 @@ L, H = length * a, top * a
 dz, nz = (depth * a, round(depth * n)) if depth > 0 else (a / n, 1)
 nx, ny = round(length * n), round(top * n)
 side = "wall" if depth > 0 else "empty"
-open(f"{d}/system/blockMeshDict", "w").write(header("dictionary", "blockMeshDict", "system") + f"""
+if obstacle:
+    # A grid of blocks with breaks at the obstacle's faces, its own block left out; every boundary
+    # face (tank and obstacle) goes to the default patch, here the walls.
+    xs, ys, zs = [0, 1.5 * a, 1.75 * a, L], [0, 0.25 * a, H], [0, 0.25 * a, 0.75 * a, dz]
+    index = lambda i, j, k: (k * len(ys) + j) * len(xs) + i
+    verts = " ".join(f"({x:.10g} {y:.10g} {z:.10g})" for z in zs for y in ys for x in xs)
+    cells = lambda lo, hi: round((hi - lo) / a * n)
+    blocks = []
+    for k in range(len(zs) - 1):
+        for j in range(len(ys) - 1):
+            for i in range(len(xs) - 1):
+                if (i, j, k) == (1, 0, 1):
+                    continue
+                corners = [index(i, j, k), index(i + 1, j, k), index(i + 1, j + 1, k), index(i, j + 1, k),
+                           index(i, j, k + 1), index(i + 1, j, k + 1), index(i + 1, j + 1, k + 1), index(i, j + 1, k + 1)]
+                blocks.append(f"    hex ({' '.join(map(str, corners))}) ({cells(xs[i], xs[i + 1])} {cells(ys[j], ys[j + 1])} {cells(zs[k], zs[k + 1])}) simpleGrading (1 1 1)")
+    open(f"{d}/system/blockMeshDict", "w").write(header("dictionary", "blockMeshDict", "system") + f"""
+vertices ({verts});
+blocks
+(
+{chr(10).join(blocks)}
+);
+boundary ();
+defaultPatch {{ name walls; type wall; }}
+""")
+else:
+    open(f"{d}/system/blockMeshDict", "w").write(header("dictionary", "blockMeshDict", "system") + f"""
 vertices ((0 0 0) ({L} 0 0) ({L} {H} 0) (0 {H} 0) (0 0 {dz}) ({L} 0 {dz}) ({L} {H} {dz}) (0 {H} {dz}));
 blocks (hex (0 1 2 3 4 5 6 7) ({nx} {ny} {nz}) simpleGrading (1 1 1));
 boundary
@@ -115,7 +146,7 @@ internalField   {value};
 boundaryField
 {{
     walls {{ {bc} }}
-    frontAndBack {{ {bc if depth > 0 else "type empty;"} }}
+    {"" if obstacle else "frontAndBack { " + (bc if depth > 0 else "type empty;") + " }"}
 }}
 """)
 PY

@@ -4,10 +4,10 @@
 #           length (0.27 a), and against Martin & Moyce (1952) within 10 % for T >= 1 -- enforced
 #           only when `experiment` is given (validation-full, finer mesh), else reported;
 #   square  front against Koshizuka & Oka (1996) within 10 % for T >= 1;
-#   box3d   (3-D) no front check;
+#   box3d, obstacle3d  (3-D) no front check;
 #   all     alpha within [-1e-6, 1 + 1e-6] after every step, and the water volume of the closed
 #           tank constant to 1e-6 (relative) over the run.
-#   run.sh <froude command> <scratch dir> <mm2|square|box3d> <cells per a> [experiment] [plot.png]
+#   run.sh <froude command> <scratch dir> <mm2|square|box3d|obstacle3d> <cells per a> [experiment] [plot.png]
 set -euo pipefail
 froude=$1 work=$2 kind=$3 n=$4 enforce=${5:-} plot=${6:-}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -44,7 +44,7 @@ PY
     square)
         "$py" "$here/compare.py" postProcessing/floor/0/alpha.water 0.146 "$shared/koshizuka_oka1996_dambreak.csv" 0.1 "$plot" front.dat || status=1
         ;;
-    box3d) ;;
+    box3d | obstacle3d) ;;
 esac
 python3 - log.vof <<'PY' || status=1
 import re, sys
