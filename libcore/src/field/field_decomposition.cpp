@@ -146,6 +146,10 @@ std::string decompose_as(const Dict& file, const std::string& field_class, const
         } else {
             const Patch& wp = whole.patches()[static_cast<std::size_t>(whole_patch)];
             const Entry* pe = find_patch_entry(bf, wp);
+            if (!pe && wp.type == "empty") {  // as the solvers read it: an empty patch takes `empty`
+                out += entry_line("type", "empty", 8) + "    }\n";
+                continue;
+            }
             if (!pe || !pe->is_dict()) bf.fail("no entry for patch '" + wp.name + "'", "an entry '" + wp.name + "' in boundaryField");
             const Dict& pd = pe->dict();
             for (std::size_t k = 0; k < pd.size(); ++k) {
@@ -239,8 +243,13 @@ std::string reconstruct_as(const std::vector<const Dict*>& files, const std::str
         for (std::size_t p = 0; p < files.size(); ++p) {
             const Dict& bf = files[p]->sub("boundaryField");
             const Entry* e = bf.find(patch.name);
+            if (!e && patch.type == "empty") break;  // written below as `empty`, as the solvers read it
             if (!e || !e->is_dict()) bf.fail("no entry for patch '" + patch.name + "'");
             parts.push_back(&e->dict());
+        }
+        if (parts.size() < files.size()) {
+            out += entry_line("type", "empty", 8) + "    }\n";
+            continue;
         }
         const Dict& first = *parts[0];
         for (std::size_t k = 0; k < first.size(); ++k) {

@@ -211,11 +211,11 @@ SurfaceField<scalar> read_surface_field(const std::string& name, const Dict& fil
     const Dict& bf = file.sub("boundaryField");
     for (const Patch& patch : mesh.patches()) {
         const Entry* e = find_patch_entry(bf, patch);
-        if (!e) bf.fail("no entry for patch '" + patch.name + "'", "one entry per patch of constant/polyMesh/boundary");
         if (patch.type == "empty") {
-            e->dict().mark_all_read();
+            if (e) e->dict().mark_all_read();
             continue;
         }
+        if (!e) bf.fail("no entry for patch '" + patch.name + "'", "one entry per patch of constant/polyMesh/boundary");
         const auto v = read_field_values<scalar>(e->dict().at("value"), static_cast<std::size_t>(patch.size));
         e->dict().find("type");
         std::copy(v.begin(), v.end(), faces.begin() + patch.start);

@@ -10,7 +10,8 @@
 #     the same after 100 iterations; and on triangular prisms with alternating diagonals
 #     (non-orthogonal faces between processors) on 2 ranks (scotch) and 3 (METIS); and a mesh of
 #     polyhedra (the dual of a cube) on 3 (scotch) and 2 (METIS); the damBreak tutorial (two-phase,
-#     to 0.05 s, vanLeer for alpha) on 2 (scotch) and 3 (hierarchical); the cavity with
+#     to 0.05 s, vanLeer for alpha) on 2 (scotch) and 3 (hierarchical); the capillaryRise tutorial
+#     (contact angles, sub-cycling) to 0.002 s on 2 (simple) and 3 (scotch); the cavity with
 #     limitedLinearV 1 on 3 (scotch) and 2 (METIS).
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
 #     the serial run's t = 0.2 (phi too) decomposed and continued on 3 ranks gives its t = 0.5;
@@ -124,6 +125,18 @@ sed -i -e 's/^\(endTime\s\+\).*;/\10.05;/' -e 's/^\(writePrecision\s\+\).*;/\117
 "$froude" vof -case "$dambreak" > "$dambreak/log.vof"
 solver=vof fields="U p_rgh alpha.water"
 against_serial "$dambreak" 0.05 "dambreak-np2scotch:2:scotch:" "dambreak-np3:3:hierarchical:3 1 1"
+# The capillaryRise tutorial (contact-angle walls, sub-cycled alpha, surface tension) to 0.002 s:
+# processor boundaries through the meniscus (2 ranks side by side, 3 by scotch).
+capillary=$work/capillary-serial
+cp -r "$root/tutorials/capillaryRise" "$capillary"
+cp "$capillary/0/alpha.water.orig" "$capillary/0/alpha.water"
+sed -i -e 's/^\(\s*tolerance\s\+\).*;/\11e-14;/' -e 's/^\(\s*relTol\s\+\).*;/\10;/' "$capillary/system/fvSolution"
+sed -i -e 's/^\(endTime\s\+\).*;/\10.002;/' -e 's/^\(writeInterval\s\+\).*;/\10.002;/' -e 's/^\(writePrecision\s\+\).*;/\117;/' \
+    "$capillary/system/controlDict"
+"$froude" blockMesh -case "$capillary" > "$capillary/log.blockMesh"
+"$froude" setFields -case "$capillary" > "$capillary/log.setFields"
+"$froude" vof -case "$capillary" > "$capillary/log.vof"
+against_serial "$capillary" 0.002 "capillary-np2:2:simple:2 1 1" "capillary-np3scotch:3:scotch:"
 solver=flow fields="U p"
 
 # The channel's own scheme, bounded Gauss linearUpwind grad(U) (the upwind cell and its gradient
