@@ -45,14 +45,35 @@ AlphaEquation::AlphaEquation(const FvContext& fv, const Dict& solvers, const Two
     : fv_(fv), solvers_(solvers), mixture_(mixture), log_(log),
       controls_(AlphaControls::from_dict(solver_dict(solvers, mixture.alpha1_name()))) {
     const DdtScheme& ddt = fv.ddt_scheme("ddt(alpha)");
-    if (ddt.n_old_times() != 1 || dynamic_cast<const CrankNicolson*>(&ddt)) {
-        fv.schemes().lookup(SchemeSection::ddt, "ddt(alpha)").fail("the phase fraction is advanced with Euler only (for now)", "Euler");
+    if (const auto* cn = dynamic_cast<const CrankNicolson*>(&ddt)) {
+        if (controls_.n_alpha_subcycles > 1) {
+            fv.schemes().lookup(SchemeSection::ddt, "ddt(alpha)").fail("CrankNicolson for the phase fraction does not sub-cycle (as in interFoam)", "Euler, or nAlphaSubCycles 1");
+        }
+        oc_coeff_ = cn->psi();
+    } else if (ddt.n_old_times() != 1 || ddt.is_steady()) {
+        fv.schemes().lookup(SchemeSection::ddt, "ddt(alpha)").fail("the phase fraction is advanced with Euler or CrankNicolson only", "Euler or CrankNicolson 0.9");
     }
     if (controls_.mules_corr) SolverControls::from_dict(solvers, mixture.alpha1_name(), true);
     // The convection schemes, checked now (an upwind-biased one needs some flux to be built).
     const std::vector<scalar> no_flux(static_cast<std::size_t>(fv.mesh().n_faces()), 0.0);
     fv.convection_scheme<scalar>("div(phi,alpha)", no_flux, nullptr);
     fv.convection_scheme<scalar>("div(phirb,alpha)", no_flux, nullptr);
+}
+
+VolField<scalar> AlphaEquation::blended(const VolField<scalar>& alpha1, scalar cn) const {
+    const auto a0 = alpha1.old_time(1);
+    std::vector<scalar> cells(a0.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = cn * alpha1.cells()[i] + (1 - cn) * a0[i];
+    auto b = calculated_field<scalar>(alpha1.name() + "CN", fv_.mesh(), std::move(cells));
+    for (std::size_t p = 0; p < b.n_patches(); ++p) {
+        if (b.boundary(p).coupled() || b.boundary(p).size() == 0) continue;
+        const auto now = alpha1.boundary(p).values();
+        const auto old = alpha1.old_boundary(1, p);
+        std::vector<scalar> v(now.size());
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = cn * now[i] + (1 - cn) * old[i];
+        b.boundary(p).restore_values(v);
+    }
+    return b;
 }
 
 std::string AlphaEquation::summary(const VolField<scalar>& alpha1) const {
@@ -71,10 +92,22 @@ std::string AlphaEquation::summary(const VolField<scalar>& alpha1) const {
            ") = " + format_scalar(comm.min(lo), d) + "  Max(" + alpha1.name() + ") = " + format_scalar(comm.max(hi), d);
 }
 
-void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi, InterfaceProperties& interface, bool final,
-                          const BcContext& ctx) {
+void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi, std::span<const scalar> phi_old, InterfaceProperties& interface,
+                          bool final, const BcContext& ctx) {
     const PolyMesh& mesh = fv_.mesh();
     const auto n_faces = static_cast<std::size_t>(mesh.n_faces());
+    // CrankNicolson psi: the flux and the fraction the high-order flux carries are off-centred to
+    // cn = 1/(1 + psi) of the new level (interFoam's phiCN and cnCoeff), Euler on the run's first
+    // step unless continuing a run.
+    const Time& time = fv_.time();
+    const scalar oc = (continuing_ || time.index() > time.start_index() + 1) ? oc_coeff_ : 0.0;
+    const scalar cn = 1.0 / (1.0 + oc);
+    std::vector<scalar> phi_cn_store;
+    if (oc > 0) {
+        phi_cn_store.resize(n_faces);
+        for (std::size_t f = 0; f < n_faces; ++f) phi_cn_store[f] = cn * phi[f] + (1 - cn) * phi_old[f];
+    }
+    const std::span<const scalar> phiCN = oc > 0 ? std::span<const scalar>(phi_cn_store) : phi;
     // Compression coefficient per face, zero on non-coupled boundary faces.
     std::vector<scalar> phic(n_faces, 0.0);
     const auto magSf = mesh.face_mag_areas();
@@ -90,9 +123,9 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
     const mules::Bounds bounds{0, 1};
 
     if (controls_.mules_corr) {
-        // The bounded predictor: implicit Euler, upwind.
-        const auto upwind = make_upwind<scalar>(phi);
-        auto eqn = fvm::ddt(fv_, alpha1, "ddt(alpha)") + fvm::div(fv_, phi, alpha1, *upwind);
+        // The bounded predictor: implicit Euler (whatever ddt(alpha) is), upwind.
+        const auto upwind = make_upwind<scalar>(phiCN);
+        auto eqn = fvm::ddt(fv_, alpha1, euler_ddt()) + fvm::div(fv_, phiCN, alpha1, *upwind);
         for (const auto& r : eqn.solve(SolverControls::from_dict(solvers_, alpha1.name(), final), ctx)) log_.solve(r);
         alpha_phi_ = eqn.flux();
         // The fraction rebuilt from the predictor's own fluxes, alpha0 - dt div(alphaPhi): it then
@@ -123,7 +156,7 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
         std::vector<scalar> compression = fvc::flux(fv_, minus_phir, alpha2, "div(phirb,alpha)");
         for (auto& v : compression) v = -v;
         compression = fvc::flux(fv_, compression, alpha1, "div(phirb,alpha)");
-        std::vector<scalar> high = fvc::flux(fv_, phi, alpha1, "div(phi,alpha)");
+        std::vector<scalar> high = oc > 0 ? fvc::flux(fv_, phiCN, blended(alpha1, cn), "div(phi,alpha)") : fvc::flux(fv_, phi, alpha1, "div(phi,alpha)");
         for (std::size_t f = 0; f < n_faces; ++f) high[f] += compression[f];
 
         if (controls_.mules_corr) {
@@ -143,14 +176,14 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
         } else {
             alpha_phi_ = std::move(high);
             log_.line("MULES: Solving for " + alpha1.name());
-            mules::explicit_solve(fv_, alpha1, alpha0, phi, alpha_phi_, {}, bounds, controls_.limiter, ctx);
+            mules::explicit_solve(fv_, alpha1, alpha0, phiCN, alpha_phi_, {}, bounds, controls_.limiter, ctx);
         }
         interface.correct(alpha1);
     }
 
     const scalar rho1 = mixture_.phase1().rho, rho2 = mixture_.phase2().rho;
     rho_phi_.resize(n_faces);
-    for (std::size_t f = 0; f < n_faces; ++f) rho_phi_[f] = alpha_phi_[f] * (rho1 - rho2) + phi[f] * rho2;
+    for (std::size_t f = 0; f < n_faces; ++f) rho_phi_[f] = alpha_phi_[f] * (rho1 - rho2) + phiCN[f] * rho2;
     log_.line(summary(alpha1));
 }
 

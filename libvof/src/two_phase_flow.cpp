@@ -220,7 +220,7 @@ void TwoPhaseFlow::solve_alpha(Time& time, bool final_outer) {
     alpha1_.correct_boundary(bc_context());
     const int n_sub = alpha_eqn_.controls().n_alpha_subcycles;
     if (n_sub == 1) {
-        alpha_eqn_.solve(alpha1_, phi_.faces(), interface_, final_outer, bc_context());
+        alpha_eqn_.solve(alpha1_, phi_.faces(), phi_.old_time(1), interface_, final_outer, bc_context());
         const auto rp = alpha_eqn_.rho_phi();
         std::copy(rp.begin(), rp.end(), rho_phi_.faces().begin());
     } else {
@@ -232,7 +232,7 @@ void TwoPhaseFlow::solve_alpha(Time& time, bool final_outer) {
         time.begin_sub_cycle(n_sub);
         while (time.next_sub_step()) {
             if (time.sub_step() > 1) alpha1_.store_old_time(1);
-            alpha_eqn_.solve(alpha1_, phi_.faces(), interface_, final_outer, bc_context());
+            alpha_eqn_.solve(alpha1_, phi_.faces(), phi_.old_time(1), interface_, final_outer, bc_context());
             const auto rp = alpha_eqn_.rho_phi();
             for (std::size_t f = 0; f < rp.size(); ++f) rho_phi_sum[f] += rp[f] / n_sub;
         }
@@ -416,6 +416,7 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
         if (f.name == "p_rgh") assign_values(p_rgh_, f);
         if (f.name == alpha1_.name()) assign_values(alpha1_, f);
     }
+    alpha_eqn_.set_continuing(true);
     for (VolField<scalar>* f : {&p_rgh_, &alpha1_}) restore_bc_states(*restart, *f);
     restore_bc_states(*restart, U_);
     // What the constructor derived from the fields, again from the restored ones; the interface

@@ -7,7 +7,9 @@
 # peak RSS, time steps, p_rgh iterations per step, the ratios, and the accuracy check: the front
 # and height curves of the two runs (front_height.py) over [0, 0.4] s, max difference against the
 # 3 %-of-width (17.5 mm) tolerance. Needs a release build and OpenFOAM (install-deps --openfoam).
-#   tests/bench/damBreak.sh [refinement ...]     (default: 1 4)
+# With PRGH_SOLVER=GAMG both codes solve p_rgh with GAMG (smoother DIC; Froude: BoomerAMG-CG)
+# instead of the tutorial's PCG/DIC.
+#   [PRGH_SOLVER=GAMG] tests/bench/damBreak.sh [refinement ...]     (default: 1 4)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 val=$root/tests/validation/damBreak
@@ -35,6 +37,16 @@ s = open(path).read()
 s = re.sub(r"\((\d+) (\d+) 1\)", lambda m: f"({int(m.group(1)) * r} {int(m.group(2)) * r} 1)", s)
 open(path, "w").write(s)
 PY
+    if [ "${PRGH_SOLVER:-PCG}" = GAMG ]; then
+        python3 - "$work/case/system/fvSolution" <<'PY'
+import sys
+path = sys.argv[1]
+s = open(path).read()
+old = "    p_rgh\n    {\n        solver          PCG;\n        preconditioner  DIC;"
+assert old in s, "the tutorial's p_rgh solver entry changed"
+open(path, "w").write(s.replace(old, "    p_rgh\n    {\n        solver          GAMG;\n        smoother        DIC;"))
+PY
+    fi
     (cd "$work/case" && blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1)
     cp -r "$work/case" "$work/froude"
     read -r of_t of_m < <(cd "$work/case" && measure log.interFoam interFoam)
@@ -47,7 +59,7 @@ PY
 import sys
 r, cells, of_t, of_m, fr_t, fr_m, of_n, fr_n, of_it, fr_it = sys.argv[1:]
 of_t, of_m, fr_t, fr_m = float(of_t), float(of_m), float(fr_t), float(fr_m)
-print(f"refinement {r} ({cells} cells), 0..1 s: interFoam {of_t:.2f} s {of_m:.0f} MB, {of_n} steps, p_rgh iterations/step {of_it}; "
+print(f"refinement {r} ({cells} cells), 0..1 s, p_rgh {__import__('os').environ.get('PRGH_SOLVER', 'PCG')}: interFoam {of_t:.2f} s {of_m:.0f} MB, {of_n} steps, p_rgh iterations/step {of_it}; "
       f"vof {fr_t:.2f} s {fr_m:.0f} MB, {fr_n} steps, p_rgh iterations/step {fr_it}; "
       f"ratio Froude/OpenFOAM time {fr_t / of_t:.2f}, RSS {fr_m / of_m:.2f}")
 PY

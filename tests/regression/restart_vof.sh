@@ -7,7 +7,9 @@
 #   2. SIGTERM mid-run: exit status 0, the current time written; continued from there to 0.3 it
 #      again ends bit for bit where the uninterrupted run does;
 #   3. the same as 1 on the capillaryRise tutorial (contact-angle walls, sub-cycled alpha), stopped
-#      at 0.0003 s and continued to 0.0006 s.
+#      at 0.0003 s and continued to 0.0006 s;
+#   4. the same as 1 on damBreak with ddt(alpha) CrankNicolson 0.9 (the off-centred flux takes the
+#      old flux, from its first step after the restart), stopped at 0.05 and continued to 0.1.
 # The time compared is written with 17 digits (writePrecision does not change the solution).
 #   restart_vof.sh <froude command> <scratch dir>
 set -euo pipefail
@@ -77,3 +79,15 @@ continue_to "$work/capillary-split" 0.0006
 "$froude" vof -case "$work/capillary-split" > "$work/capillary-split/log.vof.2"
 grep -q "Continuing exactly from froude/0.0003.h5" "$work/capillary-split/log.vof.2"
 same "$work/capillary-whole" "$work/capillary-split" 0.0006
+
+crank_nicolson() { sed -i 's/^\(\s*default\s\+Euler;\)$/\1\n    ddt(alpha)      CrankNicolson 0.9;/' "$1/system/fvSchemes"; grep -q "CrankNicolson 0.9" "$1/system/fvSchemes"; }
+make_case "$work/cn-whole" 0.1 damBreak 0.05
+crank_nicolson "$work/cn-whole"
+"$froude" vof -case "$work/cn-whole" > "$work/cn-whole/log.vof"
+make_case "$work/cn-split" 0.05 damBreak 0.05
+crank_nicolson "$work/cn-split"
+first_part_digits "$work/cn-split"
+"$froude" vof -case "$work/cn-split" > "$work/cn-split/log.vof.1"
+continue_to "$work/cn-split" 0.1
+"$froude" vof -case "$work/cn-split" > "$work/cn-split/log.vof.2"
+same "$work/cn-whole" "$work/cn-split" 0.1

@@ -12,7 +12,11 @@ namespace froude::fvm {
 
 template <class T>
 FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key) {
-    const DdtScheme& scheme = fv.ddt_scheme(key);
+    return ddt(fv, psi, fv.ddt_scheme(key));
+}
+
+template <class T>
+FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const DdtScheme& scheme) {
     FvMatrix<T> m(fv, psi);
     if (scheme.is_steady()) return m;
     const int n_old = psi.n_old_times();
@@ -234,6 +238,7 @@ FvMatrix<T> SuSp(const FvContext& fv, std::span<const scalar> rho, VolField<T>& 
 
 #define FROUDE_INSTANTIATE(T)                                                                                        \
     template FvMatrix<T> ddt<T>(const FvContext&, VolField<T>&, const std::string&);                                 \
+    template FvMatrix<T> ddt<T>(const FvContext&, VolField<T>&, const DdtScheme&);                                    \
     template FvMatrix<T> ddt<T>(const FvContext&, const VolField<scalar>&, VolField<T>&, const std::string&);        \
     template FvMatrix<T> div<T>(const FvContext&, const SurfaceField<scalar>&, VolField<T>&, const std::string&);    \
     template FvMatrix<T> div<T>(const FvContext&, std::span<const scalar>, VolField<T>&, const InterpolationScheme<T>&); \

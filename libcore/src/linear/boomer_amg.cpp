@@ -107,12 +107,15 @@ void BoomerAmg::update(const CsrMatrix& A) {
         return;
     }
     h_->set_values(v, false);
-    scalar change = 0, size = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        change += std::abs(v[i] - setup_values_[i]);
-        size += std::abs(setup_values_[i]);
+    // Rebuild when any coefficient has moved by more than the tolerance relative to itself: a
+    // global measure misses the faces where a two-phase pressure matrix changes by the density
+    // ratio as the interface passes (a few per cent of the sum, yet a stale hierarchy there took
+    // CG from 60 to 360 iterations per solve).
+    bool changed = !settings_.cache_hierarchy;
+    for (std::size_t i = 0; i < v.size() && !changed; ++i) {
+        changed = std::abs(v[i] - setup_values_[i]) > settings_.rebuild_tolerance * std::abs(setup_values_[i]);
     }
-    if (!settings_.cache_hierarchy || change > settings_.rebuild_tolerance * size) setup(v);
+    if (changed) setup(v);
 }
 
 void BoomerAmg::setup(std::span<const scalar> values) {

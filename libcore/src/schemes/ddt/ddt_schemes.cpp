@@ -92,6 +92,11 @@ std::unique_ptr<DdtScheme> make_ddt(const DdtRegistry& r, TokenCursor& spec) {
     return r.create(name, spec.entry(), spec);
 }
 
+const DdtScheme& euler_ddt() {
+    static const Euler euler;
+    return euler;
+}
+
 void register_ddt_schemes(DdtRegistry& r) {
     add<Euler>(r, "Euler", "first-order implicit Euler");
     add<Backward>(r, "backward", "second-order backward differencing (three time levels)");

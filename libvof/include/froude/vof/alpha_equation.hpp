@@ -10,7 +10,9 @@
 // of the momentum equation is rhoPhi = F (rho1 - rho2) + phi rho2.
 // Keys of the `"alpha.water.*"` solver dictionary: nAlphaCorr, nAlphaSubCycles (the sub-cycling
 // itself is TwoPhaseFlow::solve_alpha's), cAlpha, MULESCorr, nLimiterIter and the limiter's keys
-// (mules.hpp), and the linear solver's for the predictor. Euler ddt(alpha) only (CrankNicolson later).
+// (mules.hpp), and the linear solver's for the predictor. ddt(alpha) Euler or CrankNicolson psi
+// (interFoam's off-centred flux phiCN = cn phi + (1 - cn) phi^n, cn = 1/(1 + psi); the momentum
+// equation's mass flux then takes phiCN, as interFoam's with Euler ddt(rho,U)).
 #include <vector>
 
 #include "froude/core/output/log.hpp"
@@ -37,9 +39,13 @@ public:
 
     const AlphaControls& controls() const { return controls_; }
 
-    /// Advances alpha1 over the current step with the volumetric flux phi, updating the interface
-    /// (nHatf, K) as it goes; `final` selects the Final solver of the predictor.
-    void solve(VolField<scalar>& alpha1, std::span<const scalar> phi, InterfaceProperties& interface, bool final, const BcContext& ctx);
+    /// Advances alpha1 over the current step with the volumetric flux phi (phi_old: the step's
+    /// start, for CrankNicolson), updating the interface (nHatf, K) as it goes; `final` selects
+    /// the Final solver of the predictor.
+    void solve(VolField<scalar>& alpha1, std::span<const scalar> phi, std::span<const scalar> phi_old, InterfaceProperties& interface,
+               bool final, const BcContext& ctx);
+    /// A run continued from a restart: CrankNicolson is off-centred from its first step (interFoam's alphaRestart).
+    void set_continuing(bool c) { continuing_ = c; }
 
     /// The limited flux of alpha1 of the last solve (all faces).
     std::span<const scalar> alpha_phi() const { return alpha_phi_; }
@@ -52,12 +58,17 @@ public:
     std::string summary(const VolField<scalar>& alpha1) const;
 
 private:
+    /// cn alpha1 + (1 - cn) alpha1's old level, cells and faces.
+    VolField<scalar> blended(const VolField<scalar>& alpha1, scalar cn) const;
+
     const FvContext& fv_;
     const Dict& solvers_;
     const TwoPhaseMixture& mixture_;
     Log& log_;
     AlphaControls controls_;
     std::vector<scalar> alpha_phi_, rho_phi_;
+    scalar oc_coeff_ = 0;  ///< CrankNicolson's psi for ddt(alpha); 0 for Euler
+    bool continuing_ = false;
 };
 
 }  // namespace froude

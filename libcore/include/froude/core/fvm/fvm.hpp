@@ -18,6 +18,10 @@ namespace froude::fvm {
 
 template <class T>
 FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const std::string& key);
+/// With a given scheme instead of fvSchemes' (interFoam's implicit alpha predictor is Euler
+/// whatever ddt(alpha) says).
+template <class T>
+FvMatrix<T> ddt(const FvContext& fv, VolField<T>& psi, const DdtScheme& scheme);
 
 /// Variable density (rho keeps its old-time levels as psi does); Euler and backward.
 template <class T>

@@ -68,6 +68,9 @@ using DdtRegistry = Registry<DdtScheme, TokenCursor&>;
 
 std::unique_ptr<DdtScheme> make_ddt(const DdtRegistry& r, TokenCursor& spec);
 
+/// The Euler scheme, for equations that take it whatever fvSchemes says.
+const DdtScheme& euler_ddt();
+
 /// Registers Euler, backward, CrankNicolson, steadyState.
 void register_ddt_schemes(DdtRegistry& r);
 
