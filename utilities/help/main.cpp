@@ -98,9 +98,11 @@ int main(int argc, char** argv) {
             std::cout << schema(name).help_text();
             return 0;
         }
+        std::size_t width = 0;
+        for (const auto& n : names) width = std::max(width, n.size());
         for (const auto& n : names) {
             std::string left = "  " + n;
-            left.resize(30, ' ');
+            left.resize(width + 4, ' ');
             const char* only = !r.scalar_bcs.contains(n) ? " (vectors only)" : !r.vector_bcs.contains(n) ? " (scalars only)" : "";
             std::cout << left << schema(n).summary() << only << "\n";
         }
