@@ -118,6 +118,12 @@ add_test(NAME validation_capillaryRise_interFoam_full
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/capillaryRise/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/capillaryRise-full 0.5)
 set_tests_properties(validation_capillaryRise_interFoam_full PROPERTIES LABELS "validation-full" TIMEOUT 5400)
 
+# Uniform flow in an open channel with a free level (flow-rate inlet, phase-mean outlet, open top):
+# level and velocity after two flow-throughs; 2 ranks against serial.
+add_test(NAME validation_free_level_channel
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freeLevelChannel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/freeLevelChannel)
+set_tests_properties(validation_free_level_channel PROPERTIES LABELS "validation" TIMEOUT 300)
+
 # Still water in a closed tank for 10 s: exact cut-cell volume from setFields, velocities at rest.
 add_test(NAME validation_hydrostatic_tank
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hydrostaticTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/hydrostaticTank)
