@@ -33,6 +33,8 @@ include(cmake/FroudeTargets.cmake)
 find_package(ZLIB REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# CTest's BUILD_TESTING option (default ON) before CGAL's config, which declares its own default OFF.
+include(CTest)
 find_package(CGAL REQUIRED)
 # hypre (BoomerAMG, GAMG's mapping) is built with OpenMPI on Debian; SuiteSparse gives the direct solvers.
 find_package(MPI REQUIRED COMPONENTS C)
@@ -59,7 +61,6 @@ add_subdirectory(lib6dof)
 add_subdirectory(solvers)
 add_subdirectory(utilities)
 
-include(CTest)
 if(BUILD_TESTING)
     add_subdirectory(tests)
 endif()

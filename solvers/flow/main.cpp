@@ -38,11 +38,7 @@ int main(int argc, char** argv) {
         froude::IncompressibleFlow flow(cs, fv, pimple, bcs, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FunctionObjects functions(cs.dict("system/controlDict"), mesh, cs.root(), t0_name,
-                                          froude::FieldSet{{&flow.p()}, {&flow.U()}});
-        if (comm.parallel() && functions.size() > 0) {
-            cs.dict("system/controlDict").at("functions").fail("probes and fieldMinMax do not run in parallel yet",
-                                                                "no probes or fieldMinMax in a parallel run (run them serially)");
-        }
+                                          froude::FieldSet{{&flow.p()}, {&flow.U()}}, comm);
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 

@@ -40,10 +40,7 @@ int main(int argc, char** argv) {
         froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FunctionObjects functions(control_dict, mesh, cs.root(), t0_name,
-                                          froude::FieldSet{{&flow.p_rgh(), &flow.p(), &flow.alpha()}, {&flow.U()}});
-        if (comm.parallel() && functions.size() > 0) {
-            control_dict.at("functions").fail("probes and fieldMinMax do not run in parallel yet", "no probes or fieldMinMax in a parallel run");
-        }
+                                          froude::FieldSet{{&flow.p_rgh(), &flow.p(), &flow.alpha()}, {&flow.U()}}, comm);
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 

@@ -79,18 +79,31 @@ struct Selected {
     }
 };
 
+/// The component values of a scalar or vector, for the reductions.
+void put(std::vector<scalar>& buf, std::size_t at, scalar v) { buf[at] = v; }
+void put(std::vector<scalar>& buf, std::size_t at, const Vec3& v) {
+    for (int k = 0; k < 3; ++k) buf[at + static_cast<std::size_t>(k)] = v[k];
+}
+scalar take(const std::vector<scalar>& buf, std::size_t at, scalar) { return buf[at]; }
+Vec3 take(const std::vector<scalar>& buf, std::size_t at, const Vec3&) { return Vec3{buf[at], buf[at + 1], buf[at + 2]}; }
+
+/// In a parallel run each probe belongs to the lowest rank whose cells contain it; the values are
+/// summed to every rank (zeros from the others) and rank 0 writes, as OpenFOAM's master does.
 class Probes final : public FunctionObject {
 public:
-    Probes(const std::string& name, const Dict& d, const PolyMesh& mesh, const std::filesystem::path& dir, const FieldSet& set, int precision)
-        : every_(d), fields_(d, set), precision_(precision) {
+    Probes(const std::string& name, const Dict& d, const PolyMesh& mesh, const std::filesystem::path& dir, const FieldSet& set, int precision,
+           const Communicator& comm)
+        : every_(d), fields_(d, set), precision_(precision), comm_(comm) {
         const Entry& e = d.at("probeLocations");
         TokenCursor c(e.tokens(), e);
         points_ = c.read_list<Vec3>();
         for (const Vec3& x : points_) {
             const label cell = find_cell(mesh, x);
-            if (cell < 0) e.fail("probe location " + value_text(x, 6) + " is outside the mesh", "points inside the mesh");
-            cells_.push_back(cell);
+            const int owner = static_cast<int>(comm.min(cell >= 0 ? static_cast<scalar>(comm.rank()) : 1e300));
+            if (owner >= comm.size()) e.fail("probe location " + value_text(x, 6) + " is outside the mesh", "points inside the mesh");
+            cells_.push_back(owner == comm.rank() ? cell : -1);
         }
+        if (!comm.master()) return;
         std::filesystem::create_directories(dir);
         auto open = [&](const std::string& field) {
             auto out = std::make_unique<std::ofstream>(dir / field);
@@ -107,9 +120,17 @@ public:
         if (!every_.due(time)) return;
         std::size_t k = 0;
         auto row = [&](const auto& field) {
+            using T = std::decay_t<decltype(field.cells()[0])>;
+            constexpr auto nc = static_cast<std::size_t>(n_components_v<T>);
+            std::vector<scalar> buf(cells_.size() * nc, 0.0);
+            for (std::size_t i = 0; i < cells_.size(); ++i) {
+                if (cells_[i] >= 0) put(buf, i * nc, field.cells()[static_cast<std::size_t>(cells_[i])]);
+            }
+            comm_.sum(buf);
+            if (!comm_.master()) return;
             std::ofstream& out = *files_[k++];
             out << time.name();
-            for (label c : cells_) out << "\t" << value_text(field.cells()[static_cast<std::size_t>(c)], precision_);
+            for (std::size_t i = 0; i < cells_.size(); ++i) out << "\t" << value_text(take(buf, i * nc, T{}), precision_);
             out << "\n" << std::flush;
         };
         fields_.visit(row);
@@ -119,6 +140,7 @@ private:
     WriteEvery every_;
     Selected fields_;
     int precision_;
+    const Communicator& comm_;
     std::vector<Vec3> points_;
     std::vector<label> cells_;
     std::vector<std::unique_ptr<std::ofstream>> files_;
@@ -127,10 +149,11 @@ private:
 class FieldMinMax final : public FunctionObject {
 public:
     FieldMinMax(const std::string& name, const Dict& d, const PolyMesh& mesh, const std::filesystem::path& dir, const FieldSet& set,
-                int precision)
-        : name_(name), mesh_(mesh), every_(d), fields_(d, set), precision_(precision), log_(d.get_or<bool>("log", true)) {
+                int precision, const Communicator& comm)
+        : name_(name), mesh_(mesh), every_(d), fields_(d, set), precision_(precision), log_(d.get_or<bool>("log", true)), comm_(comm) {
         d.get_choice_or("mode", {"magnitude"}, "magnitude");
         d.get_or<bool>("location", true);
+        if (!comm.master()) return;
         std::filesystem::create_directories(dir);
         out_.open(dir / "fieldMinMax.dat");
         out_ << "# Field minima and maxima\n# Time\tfield\tmin\tlocation(min)\tmax\tlocation(max)\n";
@@ -155,21 +178,36 @@ public:
             for (std::size_t c = 1; c < cells.size(); ++c) consider(magnitude(cells[c]), c, mesh_.cell_centres()[c]);
             for (std::size_t p = 0; p < field.n_patches(); ++p) {
                 const Patch& patch = mesh_.patches()[p];
-                if (patch.type == "empty") continue;
+                if (patch.type == "empty" || field.boundary(p).coupled()) continue;
                 const auto v = field.boundary(p).values();
                 for (std::size_t i = 0; i < v.size(); ++i) {
                     const auto f = static_cast<std::size_t>(patch.start) + i;
                     consider(magnitude(v[i]), static_cast<std::size_t>(mesh_.owner()[f]), mesh_.face_centres()[f]);
                 }
             }
+            // Over all processes: the extreme, then its (lowest) rank's cell and location.
+            auto global = [&](Extreme& e, bool is_min, int& rank) {
+                const scalar v = is_min ? comm_.min(e.value) : comm_.max(e.value);
+                rank = static_cast<int>(comm_.min(e.value == v ? static_cast<scalar>(comm_.rank()) : 1e300));
+                std::vector<scalar> buf(4, 0.0);
+                if (rank == comm_.rank()) buf = {static_cast<scalar>(e.cell), e.at[0], e.at[1], e.at[2]};
+                comm_.sum(buf);
+                e = {v, static_cast<std::size_t>(std::llround(buf[0])), Vec3{buf[1], buf[2], buf[3]}};
+            };
+            int rank_lo = 0, rank_hi = 0;
+            global(lo, true, rank_lo);
+            global(hi, false, rank_hi);
+            if (!comm_.master()) return;
             const bool vector = !std::is_same_v<std::decay_t<decltype(cells[0])>, scalar>;
             const std::string label = vector ? "mag(" + field.name() + ")" : field.name();
             const std::string vmin = format_scalar(lo.value, precision_), vmax = format_scalar(hi.value, precision_);
             const std::string xmin = value_text(lo.at, precision_), xmax = value_text(hi.at, precision_);
             out_ << time.name() << "\t" << label << "\t" << vmin << "\t" << xmin << "\t" << vmax << "\t" << xmax << "\n";
             if (log_) {
-                log.line("    min(" + label + ") = " + vmin + " in cell " + std::to_string(lo.cell) + " at location " + xmin);
-                log.line("    max(" + label + ") = " + vmax + " in cell " + std::to_string(hi.cell) + " at location " + xmax);
+                // In parallel, as OpenFOAM: the processor and its own cell number.
+                auto on = [&](int r) { return comm_.parallel() ? " on processor " + std::to_string(r) : std::string(); };
+                log.line("    min(" + label + ") = " + vmin + " in cell " + std::to_string(lo.cell) + " at location " + xmin + on(rank_lo));
+                log.line("    max(" + label + ") = " + vmax + " in cell " + std::to_string(hi.cell) + " at location " + xmax + on(rank_hi));
             }
         };
         fields_.visit(one);
@@ -183,13 +221,14 @@ private:
     Selected fields_;
     int precision_;
     bool log_;
+    const Communicator& comm_;
     std::ofstream out_;
 };
 
 }  // namespace
 
 FunctionObjects::FunctionObjects(const Dict& control_dict, const PolyMesh& mesh, const std::filesystem::path& case_root,
-                                 const std::string& start_time, const FieldSet& fields) {
+                                 const std::string& start_time, const FieldSet& fields, const Communicator& comm) {
     const Dict* functions = control_dict.sub_or_null("functions");
     if (!functions) return;
     const int precision = control_dict.get_or<label>("writePrecision", 6);
@@ -201,8 +240,8 @@ FunctionObjects::FunctionObjects(const Dict& control_dict, const PolyMesh& mesh,
         if (!t) continue;
         const std::string type = t->get<std::string>();
         const auto dir = case_root / "postProcessing" / e.key() / start_time;
-        if (type == "probes") objects_.push_back(std::make_unique<Probes>(e.key(), d, mesh, dir, fields, precision));
-        if (type == "fieldMinMax") objects_.push_back(std::make_unique<FieldMinMax>(e.key(), d, mesh, dir, fields, precision));
+        if (type == "probes") objects_.push_back(std::make_unique<Probes>(e.key(), d, mesh, dir, fields, precision, comm));
+        if (type == "fieldMinMax") objects_.push_back(std::make_unique<FieldMinMax>(e.key(), d, mesh, dir, fields, precision, comm));
         if (type == "probes" || type == "fieldMinMax") {
             e.mark_read();
             if (const Entry* libs = d.find("libs")) libs->mark_read();

@@ -12,7 +12,8 @@
 #     polyhedra (the dual of a cube) on 3 (scotch) and 2 (METIS); the damBreak tutorial (two-phase,
 #     to 0.05 s, vanLeer for alpha) on 2 (scotch) and 3 (hierarchical); the capillaryRise tutorial
 #     (contact angles, sub-cycling) to 0.002 s on 2 (simple) and 3 (scotch); the cavity with
-#     limitedLinearV 1 on 3 (scotch) and 2 (METIS).
+#     limitedLinearV 1 on 3 (scotch) and 2 (METIS). On damBreak, probes and fieldMinMax written by
+#     rank 0 equal the serial run's (values to 1e-8 of each column's largest, the same locations).
 #  2. A parallel run stopped at t = 0.25 and restarted gives the uninterrupted run's fields at 0.5;
 #     the serial run's t = 0.2 (phi too) decomposed and continued on 3 ranks gives its t = 0.5;
 #     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
@@ -120,11 +121,22 @@ cp -r "$root/tutorials/damBreak" "$dambreak"
 cp "$dambreak/0/alpha.water.orig" "$dambreak/0/alpha.water"
 sed -i -e 's/^\(\s*tolerance\s\+\).*;/\11e-14;/' -e 's/^\(\s*relTol\s\+\).*;/\10;/' "$dambreak/system/fvSolution"
 sed -i -e 's/^\(endTime\s\+\).*;/\10.05;/' -e 's/^\(writePrecision\s\+\).*;/\117;/' -e 's/^#sinclude.*//' "$dambreak/system/controlDict"
+# Probes (on both sides of the processor boundaries) and fieldMinMax, gathered to rank 0.
+cat >> "$dambreak/system/controlDict" <<'FUNCTIONS'
+functions
+{
+    gauges { type probes; libs (sampling); fields (alpha.water p_rgh U); probeLocations ((0.1 0.05 0.0073) (0.3 0.2 0.0073) (0.5 0.02 0.0073) (0.146 0.292 0.0073)); }
+    minmax { type fieldMinMax; libs (fieldFunctionObjects); fields (U p_rgh alpha.water); }
+}
+FUNCTIONS
 "$froude" blockMesh -case "$dambreak" > "$dambreak/log.blockMesh"
 "$froude" setFields -case "$dambreak" > "$dambreak/log.setFields"
 "$froude" vof -case "$dambreak" > "$dambreak/log.vof"
 solver=vof fields="U p_rgh alpha.water"
 against_serial "$dambreak" 0.05 "dambreak-np2scotch:2:scotch:" "dambreak-np3:3:hierarchical:3 1 1"
+for name in dambreak-np2scotch dambreak-np3; do
+    python3 "$here/compare_postprocessing.py" "$dambreak/postProcessing" "$work/$name/postProcessing" 1e-8 || status=1
+done
 # The capillaryRise tutorial (contact-angle walls, sub-cycled alpha, surface tension) to 0.002 s:
 # processor boundaries through the meniscus (2 ranks side by side, 3 by scotch).
 capillary=$work/capillary-serial

@@ -7,7 +7,8 @@
 //                magnitudes of vectors; `mode component` not yet) with their locations,
 //                postProcessing/<name>/<startTime>/fieldMinMax.dat, and two log lines per field
 // `writeControl timeStep` with `writeInterval N` (default every step). Other types are listed once
-// by RunControl as unsupported.
+// by RunControl as unsupported. In a parallel run rank 0 writes what all ranks hold; fieldMinMax's
+// log lines name the processor (and give its own cell number), as OpenFOAM's.
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "froude/core/field/vol_field.hpp"
 #include "froude/core/io/time.hpp"
 #include "froude/core/output/log.hpp"
+#include "froude/core/parallel/communicator.hpp"
 
 namespace froude {
 
@@ -36,9 +38,10 @@ public:
 class FunctionObjects {
 public:
     /// Builds the probes and fieldMinMax entries of `control_dict`'s `functions` (InputError naming
-    /// the entry for unknown fields or bad keys). Output goes below `case_root`/postProcessing.
+    /// the entry for unknown fields or bad keys). Output goes below `case_root`/postProcessing,
+    /// written by rank 0 of `comm` from values gathered over all ranks (the mesh is this rank's part).
     FunctionObjects(const Dict& control_dict, const PolyMesh& mesh, const std::filesystem::path& case_root,
-                    const std::string& start_time, const FieldSet& fields);
+                    const std::string& start_time, const FieldSet& fields, const Communicator& comm = Communicator::self());
     void execute(const Time& time, Log& log);
     std::size_t size() const { return objects_.size(); }
 
