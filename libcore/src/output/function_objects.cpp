@@ -99,9 +99,9 @@ public:
         points_ = c.read_list<Vec3>();
         for (const Vec3& x : points_) {
             const label cell = find_cell(mesh, x);
-            const int owner = static_cast<int>(comm.min(cell >= 0 ? static_cast<scalar>(comm.rank()) : 1e300));
+            const scalar owner = comm.min(cell >= 0 ? static_cast<scalar>(comm.rank()) : static_cast<scalar>(comm.size()));
             if (owner >= comm.size()) e.fail("probe location " + value_text(x, 6) + " is outside the mesh", "points inside the mesh");
-            cells_.push_back(owner == comm.rank() ? cell : -1);
+            cells_.push_back(static_cast<int>(owner) == comm.rank() ? cell : -1);
         }
         if (!comm.master()) return;
         std::filesystem::create_directories(dir);
@@ -188,7 +188,9 @@ public:
             // Over all processes: the extreme, then its (lowest) rank's cell and location.
             auto global = [&](Extreme& e, bool is_min, int& rank) {
                 const scalar v = is_min ? comm_.min(e.value) : comm_.max(e.value);
-                rank = static_cast<int>(comm_.min(e.value == v ? static_cast<scalar>(comm_.rank()) : 1e300));
+                // (size() only if no rank holds v: a NaN; rank 0's then)
+                const scalar r = comm_.min(e.value == v ? static_cast<scalar>(comm_.rank()) : static_cast<scalar>(comm_.size()));
+                rank = r < comm_.size() ? static_cast<int>(r) : 0;
                 std::vector<scalar> buf(4, 0.0);
                 if (rank == comm_.rank()) buf = {static_cast<scalar>(e.cell), e.at[0], e.at[1], e.at[2]};
                 comm_.sum(buf);
