@@ -1,7 +1,6 @@
 #include "froude/core/bc/symmetry.hpp"
 
 #include "bc_common.hpp"
-#include "froude/core/field/field_values.hpp"
 
 namespace froude {
 
@@ -72,8 +71,9 @@ T transform_diag(const Vec3& n) {
 template <class T>
 Symmetry<T>::Symmetry(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
     : BoundaryCondition<T>(mesh, patch, params) {
-    // `value` (which Froude and OpenFOAM write back) is accepted; the faces follow the cells.
-    if (const Entry* v = params.find("value")) read_field_values<T>(*v, this->size());
+    // `value` (which Froude and OpenFOAM write back) is accepted and, as in OpenFOAM, not used:
+    // the faces follow the cells.
+    params.find("value");
     evaluate(cells, {});
 }
 
