@@ -39,6 +39,26 @@ const Dict& solver_dict(const Dict& solvers, const std::string& name) {
     return e->dict();
 }
 
+/// c0 + c1 alpha1 + c2 alpha1^n (the step's start) on the cells and on the faces of every
+/// non-coupled patch (processor faces exchange the cells' values): alpha2 = 1 - alpha1, and
+/// CrankNicolson's blend of the two levels.
+VolField<scalar> linear_in_alpha(const std::string& name, const VolField<scalar>& alpha1, scalar c0, scalar c1, scalar c2) {
+    const auto now = alpha1.cells();
+    const auto old = c2 != 0 ? alpha1.old_time(1) : now;
+    std::vector<scalar> cells(now.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = c0 + c1 * now[i] + c2 * old[i];
+    auto f = calculated_field<scalar>(name, alpha1.mesh(), std::move(cells));
+    for (std::size_t p = 0; p < f.n_patches(); ++p) {
+        if (f.boundary(p).coupled() || f.boundary(p).size() == 0) continue;
+        const auto bnow = alpha1.boundary(p).values();
+        const auto bold = c2 != 0 ? alpha1.old_boundary(1, p) : bnow;
+        std::vector<scalar> v(bnow.size());
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = c0 + c1 * bnow[i] + c2 * bold[i];
+        f.boundary(p).restore_values(v);
+    }
+    return f;
+}
+
 }  // namespace
 
 AlphaEquation::AlphaEquation(const FvContext& fv, const Dict& solvers, const TwoPhaseMixture& mixture, Log& log)
@@ -58,22 +78,6 @@ AlphaEquation::AlphaEquation(const FvContext& fv, const Dict& solvers, const Two
     const std::vector<scalar> no_flux(static_cast<std::size_t>(fv.mesh().n_faces()), 0.0);
     fv.convection_scheme<scalar>("div(phi,alpha)", no_flux, nullptr);
     fv.convection_scheme<scalar>("div(phirb,alpha)", no_flux, nullptr);
-}
-
-VolField<scalar> AlphaEquation::blended(const VolField<scalar>& alpha1, scalar cn) const {
-    const auto a0 = alpha1.old_time(1);
-    std::vector<scalar> cells(a0.size());
-    for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = cn * alpha1.cells()[i] + (1 - cn) * a0[i];
-    auto b = calculated_field<scalar>(alpha1.name() + "CN", fv_.mesh(), std::move(cells));
-    for (std::size_t p = 0; p < b.n_patches(); ++p) {
-        if (b.boundary(p).coupled() || b.boundary(p).size() == 0) continue;
-        const auto now = alpha1.boundary(p).values();
-        const auto old = alpha1.old_boundary(1, p);
-        std::vector<scalar> v(now.size());
-        for (std::size_t i = 0; i < v.size(); ++i) v[i] = cn * now[i] + (1 - cn) * old[i];
-        b.boundary(p).restore_values(v);
-    }
-    return b;
 }
 
 std::string AlphaEquation::summary(const VolField<scalar>& alpha1) const {
@@ -143,20 +147,12 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
         const auto nHatf = interface.nHatf();
         std::vector<scalar> minus_phir(n_faces);
         for (std::size_t f = 0; f < n_faces; ++f) minus_phir[f] = -phic[f] * nHatf[f];
-        std::vector<scalar> alpha2_cells(alpha1.cells().size());
-        for (std::size_t i = 0; i < alpha2_cells.size(); ++i) alpha2_cells[i] = 1 - alpha1.cells()[i];
-        auto alpha2 = calculated_field<scalar>("alpha." + mixture_.phase2().name, mesh, std::move(alpha2_cells));
-        for (std::size_t p = 0; p < alpha2.n_patches(); ++p) {
-            if (alpha2.boundary(p).coupled() || alpha2.boundary(p).size() == 0) continue;
-            std::vector<scalar> b(alpha1.boundary(p).values().begin(), alpha1.boundary(p).values().end());
-            for (auto& v : b) v = 1 - v;
-            alpha2.boundary(p).restore_values(b);
-        }
+        const auto alpha2 = linear_in_alpha("alpha." + mixture_.phase2().name, alpha1, 1, -1, 0);
         // F = phi alpha_f + phir alpha2_f alpha_f (the compression term by div(phirb,alpha)).
         std::vector<scalar> compression = fvc::flux(fv_, minus_phir, alpha2, "div(phirb,alpha)");
         for (auto& v : compression) v = -v;
         compression = fvc::flux(fv_, compression, alpha1, "div(phirb,alpha)");
-        std::vector<scalar> high = oc > 0 ? fvc::flux(fv_, phiCN, blended(alpha1, cn), "div(phi,alpha)") : fvc::flux(fv_, phi, alpha1, "div(phi,alpha)");
+        std::vector<scalar> high = oc > 0 ? fvc::flux(fv_, phiCN, linear_in_alpha(alpha1.name() + "CN", alpha1, 0, cn, 1 - cn), "div(phi,alpha)") : fvc::flux(fv_, phi, alpha1, "div(phi,alpha)");
         for (std::size_t f = 0; f < n_faces; ++f) high[f] += compression[f];
 
         if (controls_.mules_corr) {

@@ -1,7 +1,5 @@
 #include "froude/vof/bc/outlet_phase_mean_velocity.hpp"
 
-#include <algorithm>
-
 #include "context_fields.hpp"
 
 namespace froude {
@@ -15,21 +13,12 @@ OutletPhaseMeanVelocity::OutletPhaseMeanVelocity(const PolyMesh& mesh, label pat
 
 void OutletPhaseMeanVelocity::evaluate(std::span<const Vec3> cells, const BcContext& ctx) {
     if (ctx.scalar_field) {  // without the solver's fields (construction): zero gradient, the values as read
-        const auto alpha_b = vof_bc::named_field(ctx, params_, "alpha", "").boundary(static_cast<std::size_t>(patch_)).values();
+        const auto [alpha, wetted] = vof_bc::wetted_part(ctx, *this, mesh_, params_, "to take the mean velocity over");
         const auto Uzg = patch_internal(cells);
         const auto start = static_cast<std::size_t>(patch().start);
-        scalar flux = 0, wetted = 0;
-        for (std::size_t i = 0; i < size(); ++i) {
-            const scalar a = std::clamp(alpha_b[i], 0.0, 1.0);
-            flux += a * dot(mesh_.face_areas()[start + i], Uzg[i]);
-            wetted += a * mesh_.face_mag_areas()[start + i];
-        }
+        scalar flux = 0;
+        for (std::size_t i = 0; i < size(); ++i) flux += alpha[i] * dot(mesh_.face_areas()[start + i], Uzg[i]);
         flux = ctx.sum(flux);
-        wetted = ctx.sum(wetted);
-        if (!(wetted > 0)) {
-            params_.at("type").fail("no water on patch '" + patch().name + "' to take the mean velocity over (the phase fraction is 0 on every face)",
-                                    "an outlet that starts (partly) wetted, e.g. by setFields");
-        }
         const scalar Uzg_mean = flux / wetted;
         const scalar Umean = u_mean_->value(ctx.time);
         const auto& n = unit_normals();

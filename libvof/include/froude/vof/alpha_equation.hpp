@@ -58,9 +58,6 @@ public:
     std::string summary(const VolField<scalar>& alpha1) const;
 
 private:
-    /// cn alpha1 + (1 - cn) alpha1's old level, cells and faces.
-    VolField<scalar> blended(const VolField<scalar>& alpha1, scalar cn) const;
-
     const FvContext& fv_;
     const Dict& solvers_;
     const TwoPhaseMixture& mixture_;
