@@ -50,19 +50,14 @@ std::string FixedGradient<T>::write(int precision, bool binary) const {
 
 template <class T>
 std::vector<double> FixedGradient<T>::restart_state() const {
-    std::vector<double> out;
-    out.reserve(gradient_.size() * static_cast<std::size_t>(n_components_v<T>));
-    for (const T& g : gradient_)
-        for (int c = 0; c < n_components_v<T>; ++c) out.push_back(component(g, c));
-    return out;
+    return flatten<T>(gradient_);
 }
 
 template <class T>
 void FixedGradient<T>::restore_restart_state(std::span<const double> state) {
     FROUDE_REQUIRE(state.size() == gradient_.size() * static_cast<std::size_t>(n_components_v<T>),
                    this->patch().name + ": restart gradient of another size");
-    for (std::size_t i = 0; i < gradient_.size(); ++i)
-        for (int c = 0; c < n_components_v<T>; ++c) component(gradient_[i], c) = state[i * static_cast<std::size_t>(n_components_v<T>) + static_cast<std::size_t>(c)];
+    gradient_ = unflatten<T>(state);
 }
 
 template class FixedGradient<scalar>;

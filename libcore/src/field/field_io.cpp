@@ -1,7 +1,6 @@
 #include "froude/core/field/field_io.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 #include "froude/core/bc/generic.hpp"
 #include "froude/core/field/field_values.hpp"
@@ -110,19 +109,14 @@ VolField<T> restore_vol_field(const FieldData& data, const PolyMesh& mesh, const
     constexpr int nc = n_components_v<T>;
     FROUDE_REQUIRE(data.n_components == nc && data.values.size() == static_cast<std::size_t>(mesh.n_cells()) * nc,
                    data.name + ": stored values do not fit a " + vol_field_class<T>() + " on this mesh");
-    auto unflatten = [](const std::vector<double>& v) {
-        std::vector<T> out(v.size() / nc);
-        if (!v.empty()) std::memcpy(static_cast<void*>(out.data()), v.data(), v.size() * sizeof(double));
-        return out;
-    };
     const Dict text = parse_dictionary("dimensions " + data.dimensions + ";\nboundaryField\n{\n" + data.boundary_text + "}\n",
                                        "<" + data.name + " boundary conditions>");
-    VolField<T> f = build_vol_field<T>(data.name, text.get<DimensionSet>("dimensions"), unflatten(data.values),
+    VolField<T> f = build_vol_field<T>(data.name, text.get<DimensionSet>("dimensions"), unflatten<T>(data.values),
                                        text.sub("boundaryField"), mesh, bcs, opts);
     for (const PatchData& p : data.patches) {
         const label i = mesh.find_patch(p.name);
         FROUDE_REQUIRE(i >= 0, "stored patch " + p.name + " is not in the mesh");
-        f.boundary(static_cast<std::size_t>(i)).restore_values(unflatten(p.values));
+        f.boundary(static_cast<std::size_t>(i)).restore_values(unflatten<T>(p.values));
     }
     return f;
 }
@@ -169,14 +163,9 @@ FieldData to_field_data(const VolField<T>& f, int precision) {
     d.class_name = vol_field_class<T>();
     d.n_components = n_components_v<T>;
     d.dimensions = dimensions_text(f.dimensions());
-    auto flatten = [](std::span<const T> v) {
-        std::vector<double> out(v.size() * static_cast<std::size_t>(n_components_v<T>));
-        if (!out.empty()) std::memcpy(out.data(), v.data(), out.size() * sizeof(double));  // empty patches: no values
-        return out;
-    };
-    d.values = flatten(f.cells());
+    d.values = flatten<T>(f.cells());
     for (std::size_t p = 0; p < f.n_patches(); ++p) {
-        d.patches.push_back({f.boundary(p).patch().name, flatten(f.boundary(p).values())});
+        d.patches.push_back({f.boundary(p).patch().name, flatten<T>(f.boundary(p).values())});
         d.boundary_text += "    " + f.boundary(p).patch().name + "\n    {\n" + f.boundary(p).write(precision, false) + "    }\n";
     }
     return d;

@@ -5,8 +5,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 namespace froude {
 
@@ -138,6 +140,29 @@ constexpr scalar component(const T& v, int i) {
     } else {
         return v[i];
     }
+}
+
+/// Values of any value type appended to a flat array of their components (restart arrays, kept
+/// derivatives), and the whole span flattened; unflatten() is the inverse.
+template <class T>
+void append_flat(std::vector<scalar>& out, std::span<const T> v) {
+    for (const T& x : v)
+        for (int c = 0; c < n_components_v<T>; ++c) out.push_back(component(x, c));
+}
+template <class T>
+std::vector<scalar> flatten(std::span<const T> v) {
+    std::vector<scalar> out;
+    out.reserve(v.size() * static_cast<std::size_t>(n_components_v<T>));
+    append_flat(out, v);
+    return out;
+}
+template <class T>
+std::vector<T> unflatten(std::span<const scalar> v) {
+    constexpr auto nc = static_cast<std::size_t>(n_components_v<T>);
+    std::vector<T> out(v.size() / nc);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        for (std::size_t c = 0; c < nc; ++c) component(out[i], static_cast<int>(c)) = v[nc * i + c];
+    return out;
 }
 
 /// OpenFOAM's name of the value type, as it appears in `List<vector>` and field classes.

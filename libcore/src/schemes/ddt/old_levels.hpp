@@ -12,12 +12,8 @@ template <class T>
 std::vector<scalar> flat_old_level(const VolField<T>& f, int level) {
     level = std::min(level, f.n_old_times());
     std::vector<scalar> out;
-    auto append = [&](std::span<const T> values) {
-        for (const T& v : values)
-            for (int c = 0; c < n_components_v<T>; ++c) out.push_back(component(v, c));
-    };
-    append(level >= 1 ? f.old_time(level) : std::span<const T>(f.cells()));
-    for (std::size_t p = 0; p < f.n_patches(); ++p) append(level >= 1 ? f.old_boundary(level, p) : f.boundary(p).values());
+    append_flat(out, level >= 1 ? f.old_time(level) : std::span<const T>(f.cells()));
+    for (std::size_t p = 0; p < f.n_patches(); ++p) append_flat(out, level >= 1 ? f.old_boundary(level, p) : f.boundary(p).values());
     return out;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Helpers for exact restarts from froude/<time>.h5: fields and arrays of any value type flattened
-// to doubles and back, and a field's cell and patch values set from its stored FieldData.
+// Helpers for exact restarts from froude/<time>.h5: a field's cell and patch values set from its
+// stored FieldData (arrays of any value type flatten to doubles with types.hpp's flatten()).
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -13,24 +13,6 @@
 #include "froude/core/util/error.hpp"
 
 namespace froude {
-
-template <class T>
-std::vector<double> flatten(std::span<const T> v) {
-    constexpr auto nc = static_cast<std::size_t>(n_components_v<T>);
-    std::vector<double> out(v.size() * nc);
-    for (std::size_t i = 0; i < v.size(); ++i)
-        for (std::size_t c = 0; c < nc; ++c) out[nc * i + c] = component(v[i], static_cast<int>(c));
-    return out;
-}
-
-template <class T>
-std::vector<T> unflatten(const std::vector<double>& v) {
-    constexpr auto nc = static_cast<std::size_t>(n_components_v<T>);
-    std::vector<T> out(v.size() / nc);
-    for (std::size_t i = 0; i < out.size(); ++i)
-        for (std::size_t c = 0; c < nc; ++c) component(out[i], static_cast<int>(c)) = v[nc * i + c];
-    return out;
-}
 
 /// Cell values `cells` and each patch's values from `patch(p)` into f (sizes checked).
 template <class T>
