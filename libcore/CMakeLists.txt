@@ -1,9 +1,12 @@
 # froude::core — mesh, case I/O, fields, BCs and (later) the finite-volume machinery.
 file(GLOB_RECURSE FROUDE_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-# The one source that uses CGAL is compiled on its own: CGAL's target brings -frounding-math,
+# The sources that use CGAL are compiled on their own: CGAL's target brings -frounding-math,
 # which the numerics must not get.
-list(REMOVE_ITEM FROUDE_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/mesh/surface_side.cpp)
-add_library(froude_core_cgal OBJECT src/mesh/surface_side.cpp)
+set(FROUDE_CORE_CGAL_SOURCES src/mesh/surface_side.cpp src/mesh/triangle_distance.cpp)
+foreach(f ${FROUDE_CORE_CGAL_SOURCES})
+    list(REMOVE_ITEM FROUDE_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+endforeach()
+add_library(froude_core_cgal OBJECT ${FROUDE_CORE_CGAL_SOURCES})
 set_target_properties(froude_core_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(froude_core_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(froude_core_cgal PRIVATE cxx_std_20)

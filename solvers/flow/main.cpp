@@ -1,5 +1,6 @@
-// froude flow: laminar incompressible flow, transient (PISO as icoFoam, PIMPLE as pimpleFoam) or
-// steady (SIMPLE as simpleFoam), chosen by the dictionary present in system/fvSolution.
+// froude flow: incompressible flow, transient (PISO as icoFoam, PIMPLE as pimpleFoam) or steady
+// (SIMPLE as simpleFoam), chosen by the dictionary present in system/fvSolution; laminar or RAS
+// as constant/turbulenceProperties says.
 #include <chrono>
 #include <ctime>
 
@@ -11,11 +12,12 @@
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
+#include "froude/core/turbulence/wall_functions.hpp"
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
         auto run = froude::RunContext::from_command_line(
-            argc, argv, "flow", "Laminar incompressible flow (icoFoam, pimpleFoam and simpleFoam cases).",
+            argc, argv, "flow", "Incompressible flow, laminar or RAS (icoFoam, pimpleFoam and simpleFoam cases).",
             [](froude::CommandLine& cl) {
                 cl.flag("listSchemes", "print the fvSchemes keys the run used, at the end");
                 froude::add_parallel_option(cl);
@@ -32,13 +34,15 @@ int main(int argc, char** argv) {
         froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time, comm);
         froude::BcRegistries bcs;
         froude::register_bcs(bcs);
+        froude::register_turbulence_bcs(bcs);
         const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
         const bool steady = pimple.mode() == froude::CouplingMode::simple;
         log.line(pimple.banner());
         froude::IncompressibleFlow flow(cs, fv, pimple, bcs, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
-        froude::FunctionObjects functions(cs.dict("system/controlDict"), mesh, cs.root(), t0_name,
-                                          froude::FieldSet{{&flow.p()}, {&flow.U()}}, comm);
+        froude::FieldSet field_set{{&flow.p()}, {&flow.U()}};
+        for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);
+        froude::FunctionObjects functions(cs.dict("system/controlDict"), mesh, cs.root(), t0_name, field_set, comm);
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 
@@ -76,6 +80,7 @@ int main(int argc, char** argv) {
             while (outer.next(flow.step_residuals(), [&](const std::string& s) { log.line(s); })) {
                 flow.predict_momentum(outer.final());
                 for (int corr = 1; corr <= pimple.n_correctors(); ++corr) flow.correct_pressure(corr == pimple.n_correctors());
+                flow.correct_turbulence(outer.final());
             }
             // Divergence is caught before anything of this step is written.
             flow.check_finite();

@@ -44,11 +44,12 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
       p_(vol_field_from_file<scalar>("p", cs.dict(time_name + "/p"), fv.mesh(), bcs)),
       phi_("phi", fv.mesh(), DimensionSet{{0, 3, -1, 0, 0, 0, 0}}, std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_faces()))) {
     nu_ = read_nu(cs.dict("constant/transportProperties"));
-    if (cs.has_file("constant/turbulenceProperties")) {
-        // pimpleFoam/simpleFoam cases name their model here; this solver is laminar.
+    if (control.mode() == CouplingMode::piso && cs.has_file("constant/turbulenceProperties")) {
+        // icoFoam's PISO is laminar; turbulent transient runs use PIMPLE (pimpleFoam).
         const Dict& tp = cs.dict("constant/turbulenceProperties");
-        tp.get_choice("simulationType", {"laminar"});
-        if (const Dict* l = tp.sub_or_null("laminar")) l->mark_all_read();
+        const Entry& sim = tp.at("simulationType");
+        if (sim.get<std::string>() != "laminar") sim.fail("a turbulence model with PISO (icoFoam's algorithm)", "laminar, or a PIMPLE dictionary in system/fvSolution for pimpleFoam's algorithm");
+        tp.mark_all_read();
     }
     if (cs.has_file(time_name + "/phi")) {
         phi_ = read_surface_field("phi", cs.dict(time_name + "/phi"), fv.mesh());
@@ -57,6 +58,7 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
         auto flux = fvc::flux(fv_, U_, "flux(U)");
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
+    turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, control, bcs, U_, phi_, nu_, time_name, log});
     p_fixed_level_ = fv.comm().any(p_.has_fixed_level());
     // pRefCell numbers the whole mesh's cells: a processor mesh maps its own through cellProcAddressing.
     std::vector<label> global_cells;
@@ -69,9 +71,8 @@ void IncompressibleFlow::declare_inputs() {
     // Every scheme and solver entry the time loop uses, built once now: mistakes are reported
     // before the first step, and the unused-key check sees every key as read.
     const bool piso = control_.mode() == CouplingMode::piso;
-    auto UEqn = fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") -
-                fvm::laplacian(fv_, nu_, U_, piso ? "laplacian(nu,U)" : "laplacian(nuEff,U)");
-    if (!piso) fvc::div_dev2_transpose(fv_, nu_, U_, "grad(U)", "div((nuEff*dev2(T(grad(U)))))");
+    auto UEqn = fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") +
+                (piso ? -fvm::laplacian(fv_, nu_, U_, "laplacian(nu,U)") : turbulence_->div_dev_sigma(U_));
     const auto rAU = calculated_field<scalar>("(1|A(U))", fv_.mesh(), UEqn.A());
     auto pEqn = fvm::laplacian(fv_, rAU, p_, "laplacian((1|A(U)),p)");
     fvc::grad(fv_, p_, "grad(p)");
@@ -128,6 +129,13 @@ void IncompressibleFlow::start_step() {
     const int levels = std::max(1, fv_.ddt_scheme("ddt(U)").n_old_times());
     U_.store_old_time(levels);
     phi_.store_old_time(levels);
+    turbulence_->start_step();
+}
+
+void IncompressibleFlow::correct_turbulence(bool final_outer) {
+    if (!turbulence_->enabled() || !control_.turbulence_correction(final_outer)) return;
+    const bool final = control_.mode() == CouplingMode::pimple && final_outer;
+    turbulence_->correct([this](const std::vector<SolveReport>& r, const std::string& field) { record(r, field); }, final);
 }
 
 void IncompressibleFlow::predict_momentum(bool final_outer) {
@@ -136,15 +144,10 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
     U_.correct_boundary(bc_context());
     const bool piso = control_.mode() == CouplingMode::piso;
     UEqn_.clear();
-    UEqn_.push_back(fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") -
-                    fvm::laplacian(fv_, nu_, U_, piso ? "laplacian(nu,U)" : "laplacian(nuEff,U)"));
+    // pimpleFoam/simpleFoam: the model's stress, - laplacian(nuEff, U) - div(nuEff dev2(T(grad U))).
+    UEqn_.push_back(fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") +
+                    (piso ? -fvm::laplacian(fv_, nu_, U_, "laplacian(nu,U)") : turbulence_->div_dev_sigma(U_)));
     FvMatrix<Vec3>& UEqn = UEqn_.front();
-    if (!piso) {
-        // pimpleFoam/simpleFoam's Newtonian stress: - div(nu dev2(T(grad U))) as well.
-        auto d = fvc::div_dev2_transpose(fv_, nu_, U_, "grad(U)", "div((nuEff*dev2(T(grad(U)))))");
-        for (auto& v : d) v = -v;
-        UEqn.add_source(d);
-    }
     const bool final = control_.mode() == CouplingMode::pimple && final_outer;
     final_outer_ = final;
     // For p's relaxation: p at the start of the outer iteration (OpenFOAM's prevIter), cells and patches.
@@ -271,6 +274,7 @@ void IncompressibleFlow::check_finite() const {
         if (!std::isfinite(u[0]) || !std::isfinite(u[1]) || !std::isfinite(u[2])) fail("U", i);
         if (!std::isfinite(p_.cells()[i])) fail("p", i);
     }
+    turbulence_->check_finite();
 }
 
 void IncompressibleFlow::write(const Time& time, int precision, bool binary) const {
@@ -280,9 +284,11 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     write_file_atomic(dir / "U", write_vol_field(U_, name, precision, binary));
     write_file_atomic(dir / "p", write_vol_field(p_, name, precision, binary));
     write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
+    for (const VolField<scalar>* f : turbulence_->fields()) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
 
     // The same time at full precision for ParaView and for an exact restart.
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_, 17)}, {}};
+    for (const VolField<scalar>* f : turbulence_->fields()) d.fields.push_back(to_field_data(*f, 17));
     add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
     add_bc_states(d, U_);
     add_bc_states(d, p_);
@@ -311,6 +317,7 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     }
     restore_bc_states(d, U_);
     restore_bc_states(d, p_);
+    turbulence_->restore(d.fields);
     if (const NamedArray* U0 = d.find_restart("U_0")) {
         // Put the old level in place through the fields themselves: U := U^{n-1}, keep it as the
         // old time, then U := U^n again.

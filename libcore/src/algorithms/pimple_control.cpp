@@ -25,10 +25,12 @@ PimpleControl::PimpleControl(const Dict& fv_solution, const PolyMesh& mesh) : fv
     n_non_orth_ = d.get_or<label>("nNonOrthogonalCorrectors", 0);
     momentum_predictor_ = d.get_or<bool>("momentumPredictor", true);
     consistent_ = d.get_or<bool>("consistent", false);
+    if (mode_ == CouplingMode::pimple) turb_on_final_only_ = d.get_or<bool>("turbOnFinalIterOnly", true);
     if (const Dict* rc = d.sub_or_null("residualControl")) {
         if (mode_ == CouplingMode::pimple) {
-            for (const std::string& key : rc->keys()) {
-                const Entry& e = rc->at(key);
+            for (std::size_t i = 0; i < rc->size(); ++i) {
+                const Entry& e = rc->entry(i);
+                const std::string& key = e.key();
                 if (!e.is_dict()) e.fail("PIMPLE's residual control for '" + key + "' must be a dictionary", "{ tolerance <t>; relTol <r>; }");
                 e.dict().get<scalar>("tolerance");
                 e.dict().get<scalar>("relTol");
@@ -93,7 +95,10 @@ std::string PimpleControl::banner() const {
     if (mode_ == CouplingMode::simple) {
         if (!rc || rc->keys().empty()) return "SIMPLE: no convergence criteria found. Calculations will run for the steps of controlDict\n";
         s = "SIMPLE: convergence criteria\n";
-        for (const std::string& key : rc->keys()) s += "    field " + key + "\t tolerance " + format_scalar(rc->at(key).get<scalar>(), 6) + "\n";
+        // By position: a pattern key ("(k|epsilon)") is no name to look up.
+        for (std::size_t i = 0; i < rc->size(); ++i) {
+            s += "    field " + rc->entry(i).key() + "\t tolerance " + format_scalar(rc->entry(i).get<scalar>(), 6) + "\n";
+        }
         return s;
     }
     if (mode_ == CouplingMode::piso || n_outer_ == 1) return name_ + ": Operating solver in PISO mode\n";
@@ -101,9 +106,9 @@ std::string PimpleControl::banner() const {
         return name_ + ": no residual control data found. Calculations will employ " + std::to_string(n_outer_) + " corrector loops\n";
     }
     s = name_ + ": max iterations = " + std::to_string(n_outer_) + "\n";
-    for (const std::string& key : rc->keys()) {
-        const Dict& f = rc->at(key).dict();
-        s += "    field " + key + "\t: relTol " + format_scalar(f.get<scalar>("relTol"), 6) + ", tolerance " +
+    for (std::size_t i = 0; i < rc->size(); ++i) {
+        const Dict& f = rc->entry(i).dict();
+        s += "    field " + rc->entry(i).key() + "\t: relTol " + format_scalar(f.get<scalar>("relTol"), 6) + ", tolerance " +
              format_scalar(f.get<scalar>("tolerance"), 6) + "\n";
     }
     return s;

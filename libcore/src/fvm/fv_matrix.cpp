@@ -163,6 +163,46 @@ void FvMatrix<T>::set_reference(label cell, scalar value) {
 }
 
 template <class T>
+void FvMatrix<T>::set_values(std::span<const label> cells, std::span<const T> values) {
+    FROUDE_REQUIRE(cells.size() == values.size(), "set_values: one value per cell");
+    const PolyMesh& mesh = fv_->mesh();
+    const auto own = mesh.owner(), nei = mesh.neighbour();
+    const auto offsets = mesh.cell_face_offsets(), faces = mesh.cell_face_labels();
+    const auto upper = A_.pattern().face_upper(), lower = A_.pattern().face_lower();
+    auto a = A_.values();
+    const label n_int = mesh.n_internal_faces();
+    auto psi = psi_->cells();
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const label c = cells[k];
+        const auto ci = static_cast<std::size_t>(c);
+        const T& v = values[k];
+        psi[ci] = v;
+        source_[ci] = A_.diag(c) * v;
+        for (auto j = offsets[ci]; j < offsets[ci + 1]; ++j) {
+            const label f = faces[static_cast<std::size_t>(j)];
+            const auto fi = static_cast<std::size_t>(f);
+            if (f < n_int) {
+                // The other row's coefficient multiplying this cell moves to its source.
+                const bool owner_side = own[fi] == c;
+                const auto other = static_cast<std::size_t>(owner_side ? nei[fi] : own[fi]);
+                const auto pos_other = static_cast<std::size_t>(owner_side ? lower[fi] : upper[fi]);
+                source_[other] -= a[pos_other] * v;
+                a[static_cast<std::size_t>(upper[fi])] = 0;
+                a[static_cast<std::size_t>(lower[fi])] = 0;
+                continue;
+            }
+            for (std::size_t p = 0; p < internal_.size(); ++p) {
+                const Patch& patch = mesh.patches()[p];
+                if (f < patch.start || f >= patch.start + patch.size || internal_[p].empty()) continue;
+                const auto i = static_cast<std::size_t>(f - patch.start);
+                internal_[p][i] = T{};
+                boundary_[p][i] = T{};
+            }
+        }
+    }
+}
+
+template <class T>
 std::vector<SolveReport> FvMatrix<T>::solve(const SolverControls& controls, const BcContext& ctx) {
     const PolyMesh& mesh = fv_->mesh();
     const auto n = static_cast<std::size_t>(mesh.n_cells());
@@ -301,6 +341,14 @@ std::vector<T> FvMatrix<T>::H() const {
     }
     const auto V = mesh.cell_volumes();
     for (std::size_t i = 0; i < n; ++i) h[i] /= V[i];
+    // Components of directions not solved (2-D, 1-D) are zero, as OpenFOAM's H(): otherwise they
+    // evolve unchecked through H/A from one iteration to the next.
+    if constexpr (n_components_v<T> == 3) {
+        for (int c = 0; c < 3; ++c) {
+            if (fv_->solution_directions()[static_cast<std::size_t>(c)]) continue;
+            for (auto& x : h) component(x, c) = 0;
+        }
+    }
     return h;
 }
 

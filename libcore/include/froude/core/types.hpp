@@ -106,6 +106,28 @@ constexpr Tensor dev2(Tensor t) {
     return t;
 }
 
+/// OpenFOAM's dev: A - (1/3) tr(A) I.
+constexpr Tensor dev(Tensor t) {
+    const scalar d = trace(t) / 3.0;
+    t.c[0] -= d;
+    t.c[4] -= d;
+    t.c[8] -= d;
+    return t;
+}
+/// OpenFOAM's twoSymm: A + A^T.
+constexpr Tensor two_symm(const Tensor& t) { return t + transpose(t); }
+/// OpenFOAM's symm: (A + A^T) / 2.
+constexpr Tensor symm(const Tensor& t) { return 0.5 * (t + transpose(t)); }
+/// OpenFOAM's skew: (A - A^T) / 2.
+constexpr Tensor skew(const Tensor& t) { return 0.5 * (t - transpose(t)); }
+/// Double inner product A && B = sum_ij A_ij B_ij.
+constexpr scalar double_dot(const Tensor& a, const Tensor& b) {
+    scalar s = 0;
+    for (std::size_t i = 0; i < 9; ++i) s += a.c[i] * b.c[i];
+    return s;
+}
+constexpr scalar mag_sqr(const Tensor& t) { return double_dot(t, t); }
+
 /// The gradient's value type: grad of a scalar is a vector, of a vector a tensor (d_i u_j).
 template <class T> struct GradType;
 template <> struct GradType<double> { using type = Vec3; };

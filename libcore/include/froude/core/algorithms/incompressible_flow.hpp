@@ -7,7 +7,10 @@
 //     phiHbyA = S_f . (H/A)_f + (1/A)_f ddtCorr(U, phi),
 // the pressure equation  laplacian(1/A, p) = div(phiHbyA),  then
 //     phi = phiHbyA - pEqn.flux(),  U = H/A - (1/A) grad(p).
-// Owns U, p and phi; reads constant/transportProperties (nu). The solver main drives the loops.
+// Owns U, p and phi and the turbulence model (turbulence_model.hpp: laminar unless
+// constant/turbulenceProperties selects RAS; the stress term - laplacian(nuEff, U) -
+// div(nuEff dev2(T(grad U))) in PIMPLE and SIMPLE, - laplacian(nu, U) in icoFoam's PISO); reads
+// constant/transportProperties (nu). The solver main drives the loops.
 #include <map>
 #include <string>
 #include <vector>
@@ -18,6 +21,7 @@
 #include "froude/core/fvm/fv_matrix.hpp"
 #include "froude/core/io/case.hpp"
 #include "froude/core/output/log.hpp"
+#include "froude/core/turbulence/turbulence_model.hpp"
 
 namespace froude {
 
@@ -35,6 +39,9 @@ public:
     /// outer iteration solves with pFinal, as OpenFOAM v1912 does (not in SIMPLE); p is relaxed
     /// with the factor of the outer iteration (pFinal's on the final one).
     void correct_pressure(bool final_corrector);
+    /// Solves the turbulence model's equations after the pressure correctors of an outer iteration
+    /// (pimpleFoam: only the final one unless turbOnFinalIterOnly is off; simpleFoam: every one).
+    void correct_turbulence(bool final_outer);
     /// Initial residual of each field's first solve in the current step (U: largest component).
     std::map<std::string, scalar> initial_residuals() const;
     /// First and latest initial residual of each field in the current step (PIMPLE's residualControl).
@@ -54,6 +61,7 @@ public:
     VolField<scalar>& p() { return p_; }
     SurfaceField<scalar>& phi() { return phi_; }
     scalar nu() const { return nu_; }
+    TurbulenceModel& turbulence() { return *turbulence_; }
 
 private:
     SolverControls controls(const std::string& field, bool final) const;
@@ -78,6 +86,7 @@ private:
     std::vector<std::vector<scalar>> p_prev_iter_boundary_;
     bool final_outer_ = false;
     std::vector<FvMatrix<Vec3>> UEqn_;  ///< the current momentum matrix (0 or 1 element)
+    std::unique_ptr<TurbulenceModel> turbulence_;
 };
 
 }  // namespace froude

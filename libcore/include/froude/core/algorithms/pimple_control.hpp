@@ -51,6 +51,12 @@ public:
     /// PIMPLE's residualControl dictionary (outer-corrector convergence), or null.
     const Dict* outer_residual_control() const;
 
+    /// PIMPLE's turbOnFinalIterOnly (default yes): the turbulence model is solved in the final
+    /// outer iteration only; otherwise in every one. SIMPLE solves it every iteration.
+    bool turbulence_correction(bool final_outer) const {
+        return mode_ != CouplingMode::pimple || final_outer || !turb_on_final_only_;
+    }
+
     /// Equation / field relaxation factor for `field` (nullopt: not relaxed).
     std::optional<scalar> equation_relaxation(const std::string& field, bool final) const;
     std::optional<scalar> field_relaxation(const std::string& field, bool final) const;
@@ -63,7 +69,7 @@ private:
     std::string name_;
     const Dict* dict_ = nullptr;
     int n_outer_ = 1, n_corr_ = 1, n_non_orth_ = 0;
-    bool momentum_predictor_ = true, consistent_ = false;
+    bool momentum_predictor_ = true, consistent_ = false, turb_on_final_only_ = true;
 };
 
 /// Per field, the initial residual of its first solve in the current time step and of its latest

@@ -52,6 +52,11 @@ public:
     void relax(scalar alpha);
     /// Fixes psi in `cell` to `value` when the field's level is otherwise unset (scalar only).
     void set_reference(label cell, scalar value);
+    /// Fixes psi in each of `cells` to its value in `values` (OpenFOAM's setValues; the near-wall
+    /// cells of epsilon and omega wall functions): psi is set, the row reduces to its diagonal, and
+    /// the coupling of neighbouring rows to the cell moves to their sources. Scalar, serial faces
+    /// only (a coupled patch face of such a cell loses its coefficients, as in OpenFOAM).
+    void set_values(std::span<const label> cells, std::span<const T> values);
 
     /// Solves component by component (directions not solved in 2-D skipped); psi is updated and its
     /// boundary re-evaluated. One report per solved component.

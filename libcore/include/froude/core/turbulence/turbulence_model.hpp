@@ -1,0 +1,88 @@
+#pragma once
+// Turbulence models for incompressible solvers, selected as OpenFOAM selects them from
+// constant/turbulenceProperties:
+//     simulationType  laminar | RAS;
+//     RAS { RASModel kEpsilon; turbulence on; printCoeffs on; kEpsilonCoeffs { Cmu 0.09; } }
+// A model gives the momentum equation its stress term (OpenFOAM's divDevSigma)
+//     - laplacian(nuEff, U) - div(nuEff dev2(T(grad U))),   nuEff = nu + nut,
+// and after each pressure correction solves its own transport equations (correct()). The fields
+// it owns (k, epsilon, omega, nut) are read from the start time and written with the solver's.
+// Registered models: laminar, kEpsilon, kOmegaSST (registry below); an unknown name lists them.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "froude/core/algorithms/pimple_control.hpp"
+#include "froude/core/bc/register_bcs.hpp"
+#include "froude/core/fvm/fv_matrix.hpp"
+#include "froude/core/io/case.hpp"
+#include "froude/core/output/field_data.hpp"
+#include "froude/core/output/log.hpp"
+#include "froude/core/util/registry.hpp"
+
+namespace froude {
+
+/// What a model is built from. All references must outlive the model.
+struct TurbulenceContext {
+    Case& cs;
+    const FvContext& fv;
+    const PimpleControl& control;  ///< relaxation factors
+    const BcRegistries& bcs;
+    const VolField<Vec3>& U;
+    const SurfaceField<scalar>& phi;
+    scalar nu;                     ///< kinematic viscosity of the fluid
+    std::string time_name;         ///< where the fields are read
+    Log& log;
+};
+
+/// Records one solve of a field (its reports) in the solver's residual history and log.
+using SolveRecorder = std::function<void(const std::vector<SolveReport>&, const std::string&)>;
+
+class TurbulenceModel {
+public:
+    explicit TurbulenceModel(const TurbulenceContext& ctx) : ctx_(ctx) {}
+    virtual ~TurbulenceModel() = default;
+    TurbulenceModel(const TurbulenceModel&) = delete;
+    TurbulenceModel& operator=(const TurbulenceModel&) = delete;
+
+    /// The model's name as selected (laminar, kEpsilon, kOmegaSST).
+    virtual std::string type() const = 0;
+    /// The momentum equation's stress term for U (see above).
+    virtual FvMatrix<Vec3> div_dev_sigma(VolField<Vec3>& U) const = 0;
+    /// Keeps the old-time levels the ddt schemes of the model's fields need (start of a time step).
+    virtual void start_step() {}
+    /// Solves the model's equations with the current U and phi, then updates nut; `final`: PIMPLE's
+    /// final outer iteration (the Final solver controls and relaxation factors).
+    virtual void correct(const SolveRecorder& record, bool final) {
+        (void)record;
+        (void)final;
+    }
+    /// The fields the model owns, to write, probe and restart (empty for laminar).
+    virtual std::vector<VolField<scalar>*> fields() { return {}; }
+    /// Per wall patch with a nut wall function: y+ of each face (patch index, values).
+    virtual std::vector<std::pair<std::size_t, std::vector<scalar>>> y_plus() const { return {}; }
+    /// `turbulence off`: correct() is not to be called; the fields keep their values.
+    void disable() { enabled_ = false; }
+    bool enabled() const { return enabled_; }
+    /// Takes back fields written by an earlier run (restart).
+    void restore(const std::vector<FieldData>& fields);
+    /// Throws NumericalError if a field is not finite.
+    void check_finite();
+
+protected:
+    TurbulenceContext ctx_;
+    bool enabled_ = true;
+};
+
+/// Factory arguments: the context and the RAS (or laminar) dictionary.
+using TurbulenceRegistry = Registry<TurbulenceModel, const TurbulenceContext&, const Dict&>;
+
+/// laminar, kEpsilon, kOmegaSST.
+void register_turbulence_models(TurbulenceRegistry& r);
+
+/// The model constant/turbulenceProperties selects (laminar if the case has no such file),
+/// logging the selection as OpenFOAM does.
+std::unique_ptr<TurbulenceModel> make_turbulence_model(const TurbulenceContext& ctx);
+
+}  // namespace froude
