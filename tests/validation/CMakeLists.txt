@@ -129,8 +129,11 @@ add_test(NAME validation_hydrostatic_tank
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hydrostaticTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/hydrostaticTank)
 set_tests_properties(validation_hydrostatic_tank PROPERTIES LABELS "validation" TIMEOUT 300)
 
-# pitzDaily (OpenFOAM's simpleFoam tutorial, unmodified: kEpsilon, wall functions, SIMPLEC) against
-# simpleFoam v1912: U, k and the reattachment length within 2 % (about 10 s, so in CI in full).
-add_test(NAME validation_pitzDaily_simpleFoam
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pitzDaily/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/pitzDaily)
-set_tests_properties(validation_pitzDaily_simpleFoam PROPERTIES LABELS "validation" TIMEOUT 600)
+# pitzDaily (OpenFOAM's simpleFoam tutorial, unmodified: wall functions, SIMPLEC) with kEpsilon and
+# with kOmegaSST against simpleFoam v1912: U, k and the reattachment length within 2 % (about 10 s
+# each, so in CI in full).
+foreach(model kEpsilon kOmegaSST)
+    add_test(NAME validation_pitzDaily_${model}_simpleFoam
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pitzDaily/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/pitzDaily-${model} ${model})
+    set_tests_properties(validation_pitzDaily_${model}_simpleFoam PROPERTIES LABELS "validation" TIMEOUT 600)
+endforeach()
