@@ -12,6 +12,7 @@
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
+#include "froude/core/turbulence/wall_function_objects.hpp"
 #include "froude/core/turbulence/wall_functions.hpp"
 
 int main(int argc, char** argv) {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
         froude::FieldSet field_set{{&flow.p()}, {&flow.U()}};
         for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);
         froude::FunctionObjects functions(cs.dict("system/controlDict"), mesh, cs.root(), t0_name, field_set, comm);
+        froude::add_wall_function_objects(functions, cs.dict("system/controlDict"), flow.turbulence(), cs.root(), t0_name);
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 
@@ -89,9 +91,14 @@ int main(int argc, char** argv) {
                 log.line("Stop requested (signal): writing time " + time.name());
                 time.request_write_and_stop();
             }
+            // Converged SIMPLE writes and ends (OpenFOAM's writeAndEnd): the function objects see a write time.
             const bool converged = steady && pimple.residuals_converged(flow.initial_residuals());
+            if (converged) time.request_write_and_stop();
             functions.execute(time, log);
-            if (time.is_write_time() || converged) flow.write(time, control.write_precision, control.write_binary);
+            if (time.is_write_time()) {
+                flow.write(time, control.write_precision, control.write_binary);
+                functions.write_fields(cs.time_root() / time.name(), time.name(), control.write_precision, control.write_binary);
+            }
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
             log.line("ExecutionTime = " + froude::format_scalar(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6) +
                      " s  ClockTime = " + std::to_string(std::lround(wall)) + " s\n");

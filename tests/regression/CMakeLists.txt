@@ -57,3 +57,9 @@ set_tests_properties(flow_divergence_stops PROPERTIES LABELS "regression" TIMEOU
 add_test(NAME vof_restart_and_signals
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_vof.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart-vof)
 set_tests_properties(vof_restart_and_signals PROPERTIES LABELS "regression" TIMEOUT 600)
+
+# Bad turbulence input (unknown model, missing field file, negative coefficient, wall function off a
+# wall): clear errors naming the file and key, before the first step.
+add_test(NAME flow_turbulence_input_errors
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/turbulence_errors.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/turbulence-errors)
+set_tests_properties(flow_turbulence_input_errors PROPERTIES LABELS "regression" TIMEOUT 300)

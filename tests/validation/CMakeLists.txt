@@ -137,3 +137,12 @@ foreach(model kEpsilon kOmegaSST)
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pitzDaily/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/pitzDaily-${model} ${model})
     set_tests_properties(validation_pitzDaily_${model}_simpleFoam PROPERTIES LABELS "validation" TIMEOUT 600)
 endforeach()
+
+# Zero-pressure-gradient flat plate (tutorials/flatPlate, kOmegaSST, Re_L = 1e7) on a
+# sublayer-resolving and on a wall-function mesh: local skin friction within 5 % of Schoenherr's
+# line for Re_x in [1e6, 1e7] (about 90 s and 20 s).
+foreach(variant lowRe wallFunction)
+    add_test(NAME validation_flatPlate_${variant}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flatPlate/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/flatPlate-${variant} ${variant})
+    set_tests_properties(validation_flatPlate_${variant} PROPERTIES LABELS "validation" TIMEOUT 900)
+endforeach()

@@ -34,16 +34,6 @@ scalar magnitude(scalar v) { return v; }
 scalar magnitude(const Vec3& v) { return mag(v); }
 
 /// writeControl timeStep / writeInterval N (OpenFOAM's defaults: every step).
-struct WriteEvery {
-    long interval = 1;
-    explicit WriteEvery(const Dict& d) {
-        d.get_choice_or("writeControl", {"timeStep"}, "timeStep");
-        interval = d.get_or<label>("writeInterval", 1);
-        if (interval < 1) d.at("writeInterval").fail("writeInterval must be at least 1", "an integer >= 1");
-    }
-    bool due(const Time& t) const { return t.index() % interval == 0; }
-};
-
 /// The fields named in `fields (p U)`, in that order, each found in the solver's set (InputError
 /// otherwise); `visit(fn)` calls fn with each field (scalar or vector).
 struct Selected {
@@ -253,6 +243,17 @@ FunctionObjects::FunctionObjects(const Dict& control_dict, const PolyMesh& mesh,
 
 void FunctionObjects::execute(const Time& time, Log& log) {
     for (auto& f : objects_) f->execute(time, log);
+}
+
+void FunctionObjects::write_fields(const std::filesystem::path& dir, const std::string& time_name, int precision, bool binary) {
+    for (auto& f : objects_) f->write_fields(dir, time_name, precision, binary);
+}
+
+WriteEvery::WriteEvery(const Dict& d) {
+    const std::string control = d.get_choice_or("writeControl", {"timeStep", "writeTime", "outputTime"}, "timeStep");
+    at_write_times = control != "timeStep";
+    interval = d.get_or<label>("writeInterval", 1);
+    if (interval < 1) d.at("writeInterval").fail("writeInterval must be at least 1", "an integer >= 1");
 }
 
 }  // namespace froude

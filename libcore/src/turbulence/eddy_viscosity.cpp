@@ -36,7 +36,6 @@ EddyViscosityModel::EddyViscosityModel(const TurbulenceContext& ctx, const Dict&
     for (auto [key, member] : {std::pair{"kMin", &k_min_}, {"epsilonMin", &epsilon_min_}, {"omegaMin", &omega_min_}}) {
         if (const Entry* e = ras.find(key)) *member = read_dimensioned_scalar(*e);
     }
-    y_wall_all_ = near_wall_distance(ctx.fv.mesh());
 }
 
 VolField<scalar> EddyViscosityModel::read_field(const std::string& name, const char* dims, const char* example_value) const {
@@ -122,7 +121,7 @@ NearWallInputs EddyViscosityModel::near_wall(std::size_t p, std::span<const scal
         mag_U_p[i] = mag(ctx_.U.cells()[static_cast<std::size_t>(own[static_cast<std::size_t>(patch.start) + i])] - Uw[i]);
     }
     NearWallInputs in;
-    in.y = std::span<const scalar>(y_wall_all_).subspan(static_cast<std::size_t>(patch.start - mesh.n_internal_faces()), static_cast<std::size_t>(patch.size));
+    in.y = patch_y(p);
     in.nu = ctx_.nu;
     in.nut_w = nut_.boundary(p).values();
     in.mag_grad_U = mag_grad_U;
@@ -138,19 +137,21 @@ void EddyViscosityModel::update_wall_nut(std::span<const scalar> k) {
     }
 }
 
-std::vector<std::pair<std::size_t, std::vector<scalar>>> EddyViscosityModel::y_plus() const {
-    std::vector<std::pair<std::size_t, std::vector<scalar>>> out;
-    std::vector<scalar> g, u;
+std::vector<scalar> EddyViscosityModel::nu_eff_patch(std::size_t p) const {
+    const auto v = nu_eff_.boundary(p).values();
+    if (v.size() == static_cast<std::size_t>(ctx_.fv.mesh().patches()[p].size)) return {v.begin(), v.end()};
+    return TurbulenceModel::nu_eff_patch(p);
+}
+
+std::vector<scalar> EddyViscosityModel::y_plus(std::size_t p) const {
+    const auto* wf = dynamic_cast<const NutWallFunction*>(&nut_.boundary(p));
+    if (!wf) return TurbulenceModel::y_plus(p);
     const VolField<scalar>* k = nullptr;
     for (const auto* f : lookup_) {
         if (f->name() == "k") k = f;
     }
-    for (std::size_t p = 0; p < nut_.n_patches(); ++p) {
-        if (const auto* wf = dynamic_cast<const NutWallFunction*>(&nut_.boundary(p))) {
-            out.emplace_back(p, wf->y_plus(near_wall(p, k ? k->cells() : std::span<const scalar>{}, g, u)));
-        }
-    }
-    return out;
+    std::vector<scalar> g, u;
+    return wf->y_plus(near_wall(p, k ? k->cells() : std::span<const scalar>{}, g, u));
 }
 
 std::pair<std::vector<label>, std::vector<scalar>> EddyViscosityModel::apply_cell_wall_functions(VolField<scalar>& field, std::span<const scalar> k,

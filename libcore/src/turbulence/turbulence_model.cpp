@@ -8,6 +8,7 @@
 #include "froude/core/output/restart_data.hpp"
 #include "froude/core/turbulence/k_epsilon.hpp"
 #include "froude/core/turbulence/k_omega_sst.hpp"
+#include "froude/core/turbulence/wall_distance.hpp"
 
 namespace froude {
 
@@ -78,6 +79,45 @@ std::unique_ptr<TurbulenceModel> make_turbulence_model(const TurbulenceContext& 
         m->disable();
     }
     return m;
+}
+
+TurbulenceModel::TurbulenceModel(const TurbulenceContext& ctx) : ctx_(ctx), y_wall_all_(near_wall_distance(ctx.fv.mesh())) {}
+
+std::span<const scalar> TurbulenceModel::patch_y(std::size_t p) const {
+    const PolyMesh& mesh = ctx_.fv.mesh();
+    const Patch& patch = mesh.patches()[p];
+    return std::span<const scalar>(y_wall_all_).subspan(static_cast<std::size_t>(patch.start - mesh.n_internal_faces()),
+                                                        static_cast<std::size_t>(patch.size));
+}
+
+std::vector<scalar> TurbulenceModel::nu_eff_patch(std::size_t p) const {
+    return std::vector<scalar>(static_cast<std::size_t>(ctx_.fv.mesh().patches()[p].size), ctx_.nu);
+}
+
+std::vector<scalar> TurbulenceModel::y_plus(std::size_t p) const {
+    const auto y = patch_y(p);
+    const auto nu_eff = nu_eff_patch(p);
+    const auto sn = ctx_.U.boundary(p).sn_grad(ctx_.U.cells());
+    std::vector<scalar> yp(sn.size());
+    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] = y[i] * std::sqrt(nu_eff[i] * mag(sn[i])) / ctx_.nu;
+    return yp;
+}
+
+std::vector<Vec3> TurbulenceModel::wall_shear_stress(std::size_t p, std::span<const Tensor> gradU) const {
+    const PolyMesh& mesh = ctx_.fv.mesh();
+    const Patch& patch = mesh.patches()[p];
+    const auto nu_eff = nu_eff_patch(p);
+    const auto sn = ctx_.U.boundary(p).sn_grad(ctx_.U.cells());
+    const auto own = mesh.owner();
+    std::vector<Vec3> tau(sn.size());
+    for (std::size_t i = 0; i < tau.size(); ++i) {
+        const std::size_t f = static_cast<std::size_t>(patch.start) + i;
+        const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
+        const Tensor& gP = gradU[static_cast<std::size_t>(own[f])];
+        const Tensor g = gP + outer(n, sn[i] - dot(n, gP));
+        tau[i] = nu_eff[i] * dot(n, dev(two_symm(g)));
+    }
+    return tau;
 }
 
 void TurbulenceModel::restore(const std::vector<FieldData>& data) {

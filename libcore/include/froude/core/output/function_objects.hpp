@@ -6,8 +6,9 @@
 //   fieldMinMax  min and max of `fields` over cells and boundary faces (values of scalars,
 //                magnitudes of vectors; `mode component` not yet) with their locations,
 //                postProcessing/<name>/<startTime>/fieldMinMax.dat, and two log lines per field
-// `writeControl timeStep` with `writeInterval N` (default every step). Other types are listed once
-// by RunControl as unsupported. In a parallel run rank 0 writes what all ranks hold; fieldMinMax's
+// `writeControl timeStep` with `writeInterval N` (default every step), or `writeTime` (with the
+// solver's writes). The turbulence layer adds yPlus and wallShearStress
+// (turbulence/wall_function_objects.hpp). Other types are listed once by RunControl as unsupported. In a parallel run rank 0 writes what all ranks hold; fieldMinMax's
 // log lines name the processor (and give its own cell number), as OpenFOAM's.
 #include <filesystem>
 #include <fstream>
@@ -28,11 +29,23 @@ struct FieldSet {
     std::vector<const VolField<Vec3>*> vectors;
 };
 
+/// A function object's writeControl / writeInterval.
+struct WriteEvery {
+    long interval = 1;
+    bool at_write_times = false;  ///< writeControl writeTime (or outputTime)
+    explicit WriteEvery(const Dict& d);
+    bool due(const Time& t) const { return at_write_times ? t.is_write_time() : t.index() % interval == 0; }
+};
+
 class FunctionObject {
 public:
     virtual ~FunctionObject() = default;
     /// Called after every time step; the object decides from its write controls whether to write.
     virtual void execute(const Time& time, Log& log) = 0;
+    /// Called when the solver writes a time directory (`dir`): objects that make fields write them.
+    virtual void write_fields(const std::filesystem::path& dir, const std::string& time_name, int precision, bool binary) {
+        (void)dir, (void)time_name, (void)precision, (void)binary;
+    }
 };
 
 class FunctionObjects {
@@ -43,6 +56,10 @@ public:
     FunctionObjects(const Dict& control_dict, const PolyMesh& mesh, const std::filesystem::path& case_root,
                     const std::string& start_time, const FieldSet& fields, const Communicator& comm = Communicator::self());
     void execute(const Time& time, Log& log);
+    /// The fields the objects make, into the time directory the solver writes.
+    void write_fields(const std::filesystem::path& dir, const std::string& time_name, int precision, bool binary);
+    /// Adds an object built elsewhere (a layer above this one: turbulence's yPlus).
+    void add(std::unique_ptr<FunctionObject> f) { objects_.push_back(std::move(f)); }
     std::size_t size() const { return objects_.size(); }
 
 private:

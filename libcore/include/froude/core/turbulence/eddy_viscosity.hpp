@@ -15,7 +15,8 @@ namespace froude {
 class EddyViscosityModel : public TurbulenceModel {
 public:
     FvMatrix<Vec3> div_dev_sigma(VolField<Vec3>& U) const override;
-    std::vector<std::pair<std::size_t, std::vector<scalar>>> y_plus() const override;
+    std::vector<scalar> nu_eff_patch(std::size_t p) const override;
+    std::vector<scalar> y_plus(std::size_t p) const override;
     const VolField<scalar>& nut() const { return nut_; }
 
 protected:
@@ -58,7 +59,6 @@ protected:
     std::vector<std::pair<std::string, std::string>> printed_;  ///< coefficients in order, as text
     VolField<scalar> nut_;
     VolField<scalar> nu_eff_;
-    std::vector<scalar> y_wall_all_;  ///< n . (C_f - C_P) on every boundary face (index f - n_internal)
     std::vector<const VolField<scalar>*> lookup_;  ///< fields the conditions may ask for by name
     bool final_ = false;  ///< the current correct() solves with the Final controls and relaxation
     scalar k_min_ = 1e-15, omega_min_ = 1e-15, epsilon_min_ = 1e-15;  ///< RASModel's kMin, ... (OpenFOAM's SMALL)

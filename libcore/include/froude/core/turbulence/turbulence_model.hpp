@@ -41,7 +41,7 @@ using SolveRecorder = std::function<void(const std::vector<SolveReport>&, const 
 
 class TurbulenceModel {
 public:
-    explicit TurbulenceModel(const TurbulenceContext& ctx) : ctx_(ctx) {}
+    explicit TurbulenceModel(const TurbulenceContext& ctx);
     virtual ~TurbulenceModel() = default;
     TurbulenceModel(const TurbulenceModel&) = delete;
     TurbulenceModel& operator=(const TurbulenceModel&) = delete;
@@ -60,8 +60,16 @@ public:
     }
     /// The fields the model owns, to write, probe and restart (empty for laminar).
     virtual std::vector<VolField<scalar>*> fields() { return {}; }
-    /// Per wall patch with a nut wall function: y+ of each face (patch index, values).
-    virtual std::vector<std::pair<std::size_t, std::vector<scalar>>> y_plus() const { return {}; }
+    /// nuEff = nu + nut on the faces of patch p.
+    virtual std::vector<scalar> nu_eff_patch(std::size_t p) const;
+    /// y+ on the faces of wall patch p: its nut wall function's, else y sqrt(nuEff |dU/dn|) / nu
+    /// (y the wall cell's distance, as OpenFOAM's yPlus function object).
+    virtual std::vector<scalar> y_plus(std::size_t p) const;
+    /// The wall shear stress on the faces of patch p, kinematic (m^2/s^2), as OpenFOAM's
+    /// wallShearStress: -n . R with R = -nuEff dev(twoSymm(grad U)) and grad U on the face
+    /// corrected to the condition's normal gradient; `gradU` the cell gradient (grad(U)).
+    std::vector<Vec3> wall_shear_stress(std::size_t p, std::span<const Tensor> gradU) const;
+    const TurbulenceContext& context() const { return ctx_; }
     /// `turbulence off`: correct() is not to be called; the fields keep their values.
     void disable() { enabled_ = false; }
     bool enabled() const { return enabled_; }
@@ -71,8 +79,11 @@ public:
     void check_finite();
 
 protected:
+    /// The wall distance wall functions use on patch p's faces (near_wall_distance()).
+    std::span<const scalar> patch_y(std::size_t p) const;
     TurbulenceContext ctx_;
     bool enabled_ = true;
+    std::vector<scalar> y_wall_all_;  ///< per boundary face (index f - n_internal_faces)
 };
 
 /// Factory arguments: the context and the RAS (or laminar) dictionary.
