@@ -74,6 +74,8 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
       gh_(calculated_field<scalar>("gh", fv.mesh(), std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_cells())))),
       p_(calculated_field<scalar>("p", fv.mesh(), std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_cells())),
                                   DimensionSet{{1, -1, -2, 0, 0, 0, 0}})),
+      nu_(calculated_field<scalar>("nu", fv.mesh(), std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_cells())),
+                                   DimensionSet{{0, 2, -1, 0, 0, 0, 0}})),
       alpha_eqn_(fv, cs.dict("system/fvSolution").sub("solvers"), mixture_, log),
       interface_(fv, mixture_.sigma(), alpha_eqn_.controls().c_alpha) {
     const PolyMesh& mesh = fv.mesh();
@@ -84,12 +86,9 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
         auto flux = fvc::flux(fv_, U_, "flux(U)");
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
-    if (cs.has_file("constant/turbulenceProperties")) {
-        const Dict& tp = cs.dict("constant/turbulenceProperties");
-        tp.get_choice("simulationType", {"laminar"});
-        if (const Dict* l = tp.sub_or_null("laminar")) l->mark_all_read();
-    }
     keep_viscosity_alpha();
+    auto relaxation = [&control](const std::string& field, bool final) { return control.equation_relaxation(field, final); };
+    turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, relaxation, bcs, U_, phi_, mixture_.nu(1.0), time_name, log, &nu_});
     interface_.correct(alpha1_);
     update_rho();
     // rhoPhi before the first alpha solve: interpolate(rho) phi.
@@ -213,6 +212,16 @@ void TwoPhaseFlow::start_step() {
     phi_.store_old_time(1);
     alpha1_.store_old_time(1);
     rho_.store_old_time(1);
+    turbulence_->start_step();
+}
+
+void TwoPhaseFlow::correct_turbulence(bool final_outer) {
+    if (!turbulence_->enabled() || !control_.turbulence_correction(final_outer)) return;
+    turbulence_->correct(
+        [this](const std::vector<SolveReport>& reports, const std::string&) {
+            for (const auto& r : reports) log_.solve(r);
+        },
+        final_outer);
 }
 
 void TwoPhaseFlow::solve_alpha(Time& time, bool final_outer) {
@@ -255,6 +264,8 @@ void TwoPhaseFlow::keep_viscosity_alpha() {
         const auto b = alpha1_.boundary(p).values();
         viscosity_alpha_b_[p].assign(b.begin(), b.end());
     }
+    for (std::size_t i = 0; i < nu_.cells().size(); ++i) nu_.cells()[i] = mixture_.nu(alpha1_.cells()[i]);
+    set_boundary(nu_, [&](std::size_t p, std::size_t i, std::size_t) { return mixture_.nu(viscosity_alpha_b_[p][i]); });
 }
 
 void TwoPhaseFlow::update_face_forces() {
@@ -267,10 +278,17 @@ void TwoPhaseFlow::update_face_forces() {
 void TwoPhaseFlow::predict_momentum(bool final_outer) {
     U_.correct_boundary(bc_context());
     const PolyMesh& mesh = fv_.mesh();
+    // rho nuEff = mu + rho nut (interFoam's divDevRhoReff).
+    const VolField<scalar>* nut = turbulence_->nut();
     std::vector<scalar> mu_cells(alpha1_.cells().size());
-    for (std::size_t i = 0; i < mu_cells.size(); ++i) mu_cells[i] = mixture_.rho_nu(alpha1_.cells()[i]);
+    for (std::size_t i = 0; i < mu_cells.size(); ++i) {
+        mu_cells[i] = mixture_.rho_nu(alpha1_.cells()[i]) + (nut ? rho_.cells()[i] * nut->cells()[i] : 0.0);
+    }
     auto mu = calculated_field<scalar>("(rho*nuEff)", mesh, std::move(mu_cells));
-    set_boundary(mu, [&](std::size_t p, std::size_t i, std::size_t) { return mixture_.rho_nu(viscosity_alpha_b_[p][i]); });
+    set_boundary(mu, [&](std::size_t p, std::size_t i, std::size_t) {
+        const scalar turbulent = nut && nut->boundary(p).size() == rho_.boundary(p).size() ? rho_.boundary(p).values()[i] * nut->boundary(p).values()[i] : 0.0;
+        return mixture_.rho_nu(viscosity_alpha_b_[p][i]) + turbulent;
+    });
     UEqn_.clear();
     UEqn_.push_back(fvm::ddt(fv_, rho_, U_, "ddt(rho,U)") + fvm::div(fv_, rho_phi_, U_, "div(rhoPhi,U)") -
                     fvm::laplacian(fv_, mu, U_, "laplacian((rho*nuEff),U)"));
@@ -385,6 +403,7 @@ void TwoPhaseFlow::check_finite() const {
         if (!std::isfinite(p_rgh_.cells()[i])) fail("p_rgh", i);
         if (!std::isfinite(alpha1_.cells()[i])) fail(alpha1_.name(), i);
     }
+    turbulence_->check_finite();
 }
 
 void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
@@ -396,7 +415,9 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     write_file_atomic(dir / "p", write_vol_field(p_, name, precision, binary));
     write_file_atomic(dir / alpha1_.name(), write_vol_field(alpha1_, name, precision, binary));
     write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
+    for (const VolField<scalar>* f : turbulence_->fields()) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_rgh_, 17), to_field_data(p_, 17), to_field_data(alpha1_, 17)}, {}};
+    for (const VolField<scalar>* f : turbulence_->fields()) d.fields.push_back(to_field_data(*f, 17));
     add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
     add_bc_states(d, U_);
     add_bc_states(d, p_rgh_);
@@ -416,6 +437,7 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
         if (f.name == "p_rgh") assign_values(p_rgh_, f);
         if (f.name == alpha1_.name()) assign_values(alpha1_, f);
     }
+    turbulence_->restore(restart->fields);
     alpha_eqn_.set_continuing(true);
     for (VolField<scalar>* f : {&p_rgh_, &alpha1_}) restore_bc_states(*restart, *f);
     restore_bc_states(*restart, U_);

@@ -12,7 +12,7 @@
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
-#include "froude/core/turbulence/wall_function_objects.hpp"
+#include "froude/core/output/wall_function_objects.hpp"
 #include "froude/core/turbulence/wall_functions.hpp"
 
 int main(int argc, char** argv) {

@@ -1,5 +1,5 @@
 // froude vof: two incompressible immiscible phases with a sharp interface (OpenFOAM's interFoam
-// cases, laminar): phase fraction by MULES, p_rgh, PIMPLE, time step from maxCo and maxAlphaCo.
+// cases, laminar or RAS): phase fraction by MULES, p_rgh, PIMPLE, time step from maxCo and maxAlphaCo.
 #include <chrono>
 #include <ctime>
 
@@ -7,6 +7,8 @@
 #include "froude/core/io/run_control.hpp"
 #include "froude/core/io/time.hpp"
 #include "froude/core/io/writer.hpp"
+#include "froude/core/output/wall_function_objects.hpp"
+#include "froude/core/turbulence/wall_functions.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
         froude::BcRegistries bcs;
         froude::register_bcs(bcs);
         froude::register_vof_bcs(bcs);
+        froude::register_turbulence_bcs(bcs);
         const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
         if (pimple.mode() != froude::CouplingMode::pimple) {
             cs.dict("system/fvSolution").at(pimple.dict_name()).fail("the two-phase solver runs PIMPLE", "a PIMPLE dictionary");
@@ -39,8 +42,10 @@ int main(int argc, char** argv) {
         log.line(pimple.banner());
         froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
-        froude::FunctionObjects functions(control_dict, mesh, cs.root(), t0_name,
-                                          froude::FieldSet{{&flow.p_rgh(), &flow.p(), &flow.alpha()}, {&flow.U()}}, comm);
+        froude::FieldSet field_set{{&flow.p_rgh(), &flow.p(), &flow.alpha()}, {&flow.U()}};
+        for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);
+        froude::FunctionObjects functions(control_dict, mesh, cs.root(), t0_name, field_set, comm);
+        froude::add_wall_function_objects(functions, control_dict, flow.turbulence(), cs.root(), t0_name);
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 
@@ -77,6 +82,7 @@ int main(int argc, char** argv) {
                 flow.solve_alpha(time, outer.final());
                 flow.predict_momentum(outer.final());
                 for (int corr = 1; corr <= pimple.n_correctors(); ++corr) flow.correct_pressure(corr == pimple.n_correctors());
+                flow.correct_turbulence(outer.final());
             }
             flow.check_finite();
             const double volume = flow.phase_volume();
@@ -87,7 +93,10 @@ int main(int argc, char** argv) {
                 time.request_write_and_stop();
             }
             functions.execute(time, log);
-            if (time.is_write_time()) flow.write(time, control.write_precision, control.write_binary);
+            if (time.is_write_time()) {
+                flow.write(time, control.write_precision, control.write_binary);
+                functions.write_fields(cs.time_root() / time.name(), time.name(), control.write_precision, control.write_binary);
+            }
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
             log.line("ExecutionTime = " + froude::format_scalar(static_cast<double>(std::clock()) / CLOCKS_PER_SEC, 6) +
                      " s  ClockTime = " + std::to_string(std::lround(wall)) + " s\n");

@@ -58,7 +58,8 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
         auto flux = fvc::flux(fv_, U_, "flux(U)");
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
-    turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, control, bcs, U_, phi_, nu_, time_name, log});
+    auto relaxation = [&control](const std::string& field, bool final) { return control.equation_relaxation(field, final); };
+    turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, relaxation, bcs, U_, phi_, nu_, time_name, log});
     p_fixed_level_ = fv.comm().any(p_.has_fixed_level());
     // pRefCell numbers the whole mesh's cells: a processor mesh maps its own through cellProcAddressing.
     std::vector<label> global_cells;

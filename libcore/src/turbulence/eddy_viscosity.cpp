@@ -73,13 +73,14 @@ VolField<scalar> EddyViscosityModel::diffusivity(const std::string& name, std::s
                                                  const std::function<scalar(std::size_t, std::size_t)>& inv_sigma_face) const {
     const auto nut = nut_.cells();
     std::vector<scalar> d(nut.size());
-    for (std::size_t i = 0; i < d.size(); ++i) d[i] = ctx_.nu + inv_sigma_cells[i] * nut[i];
+    for (std::size_t i = 0; i < d.size(); ++i) d[i] = nu_cell(i) + inv_sigma_cells[i] * nut[i];
     VolField<scalar> D = calculated_field<scalar>(name, ctx_.fv.mesh(), std::move(d));
     for (std::size_t p = 0; p < D.n_patches(); ++p) {
         const auto nb = nut_.boundary(p).values();
         if (D.boundary(p).size() != nb.size()) continue;
-        std::vector<scalar> v(nb.size());
-        for (std::size_t i = 0; i < v.size(); ++i) v[i] = ctx_.nu + inv_sigma_face(p, i) * nb[i];
+        std::vector<scalar> v = nu_patch(p);
+        if (v.size() != nb.size()) continue;  // empty patches hold no values
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] += inv_sigma_face(p, i) * nb[i];
         D.boundary(p).restore_values(v);
     }
     return D;
@@ -88,15 +89,18 @@ VolField<scalar> EddyViscosityModel::diffusivity(const std::string& name, std::s
 void EddyViscosityModel::update_nu_eff() {
     const auto nut = nut_.cells();
     auto cells = nu_eff_.cells();
-    for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = ctx_.nu + nut[i];
+    for (std::size_t i = 0; i < cells.size(); ++i) cells[i] = nu_cell(i) + nut[i];
     for (std::size_t p = 0; p < nu_eff_.n_patches(); ++p) {
         const auto nb = nut_.boundary(p).values();
         if (nu_eff_.boundary(p).size() != nb.size()) continue;
-        std::vector<scalar> v(nb.size());
-        for (std::size_t i = 0; i < v.size(); ++i) v[i] = ctx_.nu + nb[i];
+        std::vector<scalar> v = nu_patch(p);
+        if (v.size() != nb.size()) continue;  // empty patches hold no values
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] += nb[i];
         nu_eff_.boundary(p).restore_values(v);
     }
 }
+
+const VolField<scalar>* EddyViscosityModel::nut() const { return &nut_; }
 
 FvMatrix<Vec3> EddyViscosityModel::div_dev_sigma(VolField<Vec3>& U) const {
     auto m = -fvm::laplacian(ctx_.fv, nu_eff_, U, "laplacian(nuEff,U)");
@@ -106,8 +110,10 @@ FvMatrix<Vec3> EddyViscosityModel::div_dev_sigma(VolField<Vec3>& U) const {
     return m;
 }
 
-NearWallInputs EddyViscosityModel::near_wall(std::size_t p, std::span<const scalar> k, std::vector<scalar>& mag_grad_U,
-                                             std::vector<scalar>& mag_U_p) const {
+NearWallInputs EddyViscosityModel::near_wall(std::size_t p, std::span<const scalar> k, NearWallStore& store) const {
+    auto& mag_grad_U = store.mag_grad_U;
+    auto& mag_U_p = store.mag_U_p;
+    store.nu = nu_patch(p);
     const PolyMesh& mesh = ctx_.fv.mesh();
     const Patch& patch = mesh.patches()[p];
     const auto& Ub = ctx_.U.boundary(p);
@@ -122,7 +128,7 @@ NearWallInputs EddyViscosityModel::near_wall(std::size_t p, std::span<const scal
     }
     NearWallInputs in;
     in.y = patch_y(p);
-    in.nu = ctx_.nu;
+    in.nu = store.nu;
     in.nut_w = nut_.boundary(p).values();
     in.mag_grad_U = mag_grad_U;
     in.mag_U_p = mag_U_p;
@@ -131,9 +137,9 @@ NearWallInputs EddyViscosityModel::near_wall(std::size_t p, std::span<const scal
 }
 
 void EddyViscosityModel::update_wall_nut(std::span<const scalar> k) {
-    std::vector<scalar> g, u;
+    NearWallStore store;
     for (std::size_t p = 0; p < nut_.n_patches(); ++p) {
-        if (auto* wf = dynamic_cast<NutWallFunction*>(&nut_.boundary(p))) wf->update(near_wall(p, k, g, u));
+        if (auto* wf = dynamic_cast<NutWallFunction*>(&nut_.boundary(p))) wf->update(near_wall(p, k, store));
     }
 }
 
@@ -150,8 +156,8 @@ std::vector<scalar> EddyViscosityModel::y_plus(std::size_t p) const {
     for (const auto* f : lookup_) {
         if (f->name() == "k") k = f;
     }
-    std::vector<scalar> g, u;
-    return wf->y_plus(near_wall(p, k ? k->cells() : std::span<const scalar>{}, g, u));
+    NearWallStore store;
+    return wf->y_plus(near_wall(p, k ? k->cells() : std::span<const scalar>{}, store));
 }
 
 std::pair<std::vector<label>, std::vector<scalar>> EddyViscosityModel::apply_cell_wall_functions(VolField<scalar>& field, std::span<const scalar> k,
@@ -169,12 +175,13 @@ std::pair<std::vector<label>, std::vector<scalar>> EddyViscosityModel::apply_cel
     }
     std::pair<std::vector<label>, std::vector<scalar>> fixed;
     if (patches.empty()) return fixed;
-    std::vector<scalar> G0(n, 0.0), v0(n, 0.0), weights, g, u;
+    std::vector<scalar> G0(n, 0.0), v0(n, 0.0), weights;
+    NearWallStore store;
     for (const std::size_t p : patches) {
         const Patch& patch = mesh.patches()[p];
         weights.resize(static_cast<std::size_t>(patch.size));
         for (std::size_t i = 0; i < weights.size(); ++i) weights[i] = 1.0 / count[static_cast<std::size_t>(own[static_cast<std::size_t>(patch.start) + i])];
-        static_cast<const CellValueWallFunction&>(field.boundary(p)).contribute(near_wall(p, k, g, u), weights, G0, v0);
+        static_cast<const CellValueWallFunction&>(field.boundary(p)).contribute(near_wall(p, k, store), weights, G0, v0);
     }
     auto cells = field.cells();
     for (std::size_t c = 0; c < n; ++c) {
@@ -271,7 +278,7 @@ BcContext EddyViscosityModel::bc_context() const {
 void EddyViscosityModel::solve(FvMatrix<scalar>& eqn, const std::pair<std::vector<label>, std::vector<scalar>>& fixed,
                                const SolveRecorder& record) const {
     const std::string& name = eqn.psi().name();
-    if (const auto alpha = ctx_.control.equation_relaxation(name, final_)) eqn.relax(*alpha);
+    if (const auto alpha = ctx_.relaxation ? ctx_.relaxation(name, final_) : std::nullopt) eqn.relax(*alpha);
     if (!fixed.first.empty()) eqn.set_values(fixed.first, fixed.second);
     const auto controls = SolverControls::from_dict(ctx_.cs.dict("system/fvSolution").sub("solvers"), name, final_);
     record(eqn.solve(controls, bc_context()), name);

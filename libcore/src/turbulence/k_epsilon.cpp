@@ -60,8 +60,9 @@ void KEpsilon::correct(const SolveRecorder& record, bool final) {
 
     const scalar C1 = coeff("C1"), C2 = coeff("C2"), C3 = coeff("C3");
     {
-        const std::vector<scalar> inv_sigma(n, 1.0 / coeff("sigmaEps"));
-        const auto D = diffusivity("DepsilonEff", inv_sigma, [&](std::size_t, std::size_t) { return 1.0 / coeff("sigmaEps"); });
+        const scalar inv = 1.0 / coeff("sigmaEps");
+        const std::vector<scalar> inv_sigma(n, inv);
+        const auto D = diffusivity("DepsilonEff", inv_sigma, [inv](std::size_t, std::size_t) { return inv; });
         std::vector<scalar> susp(n), sp(n), su(n);
         const auto k = k_.cells(), eps = epsilon_.cells();
         for (std::size_t i = 0; i < n; ++i) {
@@ -76,8 +77,9 @@ void KEpsilon::correct(const SolveRecorder& record, bool final) {
         bound(epsilon_, epsilon_min_);
     }
     {
-        const std::vector<scalar> inv_sigma(n, 1.0 / coeff("sigmak"));
-        const auto D = diffusivity("DkEff", inv_sigma, [&](std::size_t, std::size_t) { return 1.0 / coeff("sigmak"); });
+        const scalar inv = 1.0 / coeff("sigmak");
+        const std::vector<scalar> inv_sigma(n, inv);
+        const auto D = diffusivity("DkEff", inv_sigma, [inv](std::size_t, std::size_t) { return inv; });
         std::vector<scalar> susp(n), sp(n);
         const auto k = k_.cells(), eps = epsilon_.cells();
         for (std::size_t i = 0; i < n; ++i) {

@@ -17,6 +17,8 @@ KOmegaSST::KOmegaSST(const TurbulenceContext& ctx, const Dict& ras)
       omega_(read_field("omega", "[0 0 -1 0 0 0 0]", "440.15")),
       y_(wall_distance(ctx.fv.mesh(), ctx.fv.comm())) {
     F3_ = coeff_switch("F3", false);
+    c_ = {coeff("alphaK1"), coeff("alphaK2"), coeff("alphaOmega1"), coeff("alphaOmega2"), coeff("gamma1"), coeff("gamma2"),
+          coeff("beta1"),   coeff("beta2"),   coeff("betaStar"),    coeff("a1"),          coeff("b1"),     coeff("c1")};
     lookup_ = {&k_, &omega_, &nut_};
     print_coeffs();
     ctx_.log.line("Calculating wall distance: exact distance to the wall faces (AABB tree)");
@@ -42,10 +44,10 @@ std::vector<scalar> KOmegaSST::S2(std::span<const Tensor> gradU) {
 
 std::vector<scalar> KOmegaSST::F1(std::span<const scalar> CDkOmega) const {
     const auto k = k_.cells(), w = omega_.cells();
-    const scalar betaStar = coeff("betaStar"), alphaOmega2 = coeff("alphaOmega2"), nu = ctx_.nu;
+    const scalar betaStar = c_.betaStar, alphaOmega2 = c_.alphaOmega2;
     std::vector<scalar> f(k.size());
     for (std::size_t i = 0; i < f.size(); ++i) {
-        const scalar y = y_[i];
+        const scalar y = y_[i], nu = nu_cell(i);
         const scalar cd = std::max(CDkOmega[i], 1e-10);
         const scalar arg = std::min(std::min(std::max(std::sqrt(k[i]) / (betaStar * w[i] * y), 500 * nu / (y * y * w[i])),
                                              4 * alphaOmega2 * k[i] / (cd * y * y)),
@@ -57,10 +59,10 @@ std::vector<scalar> KOmegaSST::F1(std::span<const scalar> CDkOmega) const {
 
 std::vector<scalar> KOmegaSST::F23() const {
     const auto k = k_.cells(), w = omega_.cells();
-    const scalar betaStar = coeff("betaStar"), nu = ctx_.nu;
+    const scalar betaStar = c_.betaStar;
     std::vector<scalar> f(k.size());
     for (std::size_t i = 0; i < f.size(); ++i) {
-        const scalar y = y_[i];
+        const scalar y = y_[i], nu = nu_cell(i);
         const scalar arg2 = std::min(std::max(2 * std::sqrt(k[i]) / (betaStar * w[i] * y), 500 * nu / (y * y * w[i])), 100.0);
         f[i] = std::tanh(arg2 * arg2);
         if (F3_) {
@@ -72,7 +74,7 @@ std::vector<scalar> KOmegaSST::F23() const {
 }
 
 void KOmegaSST::correct_nut(std::span<const scalar> S2, std::span<const scalar> F23) {
-    const scalar a1 = coeff("a1"), b1 = coeff("b1");
+    const scalar a1 = c_.a1, b1 = c_.b1;
     auto nut = nut_.cells();
     const auto k = k_.cells(), w = omega_.cells();
     for (std::size_t i = 0; i < nut.size(); ++i) nut[i] = a1 * k[i] / std::max(a1 * w[i], b1 * F23[i] * std::sqrt(S2[i]));
@@ -116,9 +118,9 @@ void KOmegaSST::correct(const SolveRecorder& record, bool final) {
     const auto grad_k = fvc::grad(fv, k_, "grad(k)");
     const auto grad_w = fvc::grad(fv, omega_, "grad(omega)");
     std::vector<scalar> CDkOmega(n);
-    for (std::size_t i = 0; i < n; ++i) CDkOmega[i] = 2 * coeff("alphaOmega2") * dot(grad_k[i], grad_w[i]) / omega_.cells()[i];
+    for (std::size_t i = 0; i < n; ++i) CDkOmega[i] = 2 * c_.alphaOmega2 * dot(grad_k[i], grad_w[i]) / omega_.cells()[i];
     const std::vector<scalar> f1 = F1(CDkOmega), f23 = F23();
-    const scalar betaStar = coeff("betaStar"), a1 = coeff("a1"), b1 = coeff("b1"), c1 = coeff("c1");
+    const scalar betaStar = c_.betaStar, a1 = c_.a1, b1 = c_.b1, c1 = c_.c1;
     const auto own = fv.mesh().owner();
     auto face_F1 = [&](std::size_t p, std::size_t i) {
         return f1[static_cast<std::size_t>(own[static_cast<std::size_t>(fv.mesh().patches()[p].start) + i])];
@@ -127,15 +129,15 @@ void KOmegaSST::correct(const SolveRecorder& record, bool final) {
         std::vector<scalar> inv_sigma(n), susp_div(n), susp_cd(n), sp(n), su(n);
         const auto w = omega_.cells();
         for (std::size_t i = 0; i < n; ++i) {
-            inv_sigma[i] = blend(f1[i], "alphaOmega1", "alphaOmega2");
-            const scalar gamma = blend(f1[i], "gamma1", "gamma2"), beta = blend(f1[i], "beta1", "beta2");
+            inv_sigma[i] = blend(f1[i], c_.alphaOmega1, c_.alphaOmega2);
+            const scalar gamma = blend(f1[i], c_.gamma1, c_.gamma2), beta = blend(f1[i], c_.beta1, c_.beta2);
             const scalar GbyNu = std::min(GbyNu0[i], c1 / a1 * betaStar * w[i] * std::max(a1 * w[i], b1 * f23[i] * std::sqrt(s2[i])));
             su[i] = gamma * GbyNu;
             susp_div[i] = 2.0 / 3.0 * gamma * divU[i];
             susp_cd[i] = (f1[i] - 1) * CDkOmega[i] / w[i];
             sp[i] = beta * w[i];
         }
-        const auto D = diffusivity("DomegaEff", inv_sigma, [&](std::size_t p, std::size_t i) { return blend(face_F1(p, i), "alphaOmega1", "alphaOmega2"); });
+        const auto D = diffusivity("DomegaEff", inv_sigma, [&](std::size_t p, std::size_t i) { return blend(face_F1(p, i), c_.alphaOmega1, c_.alphaOmega2); });
         // Two SuSp terms, each implicit where its own coefficient is positive (as OpenFOAM's).
         auto eqn = fvm::ddt(fv, omega_, "ddt(omega)") + fvm::div(fv, ctx_.phi, omega_, "div(phi,omega)") -
                    fvm::laplacian(fv, D, omega_, "laplacian(DomegaEff,omega)") + fvm::SuSp(fv, susp_div, omega_) +
@@ -147,12 +149,12 @@ void KOmegaSST::correct(const SolveRecorder& record, bool final) {
         std::vector<scalar> inv_sigma(n), susp(n), sp(n), Pk(n);
         const auto k = k_.cells(), w = omega_.cells();
         for (std::size_t i = 0; i < n; ++i) {
-            inv_sigma[i] = blend(f1[i], "alphaK1", "alphaK2");
+            inv_sigma[i] = blend(f1[i], c_.alphaK1, c_.alphaK2);
             Pk[i] = std::min(G[i], c1 * betaStar * k[i] * w[i]);
             susp[i] = 2.0 / 3.0 * divU[i];
             sp[i] = betaStar * w[i];
         }
-        const auto D = diffusivity("DkEff", inv_sigma, [&](std::size_t p, std::size_t i) { return blend(face_F1(p, i), "alphaK1", "alphaK2"); });
+        const auto D = diffusivity("DkEff", inv_sigma, [&](std::size_t p, std::size_t i) { return blend(face_F1(p, i), c_.alphaK1, c_.alphaK2); });
         auto eqn = fvm::ddt(fv, k_, "ddt(k)") + fvm::div(fv, ctx_.phi, k_, "div(phi,k)") - fvm::laplacian(fv, D, k_, "laplacian(DkEff,k)") +
                    fvm::SuSp(fv, susp, k_) + fvm::Sp(fv, sp, k_) == Pk;
         solve(eqn, {}, record);

@@ -90,16 +90,29 @@ std::span<const scalar> TurbulenceModel::patch_y(std::size_t p) const {
                                                         static_cast<std::size_t>(patch.size));
 }
 
-std::vector<scalar> TurbulenceModel::nu_eff_patch(std::size_t p) const {
-    return std::vector<scalar>(static_cast<std::size_t>(ctx_.fv.mesh().patches()[p].size), ctx_.nu);
+std::vector<scalar> TurbulenceModel::nu_patch(std::size_t p) const {
+    const auto n = static_cast<std::size_t>(ctx_.fv.mesh().patches()[p].size);
+    if (ctx_.nu_field) {
+        const auto v = ctx_.nu_field->boundary(p).values();
+        if (v.size() == n) return {v.begin(), v.end()};
+        // (an empty patch holds no values: the owner cells' then)
+        std::vector<scalar> c(n);
+        const auto start = static_cast<std::size_t>(ctx_.fv.mesh().patches()[p].start);
+        for (std::size_t i = 0; i < n; ++i) c[i] = nu_cell(static_cast<std::size_t>(ctx_.fv.mesh().owner()[start + i]));
+        return c;
+    }
+    return std::vector<scalar>(n, ctx_.nu);
 }
+
+std::vector<scalar> TurbulenceModel::nu_eff_patch(std::size_t p) const { return nu_patch(p); }
 
 std::vector<scalar> TurbulenceModel::y_plus(std::size_t p) const {
     const auto y = patch_y(p);
     const auto nu_eff = nu_eff_patch(p);
+    const auto nu = nu_patch(p);
     const auto sn = ctx_.U.boundary(p).sn_grad(ctx_.U.cells());
     std::vector<scalar> yp(sn.size());
-    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] = y[i] * std::sqrt(nu_eff[i] * mag(sn[i])) / ctx_.nu;
+    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] = y[i] * std::sqrt(nu_eff[i] * mag(sn[i])) / nu[i];
     return yp;
 }
 

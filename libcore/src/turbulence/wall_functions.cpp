@@ -51,7 +51,7 @@ std::vector<scalar> NutWallFunction::y_plus(const NearWallInputs& in) const {
     const auto own = mesh_.owner();
     const auto start = static_cast<std::size_t>(patch().start);
     std::vector<scalar> yp(size());
-    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] = Cmu25 * in.y[i] * std::sqrt(in.k[static_cast<std::size_t>(own[start + i])]) / in.nu;
+    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] = Cmu25 * in.y[i] * std::sqrt(in.k[static_cast<std::size_t>(own[start + i])]) / in.nu[i];
     return yp;
 }
 
@@ -59,7 +59,7 @@ std::vector<scalar> NutkWallFunction::compute(const NearWallInputs& in) const {
     const auto yp = y_plus(in);
     std::vector<scalar> nut(size(), 0.0);
     for (std::size_t i = 0; i < nut.size(); ++i) {
-        if (yp[i] > y_plus_lam_) nut[i] = in.nu * (yp[i] * kappa_ / std::log(E_ * yp[i]) - 1.0);
+        if (yp[i] > y_plus_lam_) nut[i] = in.nu[i] * (yp[i] * kappa_ / std::log(E_ * yp[i]) - 1.0);
     }
     return nut;
 }
@@ -68,14 +68,15 @@ std::vector<scalar> NutUSpaldingWallFunction::u_tau(const NearWallInputs& in) co
     constexpr scalar tiny = 1e-150;  // OpenFOAM's ROOTVSMALL
     std::vector<scalar> ut(size(), 0.0);
     for (std::size_t i = 0; i < ut.size(); ++i) {
-        scalar u = std::sqrt((in.nut_w[i] + in.nu) * in.mag_grad_U[i]);
+        const scalar nu = in.nu[i];
+        scalar u = std::sqrt((in.nut_w[i] + nu) * in.mag_grad_U[i]);
         if (!(u > tiny)) continue;
         // OpenFOAM's iteration: at most 10 Newton steps, to a relative change of 1 %.
         for (int iter = 0; iter < 10; ++iter) {
             const scalar kUu = std::min(kappa_ * in.mag_U_p[i] / u, 50.0);
             const scalar fkUu = std::exp(kUu) - 1 - kUu * (1 + 0.5 * kUu);
-            const scalar f = -u * in.y[i] / in.nu + in.mag_U_p[i] / u + (fkUu - kUu * kUu * kUu / 6.0) / E_;
-            const scalar df = in.y[i] / in.nu + in.mag_U_p[i] / (u * u) + kUu * fkUu / (E_ * u);
+            const scalar f = -u * in.y[i] / nu + in.mag_U_p[i] / u + (fkUu - kUu * kUu * kUu / 6.0) / E_;
+            const scalar df = in.y[i] / nu + in.mag_U_p[i] / (u * u) + kUu * fkUu / (E_ * u);
             const scalar next = u + f / df;
             const scalar err = std::abs((u - next) / u);
             u = next;
@@ -89,13 +90,13 @@ std::vector<scalar> NutUSpaldingWallFunction::u_tau(const NearWallInputs& in) co
 std::vector<scalar> NutUSpaldingWallFunction::compute(const NearWallInputs& in) const {
     const auto ut = u_tau(in);
     std::vector<scalar> nut(size());
-    for (std::size_t i = 0; i < nut.size(); ++i) nut[i] = std::max(0.0, ut[i] * ut[i] / (in.mag_grad_U[i] + 1e-150) - in.nu);
+    for (std::size_t i = 0; i < nut.size(); ++i) nut[i] = std::max(0.0, ut[i] * ut[i] / (in.mag_grad_U[i] + 1e-150) - in.nu[i]);
     return nut;
 }
 
 std::vector<scalar> NutUSpaldingWallFunction::y_plus(const NearWallInputs& in) const {
     auto yp = u_tau(in);
-    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] *= in.y[i] / in.nu;
+    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] *= in.y[i] / in.nu[i];
     return yp;
 }
 
@@ -103,7 +104,7 @@ std::vector<scalar> NutLowReWallFunction::compute(const NearWallInputs&) const {
 
 std::vector<scalar> NutLowReWallFunction::y_plus(const NearWallInputs& in) const {
     std::vector<scalar> yp(size());
-    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] = in.y[i] * std::sqrt(in.nu * in.mag_grad_U[i]) / in.nu;
+    for (std::size_t i = 0; i < yp.size(); ++i) yp[i] = in.y[i] * std::sqrt(in.nu[i] * in.mag_grad_U[i]) / in.nu[i];
     return yp;
 }
 
@@ -129,14 +130,14 @@ void EpsilonWallFunction::contribute(const NearWallInputs& in, std::span<const s
     const auto start = static_cast<std::size_t>(patch().start);
     for (std::size_t i = 0; i < size(); ++i) {
         const auto c = static_cast<std::size_t>(own[start + i]);
-        const scalar k = in.k[c], y = in.y[i], w = weights[i];
-        const scalar y_plus = Cmu25 * y * std::sqrt(k) / in.nu;
+        const scalar k = in.k[c], y = in.y[i], w = weights[i], nu = in.nu[i];
+        const scalar y_plus = Cmu25 * y * std::sqrt(k) / nu;
         if (low_re_correction_ && y_plus < y_plus_lam_) {
-            epsilon[c] += w * 2.0 * k * in.nu / (y * y);
+            epsilon[c] += w * 2.0 * k * nu / (y * y);
             continue;
         }
         epsilon[c] += w * Cmu75 * std::pow(k, 1.5) / (kappa_ * y);
-        G[c] += w * (in.nut_w[i] + in.nu) * in.mag_grad_U[i] * Cmu25 * std::sqrt(k) / (kappa_ * y);
+        G[c] += w * (in.nut_w[i] + nu) * in.mag_grad_U[i] * Cmu25 * std::sqrt(k) / (kappa_ * y);
     }
 }
 
@@ -152,19 +153,19 @@ void OmegaWallFunction::contribute(const NearWallInputs& in, std::span<const sca
     const auto start = static_cast<std::size_t>(patch().start);
     for (std::size_t i = 0; i < size(); ++i) {
         const auto c = static_cast<std::size_t>(own[start + i]);
-        const scalar k = in.k[c], y = in.y[i], w = weights[i];
-        const scalar omega_vis = 6 * in.nu / (beta1_ * y * y);
+        const scalar k = in.k[c], y = in.y[i], w = weights[i], nu = in.nu[i];
+        const scalar omega_vis = 6 * nu / (beta1_ * y * y);
         const scalar omega_log = std::sqrt(k) / (Cmu25 * kappa_ * y);
         bool production = true;
         if (blended_) {
             omega[c] += w * std::sqrt(omega_vis * omega_vis + omega_log * omega_log);
-        } else if (Cmu25 * y * std::sqrt(k) / in.nu > y_plus_lam_) {
+        } else if (Cmu25 * y * std::sqrt(k) / nu > y_plus_lam_) {
             omega[c] += w * omega_log;
         } else {
             omega[c] += w * omega_vis;
             production = false;
         }
-        if (production) G[c] += w * (in.nut_w[i] + in.nu) * in.mag_grad_U[i] * Cmu25 * std::sqrt(k) / (kappa_ * y);
+        if (production) G[c] += w * (in.nut_w[i] + nu) * in.mag_grad_U[i] * Cmu25 * std::sqrt(k) / (kappa_ * y);
     }
 }
 

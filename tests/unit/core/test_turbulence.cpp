@@ -59,8 +59,8 @@ TEST(WallFunctions, NutkFollowsTheLogLawAboveYPlusLamAndIsZeroBelow) {
     const scalar nu = 1e-5, y = 0.01, Cmu25 = std::pow(0.09, 0.25);
     // k in the wall cells giving y+ = 50 and y+ = 5.
     const auto k50 = std::pow(50 * nu / (Cmu25 * y), 2), k5 = std::pow(5 * nu / (Cmu25 * y), 2);
-    const std::vector<scalar> ys(2, y), zero(2, 0.0), k{k50, k5, 0, 0};
-    NearWallInputs in{ys, nu, zero, zero, zero, k};
+    const std::vector<scalar> ys(2, y), nus(2, nu), zero(2, 0.0), k{k50, k5, 0, 0};
+    NearWallInputs in{ys, nus, zero, zero, zero, k};
     nut.update(in);
     const auto yp = nut.y_plus(in);
     EXPECT_NEAR(yp[0], 50, 1e-9);
@@ -86,11 +86,11 @@ TEST(WallFunctions, SpaldingGivesTheFrictionVelocityOfItsOwnLaw) {
             (f > 0 ? hi : lo) = u;
         }
         const scalar U = 0.5 * (lo + hi) * ut;
-        const std::vector<scalar> ys{y}, grad{U / y}, Up{U}, from_zero{0.0}, consistent{ut * ut / (U / y) - nu};
+        const std::vector<scalar> ys{y}, nus{nu}, grad{U / y}, Up{U}, from_zero{0.0}, consistent{ut * ut / (U / y) - nu};
         if (yp < 100) {
-            EXPECT_NEAR(nut.y_plus(NearWallInputs{ys, nu, from_zero, grad, Up, {}})[0], yp, 0.02 * yp) << "y+ " << yp;
+            EXPECT_NEAR(nut.y_plus(NearWallInputs{ys, nus, from_zero, grad, Up, {}})[0], yp, 0.02 * yp) << "y+ " << yp;
         }
-        EXPECT_NEAR(nut.y_plus(NearWallInputs{ys, nu, consistent, grad, Up, {}})[0], yp, 0.01 * yp) << "y+ " << yp;
+        EXPECT_NEAR(nut.y_plus(NearWallInputs{ys, nus, consistent, grad, Up, {}})[0], yp, 0.01 * yp) << "y+ " << yp;
     }
 }
 

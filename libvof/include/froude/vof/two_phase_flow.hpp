@@ -1,8 +1,11 @@
 #pragma once
-// Two incompressible, immiscible phases with a sharp interface (OpenFOAM v1912's interFoam,
-// laminar): the phase fraction alpha of phase 1 (alpha_equation.hpp), the mixture density
+// Two incompressible, immiscible phases with a sharp interface (OpenFOAM v1912's interFoam):
+// the phase fraction alpha of phase 1 (alpha_equation.hpp), the mixture density
 // rho = alpha rho1 + (1 - alpha) rho2, and in PIMPLE loops
-//     ddt(rho U) + div(rhoPhi U) - div(mu (grad U + T(grad U))) = -grad(p_rgh) - (g . x) grad(rho) + f_sigma
+//     ddt(rho U) + div(rhoPhi U) - div(rho nuEff (grad U + T(grad U))) = -grad(p_rgh) - (g . x) grad(rho) + f_sigma
+// (rho nuEff = mu + rho nut: the mixture viscosity mu = alpha rho1 nu1 + (1 - alpha) rho2 nu2 and the
+// eddy viscosity of the turbulence model constant/turbulenceProperties selects, as interFoam's
+// mixture-kinematic model: k, epsilon or omega transported with phi and the mixture's nu = mu/rho)
 //     p = p_rgh + rho g . x     (gh = g . x - ghRef, ghRef = -|g| hRef)
 // with the pressure equation on p_rgh:
 //     laplacian(rAUf, p_rgh) = div(phiHbyA),
@@ -19,6 +22,7 @@
 #include "froude/core/fvm/fv_matrix.hpp"
 #include "froude/core/io/case.hpp"
 #include "froude/core/output/log.hpp"
+#include "froude/core/turbulence/turbulence_model.hpp"
 #include "froude/vof/alpha_equation.hpp"
 
 namespace froude {
@@ -36,6 +40,9 @@ public:
     void predict_momentum(bool final_outer);
     /// One pressure corrector on p_rgh (pFinal on the last of the final outer iteration).
     void correct_pressure(bool final_corrector);
+    /// Solves the turbulence model after the pressure correctors (the final outer iteration only
+    /// unless turbOnFinalIterOnly is off, as interFoam's pimple.turbCorr()).
+    void correct_turbulence(bool final_outer);
 
     CourantNumber courant() const { return courant_number(fv_, phi_.faces()); }
     /// The Courant number in cells near the interface (0.01 <= alpha <= 0.99).
@@ -54,12 +61,13 @@ public:
     VolField<scalar>& alpha() { return alpha1_; }
     const TwoPhaseMixture& mixture() const { return mixture_; }
     const AlphaEquation& alpha_equation() const { return alpha_eqn_; }
+    TurbulenceModel& turbulence() { return *turbulence_; }
 
 private:
     SolverControls controls(const std::string& field, bool final) const;
     BcContext bc_context() const;
     void update_rho();
-    /// viscosity_alpha_b_ from alpha's current face values.
+    /// viscosity_alpha_b_ from alpha's current face values, and the mixture's nu from alpha.
     void keep_viscosity_alpha();
     /// face_forces_ from the current alpha and rho.
     void update_face_forces();
@@ -78,6 +86,7 @@ private:
     VolField<scalar> rho_;
     VolField<scalar> gh_;
     VolField<scalar> p_;
+    VolField<scalar> nu_;  ///< the mixture's kinematic viscosity mu / rho (for the turbulence model)
     std::vector<scalar> ghf_;
     std::vector<scalar> face_forces_;  ///< f_sigma - ghf snGrad(rho) per face (surface tension and gravity)
     std::vector<std::vector<scalar>> viscosity_alpha_b_;  ///< alpha's face values the viscosity takes (per patch)
@@ -89,6 +98,7 @@ private:
     scalar p_ref_value_ = 0;
     scalar cumulative_cont_err_ = 0;
     std::vector<FvMatrix<Vec3>> UEqn_;  ///< the current momentum matrix (0 or 1 element)
+    std::unique_ptr<TurbulenceModel> turbulence_;
 };
 
 }  // namespace froude

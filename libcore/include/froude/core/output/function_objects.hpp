@@ -8,7 +8,7 @@
 //                postProcessing/<name>/<startTime>/fieldMinMax.dat, and two log lines per field
 // `writeControl timeStep` with `writeInterval N` (default every step), or `writeTime` (with the
 // solver's writes). The turbulence layer adds yPlus and wallShearStress
-// (turbulence/wall_function_objects.hpp). Other types are listed once by RunControl as unsupported. In a parallel run rank 0 writes what all ranks hold; fieldMinMax's
+// (output/wall_function_objects.hpp). Other types are listed once by RunControl as unsupported. In a parallel run rank 0 writes what all ranks hold; fieldMinMax's
 // log lines name the processor (and give its own cell number), as OpenFOAM's.
 #include <filesystem>
 #include <fstream>

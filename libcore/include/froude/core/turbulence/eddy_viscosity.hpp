@@ -17,7 +17,7 @@ public:
     FvMatrix<Vec3> div_dev_sigma(VolField<Vec3>& U) const override;
     std::vector<scalar> nu_eff_patch(std::size_t p) const override;
     std::vector<scalar> y_plus(std::size_t p) const override;
-    const VolField<scalar>& nut() const { return nut_; }
+    const VolField<scalar>* nut() const override;
 
 protected:
     /// Reads nut; `coefficients` are the model's names and defaults, overridable in the dictionary.
@@ -35,8 +35,12 @@ protected:
     /// nu + nut / sigma on cells and faces (a diffusivity D<field>Eff); sigma per cell.
     VolField<scalar> diffusivity(const std::string& name, std::span<const scalar> inv_sigma_cells,
                                  const std::function<scalar(std::size_t, std::size_t)>& inv_sigma_face) const;
-    /// Near-wall inputs of patch p (k may be empty).
-    NearWallInputs near_wall(std::size_t p, std::span<const scalar> k, std::vector<scalar>& mag_grad_U, std::vector<scalar>& mag_U_p) const;
+    /// What the near-wall inputs of a patch point into.
+    struct NearWallStore {
+        std::vector<scalar> mag_grad_U, mag_U_p, nu;
+    };
+    /// Near-wall inputs of patch p (k may be empty), their per-face arrays held in `store`.
+    NearWallInputs near_wall(std::size_t p, std::span<const scalar> k, NearWallStore& store) const;
     /// Updates the wall values of nut on patches with a nut wall function.
     void update_wall_nut(std::span<const scalar> k);
     /// Applies the epsilon/omega wall functions of `field`: sets the field and G in the wall cells

@@ -31,7 +31,12 @@ private:
     /// 2 |symm(grad U)|^2 per cell.
     static std::vector<scalar> S2(std::span<const Tensor> gradU);
     void correct_nut(std::span<const scalar> S2, std::span<const scalar> F23);
-    scalar blend(scalar F1, const char* inner, const char* outer) const { return F1 * (coeff(inner) - coeff(outer)) + coeff(outer); }
+    static scalar blend(scalar F1, scalar inner, scalar outer) { return F1 * (inner - outer) + outer; }
+    /// The coefficients, looked up once (the loops over cells use them).
+    struct Coeffs {
+        scalar alphaK1, alphaK2, alphaOmega1, alphaOmega2, gamma1, gamma2, beta1, beta2, betaStar, a1, b1, c1;
+    };
+    Coeffs c_{};
     VolField<scalar> k_, omega_;
     std::vector<scalar> y_;
     bool F3_ = false;

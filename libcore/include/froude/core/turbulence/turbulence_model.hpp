@@ -10,10 +10,10 @@
 // Registered models: laminar, kEpsilon, kOmegaSST (registry below); an unknown name lists them.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "froude/core/algorithms/pimple_control.hpp"
 #include "froude/core/bc/register_bcs.hpp"
 #include "froude/core/fvm/fv_matrix.hpp"
 #include "froude/core/io/case.hpp"
@@ -27,13 +27,18 @@ namespace froude {
 struct TurbulenceContext {
     Case& cs;
     const FvContext& fv;
-    const PimpleControl& control;  ///< relaxation factors
+    /// The equation relaxation factor of a field (fvSolution's relaxationFactors; `final`: the
+    /// Final one), nullopt if not relaxed.
+    std::function<std::optional<scalar>(const std::string& field, bool final)> relaxation;
     const BcRegistries& bcs;
     const VolField<Vec3>& U;
     const SurfaceField<scalar>& phi;
-    scalar nu;                     ///< kinematic viscosity of the fluid
+    scalar nu;                     ///< kinematic viscosity of the fluid (where it is uniform)
     std::string time_name;         ///< where the fields are read
     Log& log;
+    /// The laminar viscosity per cell and face where it varies (a two-phase mixture's nu, kept
+    /// current by the solver); null: `nu` everywhere.
+    const VolField<scalar>* nu_field = nullptr;
 };
 
 /// Records one solve of a field (its reports) in the solver's residual history and log.
@@ -62,6 +67,8 @@ public:
     virtual std::vector<VolField<scalar>*> fields() { return {}; }
     /// nuEff = nu + nut on the faces of patch p.
     virtual std::vector<scalar> nu_eff_patch(std::size_t p) const;
+    /// The eddy viscosity, or null for laminar flow (a two-phase solver forms rho nuEff from it).
+    virtual const VolField<scalar>* nut() const { return nullptr; }
     /// y+ on the faces of wall patch p: its nut wall function's, else y sqrt(nuEff |dU/dn|) / nu
     /// (y the wall cell's distance, as OpenFOAM's yPlus function object).
     virtual std::vector<scalar> y_plus(std::size_t p) const;
@@ -81,6 +88,9 @@ public:
 protected:
     /// The wall distance wall functions use on patch p's faces (near_wall_distance()).
     std::span<const scalar> patch_y(std::size_t p) const;
+    /// The laminar viscosity in cell c, and on the faces of patch p.
+    scalar nu_cell(std::size_t c) const { return ctx_.nu_field ? ctx_.nu_field->cells()[c] : ctx_.nu; }
+    std::vector<scalar> nu_patch(std::size_t p) const;
     TurbulenceContext ctx_;
     bool enabled_ = true;
     std::vector<scalar> y_wall_all_;  ///< per boundary face (index f - n_internal_faces)

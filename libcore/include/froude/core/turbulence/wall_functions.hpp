@@ -28,8 +28,8 @@ namespace froude {
 /// nu, the current nut on the wall, the wall-normal velocity gradient and the near-wall velocity
 /// relative to the wall; per cell k.
 struct NearWallInputs {
-    std::span<const scalar> y;          ///< per face: n . (C_f - C_P)
-    scalar nu = 0;
+    std::span<const scalar> y;          ///< per face: the wall cell's distance (nearWallDist)
+    std::span<const scalar> nu;         ///< per face: the laminar viscosity
     std::span<const scalar> nut_w;      ///< per face
     std::span<const scalar> mag_grad_U; ///< per face: |snGrad U|
     std::span<const scalar> mag_U_p;    ///< per face: |U_P - U_w| tangential to the wall

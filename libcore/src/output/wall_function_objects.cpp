@@ -1,4 +1,4 @@
-#include "froude/core/turbulence/wall_function_objects.hpp"
+#include "froude/core/output/wall_function_objects.hpp"
 
 #include <algorithm>
 #include <fstream>
