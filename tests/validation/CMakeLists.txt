@@ -146,3 +146,9 @@ foreach(variant lowRe wallFunction)
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flatPlate/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/flatPlate-${variant} ${variant})
     set_tests_properties(validation_flatPlate_${variant} PROPERTIES LABELS "validation" TIMEOUT 900)
 endforeach()
+
+# kOmegaSST inside vof: the open channel with a no-slip bottom (wall functions) runs to a steady
+# state with bounded k and omega, the level kept (about 1 s).
+add_test(NAME validation_free_level_channel_sst
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freeLevelChannel/run_sst.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/freeLevelChannel-sst)
+set_tests_properties(validation_free_level_channel_sst PROPERTIES LABELS "validation" TIMEOUT 300)

@@ -203,9 +203,15 @@ void register_turbulence_bcs(BcRegistries& r) {
                            wall_function("omegaWallFunction", "omega and its production fixed in the wall cells (viscous and log laws)")
                                .optional("beta1", ParamKind::number, "0.075", "model coefficient")
                                .optional("blended", ParamKind::switch_value, "true", "blend the viscous and log values (else switch at yPlusLam)"));
-    add<ZeroGradient<scalar>>(s, "kqRWallFunction",
-                              ParamSchema("kqRWallFunction", "zero gradient of k (and q, R) on a wall")
-                                  .optional("value", ParamKind::field, "cell values", "initial face values"));
+    // OpenFOAM's kqRWallFunction is a zero gradient that takes (and writes) `value`; the face
+    // values follow the cells here from the first evaluation, so it is accepted and not used.
+    s.add("kqRWallFunction",
+          [](const PolyMesh& m, label p, const Dict& d, std::span<const scalar> cells) -> std::unique_ptr<BoundaryCondition<scalar>> {
+              if (const Entry* v = d.find("value")) v->mark_read();
+              return std::make_unique<ZeroGradient<scalar>>(m, p, d, cells);
+          },
+          ParamSchema("kqRWallFunction", "zero gradient of k (and q, R) on a wall")
+              .optional("value", ParamKind::field, "cell values", "initial face values (replaced by the cells')"));
     register_turbulence_inlets(r);
 }
 
