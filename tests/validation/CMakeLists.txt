@@ -152,3 +152,9 @@ endforeach()
 add_test(NAME validation_free_level_channel_sst
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/freeLevelChannel/run_sst.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/freeLevelChannel-sst)
 set_tests_properties(validation_free_level_channel_sst PROPERTIES LABELS "validation" TIMEOUT 300)
+
+# Transient PIMPLE with kEpsilon (OpenFOAM's pimpleFoam RAS pitzDaily, 50 steps, solvers to 1e-12)
+# against pimpleFoam v1912: U, p, k, epsilon within 1e-5 of their maxima (about 4 s).
+add_test(NAME validation_pitzDaily_pimpleFoam
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pitzDailyPimple/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/pitzDailyPimple)
+set_tests_properties(validation_pitzDaily_pimpleFoam PROPERTIES LABELS "validation" TIMEOUT 300)
