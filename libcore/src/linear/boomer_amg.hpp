@@ -10,7 +10,11 @@
 // or the pattern changed. CG stays correct with a stale hierarchy (the preconditioner is still
 // symmetric positive definite, only less sharp), but a local change matters: a two-phase pressure
 // matrix changes by the density ratio on the faces the interface crosses, a few per cent of the
-// sum, and a hierarchy kept over that cost six times the CG iterations.
+// sum, and a hierarchy kept over that cost six times the CG iterations. The default tolerance, 1
+// (a coefficient doubled or halved), catches those (a factor 1000) and lets a turbulent SIMPLE
+// run keep its hierarchy while nut drifts by tens of per cent near the walls: on pitzDaily with
+// kOmegaSST 125 hierarchies for 382 solves instead of 381 with 0.05, 3 % more CG iterations,
+// 35 % less run time; the refined damBreak (GAMG) is unchanged (1430 hierarchies for 1439 steps).
 #include <memory>
 #include <vector>
 
@@ -22,7 +26,7 @@ namespace froude {
 
 struct BoomerAmgSettings {
     bool cache_hierarchy = true;        ///< OpenFOAM's cacheAgglomeration
-    scalar rebuild_tolerance = 0.05;    ///< relative change of any one coefficient that forces a new hierarchy
+    scalar rebuild_tolerance = 1.0;     ///< relative change of any one coefficient that forces a new hierarchy
     label max_coarse_size = 10;         ///< OpenFOAM's nCellsInCoarsestLevel
     scalar strong_threshold = 0.25;     ///< hypre's strength-of-connection threshold
 };

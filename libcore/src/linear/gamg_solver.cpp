@@ -71,7 +71,7 @@ void register_gamg_solver(LinearSolverRegistry& r) {
           ParamSchema("GAMG", "algebraic multigrid: hypre BoomerAMG preconditioning CG (symmetric) or BiCGStab")
               .optional("cacheAgglomeration", ParamKind::switch_value, "true", "keep the AMG hierarchy while the matrix changes little")
               .optional("nCellsInCoarsestLevel", ParamKind::integer, "10", "largest coarsest level")
-              .optional("amgRebuildTolerance", ParamKind::number, "0.05",
+              .optional("amgRebuildTolerance", ParamKind::number, "1",
                         "relative change of any one coefficient (|a - a_setup| / |a_setup|) that rebuilds the hierarchy")
               .optional("amgStrongThreshold", ParamKind::number, "0.25", "BoomerAMG strength threshold (0.5 suits 3-D)"));
 }

@@ -1,5 +1,7 @@
 #include "froude/core/linear/solver_controls.hpp"
 
+#include "linear_solvers.hpp"
+
 namespace froude {
 
 SolverControls SolverControls::from_dict(const Dict& solvers, const std::string& field, bool final) {
@@ -33,6 +35,10 @@ SolverControls SolverControls::from_dict(const Dict& solvers, const std::string&
     c.n_sweeps = d.get_or<label>("nSweeps", c.n_sweeps);
     if (c.tolerance < 0) d.at("tolerance").fail("tolerance must not be negative", "a number >= 0");
     if (c.rel_tol < 0) d.at("relTol").fail("relTol must not be negative", "a number >= 0");
+    // GAMG's own keys, checked (and marked read) now: the solver itself is built at the first
+    // solve, after the run's check for unread keys.
+    if (c.solver == "GAMG") gamg_settings(c.dict);
+    if (c.preconditioner == "GAMG") gamg_settings(c.preconditioner_dict);
     return c;
 }
 
