@@ -1,5 +1,7 @@
 #include "froude/core/output/function_objects.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 
@@ -219,11 +221,11 @@ private:
 
 }  // namespace
 
-FunctionObjects::FunctionObjects(const Dict& control_dict, const PolyMesh& mesh, const std::filesystem::path& case_root,
-                                 const std::string& start_time, const FieldSet& fields, const Communicator& comm) {
+void for_each_function(const Dict& control_dict, const std::vector<std::string>& types, const std::filesystem::path& case_root,
+                       const std::string& start_time,
+                       const std::function<void(const std::string&, const std::string&, const Dict&, const std::filesystem::path&)>& make) {
     const Dict* functions = control_dict.sub_or_null("functions");
     if (!functions) return;
-    const int precision = control_dict.get_or<label>("writePrecision", 6);
     for (std::size_t i = 0; i < functions->size(); ++i) {
         const Entry& e = functions->entry(i);
         if (!e.raw_dict()) continue;
@@ -231,14 +233,21 @@ FunctionObjects::FunctionObjects(const Dict& control_dict, const PolyMesh& mesh,
         const Entry* t = d.find("type");
         if (!t) continue;
         const std::string type = t->get<std::string>();
-        const auto dir = case_root / "postProcessing" / e.key() / start_time;
-        if (type == "probes") objects_.push_back(std::make_unique<Probes>(e.key(), d, mesh, dir, fields, precision, comm));
-        if (type == "fieldMinMax") objects_.push_back(std::make_unique<FieldMinMax>(e.key(), d, mesh, dir, fields, precision, comm));
-        if (type == "probes" || type == "fieldMinMax") {
-            e.mark_read();
-            if (const Entry* libs = d.find("libs")) libs->mark_read();
-        }
+        if (std::find(types.begin(), types.end(), type) == types.end()) continue;
+        make(type, e.key(), d, case_root / "postProcessing" / e.key() / start_time);
+        e.mark_read();
+        if (const Entry* libs = d.find("libs")) libs->mark_read();
     }
+}
+
+FunctionObjects::FunctionObjects(const Dict& control_dict, const PolyMesh& mesh, const std::filesystem::path& case_root,
+                                 const std::string& start_time, const FieldSet& fields, const Communicator& comm) {
+    const int precision = control_dict.get_or<label>("writePrecision", 6);
+    for_each_function(control_dict, {"probes", "fieldMinMax"}, case_root, start_time,
+                      [&](const std::string& type, const std::string& name, const Dict& d, const std::filesystem::path& dir) {
+                          if (type == "probes") objects_.push_back(std::make_unique<Probes>(name, d, mesh, dir, fields, precision, comm));
+                          if (type == "fieldMinMax") objects_.push_back(std::make_unique<FieldMinMax>(name, d, mesh, dir, fields, precision, comm));
+                      });
 }
 
 void FunctionObjects::execute(const Time& time, Log& log) {

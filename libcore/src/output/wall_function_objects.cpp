@@ -48,16 +48,31 @@ std::string field_text(const std::string& name, const PolyMesh& mesh, const std:
     return write_vol_field(f, time_name, precision, binary);
 }
 
-class YPlus final : public FunctionObject {
-public:
-    YPlus(const std::string& name, const Dict& d, const TurbulenceModel& model, const std::filesystem::path& dir, int precision)
+/// What yPlus and wallShearStress share: the schedule, the wall patches, the .dat file rank 0 writes.
+class WallReport : public FunctionObject {
+protected:
+    WallReport(const std::string& name, const Dict& d, const TurbulenceModel& model, const std::filesystem::path& dir, int precision,
+               const char* file, const char* header)
         : name_(name), model_(model), every_(d), patches_(selected_walls(d, model.context().fv.mesh())), precision_(precision),
           log_(d.get_or<bool>("log", true)) {
         if (!model.context().fv.comm().master()) return;
         std::filesystem::create_directories(dir);
-        out_.open(dir / "yPlus.dat");
-        out_ << "# y+ ()\n# Time\tpatch\tmin\tmax\taverage\n";
+        out_.open(dir / file);
+        out_ << header;
     }
+    std::string name_;
+    const TurbulenceModel& model_;
+    WriteEvery every_;
+    std::vector<std::size_t> patches_;
+    int precision_;
+    bool log_;
+    std::ofstream out_;
+};
+
+class YPlus final : public WallReport {
+public:
+    YPlus(const std::string& name, const Dict& d, const TurbulenceModel& model, const std::filesystem::path& dir, int precision)
+        : WallReport(name, d, model, dir, precision, "yPlus.dat", "# y+ ()\n# Time\tpatch\tmin\tmax\taverage\n") {}
     void execute(const Time& time, Log& log) override {
         if (!every_.due(time)) return;
         const Communicator& comm = model_.context().fv.comm();
@@ -93,26 +108,12 @@ public:
         write_file_atomic(dir / "yPlus", field_text<scalar>("yPlus", model_.context().fv.mesh(), patches_, v, DimensionSet{}, time_name, precision, binary));
     }
 
-private:
-    std::string name_;
-    const TurbulenceModel& model_;
-    WriteEvery every_;
-    std::vector<std::size_t> patches_;
-    int precision_;
-    bool log_;
-    std::ofstream out_;
 };
 
-class WallShearStress final : public FunctionObject {
+class WallShearStress final : public WallReport {
 public:
     WallShearStress(const std::string& name, const Dict& d, const TurbulenceModel& model, const std::filesystem::path& dir, int precision)
-        : name_(name), model_(model), every_(d), patches_(selected_walls(d, model.context().fv.mesh())), precision_(precision),
-          log_(d.get_or<bool>("log", true)) {
-        if (!model.context().fv.comm().master()) return;
-        std::filesystem::create_directories(dir);
-        out_.open(dir / "wallShearStress.dat");
-        out_ << "# Wall shear stress\n# Time\tpatch\tmin\tmax\n";
-    }
+        : WallReport(name, d, model, dir, precision, "wallShearStress.dat", "# Wall shear stress\n# Time\tpatch\tmin\tmax\n") {}
     std::vector<std::vector<Vec3>> values() const {
         const auto gradU = fvc::grad(model_.context().fv, model_.context().U, "grad(U)");
         std::vector<std::vector<Vec3>> v;
@@ -150,37 +151,18 @@ public:
                                                                     DimensionSet{{0, 2, -2, 0, 0, 0, 0}}, time_name, precision, binary));
     }
 
-private:
-    std::string name_;
-    const TurbulenceModel& model_;
-    WriteEvery every_;
-    std::vector<std::size_t> patches_;
-    int precision_;
-    bool log_;
-    std::ofstream out_;
 };
 
 }  // namespace
 
 void add_wall_function_objects(FunctionObjects& objects, const Dict& control_dict, const TurbulenceModel& model,
                                const std::filesystem::path& case_root, const std::string& start_time) {
-    const Dict* functions = control_dict.sub_or_null("functions");
-    if (!functions) return;
     const int precision = control_dict.get_or<label>("writePrecision", 6);
-    for (std::size_t i = 0; i < functions->size(); ++i) {
-        const Entry& e = functions->entry(i);
-        if (!e.raw_dict()) continue;
-        const Dict& d = *e.raw_dict();
-        const Entry* t = d.find("type");
-        if (!t) continue;
-        const std::string type = t->get<std::string>();
-        if (type != "yPlus" && type != "wallShearStress") continue;
-        const auto dir = case_root / "postProcessing" / e.key() / start_time;
-        if (type == "yPlus") objects.add(std::make_unique<YPlus>(e.key(), d, model, dir, precision));
-        if (type == "wallShearStress") objects.add(std::make_unique<WallShearStress>(e.key(), d, model, dir, precision));
-        e.mark_read();
-        if (const Entry* libs = d.find("libs")) libs->mark_read();
-    }
+    for_each_function(control_dict, {"yPlus", "wallShearStress"}, case_root, start_time,
+                      [&](const std::string& type, const std::string& name, const Dict& d, const std::filesystem::path& dir) {
+                          if (type == "yPlus") objects.add(std::make_unique<YPlus>(name, d, model, dir, precision));
+                          if (type == "wallShearStress") objects.add(std::make_unique<WallShearStress>(name, d, model, dir, precision));
+                      });
 }
 
 }  // namespace froude

@@ -284,6 +284,17 @@ void EddyViscosityModel::solve(FvMatrix<scalar>& eqn, const std::pair<std::vecto
     record(eqn.solve(controls, bc_context()), name);
 }
 
+void EddyViscosityModel::declare_transport(std::initializer_list<VolField<scalar>*> fields, bool gradients) const {
+    for (VolField<scalar>* f : fields) {
+        const std::string n = f->name();
+        fvm::ddt(ctx_.fv, *f, "ddt(" + n + ")");
+        fvm::div(ctx_.fv, ctx_.phi, *f, "div(phi," + n + ")");
+        fvm::laplacian(ctx_.fv, nu_eff_, *f, "laplacian(D" + n + "Eff," + n + ")");
+        if (gradients) fvc::grad(ctx_.fv, *f, "grad(" + n + ")");
+        SolverControls::from_dict(ctx_.cs.dict("system/fvSolution").sub("solvers"), n, false);
+    }
+}
+
 void EddyViscosityModel::store_old_times(std::initializer_list<VolField<scalar>*> fields) const {
     for (VolField<scalar>* f : fields) f->store_old_time(std::max(1, ctx_.fv.ddt_scheme("ddt(" + f->name() + ")").n_old_times()));
 }

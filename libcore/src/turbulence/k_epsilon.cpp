@@ -14,14 +14,7 @@ KEpsilon::KEpsilon(const TurbulenceContext& ctx, const Dict& ras)
     bound(k_, k_min_);
     bound(epsilon_, epsilon_min_);
     correct_nut();
-    // Every scheme the equations use, looked up now: a missing one is reported before the first step.
-    for (VolField<scalar>* f : {&k_, &epsilon_}) {
-        const std::string n = f->name();
-        fvm::ddt(ctx_.fv, *f, "ddt(" + n + ")");
-        fvm::div(ctx_.fv, ctx_.phi, *f, "div(phi," + n + ")");
-        fvm::laplacian(ctx_.fv, nu_eff_, *f, "laplacian(D" + n + "Eff," + n + ")");
-        SolverControls::from_dict(ctx_.cs.dict("system/fvSolution").sub("solvers"), n, false);
-    }
+    declare_transport({&k_, &epsilon_}, false);
 }
 
 void KEpsilon::correct_nut() {

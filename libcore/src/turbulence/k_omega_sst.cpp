@@ -26,14 +26,7 @@ KOmegaSST::KOmegaSST(const TurbulenceContext& ctx, const Dict& ras)
     bound(omega_, omega_min_);
     const auto gradU = fvc::grad(ctx_.fv, ctx_.U, "grad(U)");
     correct_nut(S2(gradU), F23());
-    for (VolField<scalar>* f : {&k_, &omega_}) {
-        const std::string n = f->name();
-        fvm::ddt(ctx_.fv, *f, "ddt(" + n + ")");
-        fvm::div(ctx_.fv, ctx_.phi, *f, "div(phi," + n + ")");
-        fvm::laplacian(ctx_.fv, nu_eff_, *f, "laplacian(D" + n + "Eff," + n + ")");
-        fvc::grad(ctx_.fv, *f, "grad(" + n + ")");
-        SolverControls::from_dict(ctx_.cs.dict("system/fvSolution").sub("solvers"), n, false);
-    }
+    declare_transport({&k_, &omega_}, true);
 }
 
 std::vector<scalar> KOmegaSST::S2(std::span<const Tensor> gradU) {

@@ -36,18 +36,19 @@ scalar y_plus_lam(scalar kappa, scalar E) {
     return y;
 }
 
-NutWallFunction::NutWallFunction(const PolyMesh& mesh, label patch, const Dict& params, std::span<const scalar> cells)
-    : FixedValue<scalar>(mesh, patch, params, cells),
-      Cmu_(coefficient(params, "Cmu", 0.09)),
-      kappa_(coefficient(params, "kappa", 0.41)),
-      E_(coefficient(params, "E", 9.8)),
-      y_plus_lam_(froude::y_plus_lam(kappa_, E_)) {
+WallFunctionCoeffs::WallFunctionCoeffs(const PolyMesh& mesh, label patch, const Dict& params)
+    : Cmu(coefficient(params, "Cmu", 0.09)), kappa(coefficient(params, "kappa", 0.41)), E(coefficient(params, "E", 9.8)),
+      y_plus_lam(froude::y_plus_lam(kappa, E)) {
     require_wall(mesh, patch, params);
+}
+
+NutWallFunction::NutWallFunction(const PolyMesh& mesh, label patch, const Dict& params, std::span<const scalar> cells)
+    : FixedValue<scalar>(mesh, patch, params, cells), c_(mesh, patch, params) {
     if (!params.find("value")) values_.assign(size(), 0.0);
 }
 
 std::vector<scalar> NutWallFunction::y_plus(const NearWallInputs& in) const {
-    const scalar Cmu25 = std::pow(Cmu_, 0.25);
+    const scalar Cmu25 = std::pow(c_.Cmu, 0.25);
     const auto own = mesh_.owner();
     const auto start = static_cast<std::size_t>(patch().start);
     std::vector<scalar> yp(size());
@@ -59,7 +60,7 @@ std::vector<scalar> NutkWallFunction::compute(const NearWallInputs& in) const {
     const auto yp = y_plus(in);
     std::vector<scalar> nut(size(), 0.0);
     for (std::size_t i = 0; i < nut.size(); ++i) {
-        if (yp[i] > y_plus_lam_) nut[i] = in.nu[i] * (yp[i] * kappa_ / std::log(E_ * yp[i]) - 1.0);
+        if (yp[i] > c_.y_plus_lam) nut[i] = in.nu[i] * (yp[i] * c_.kappa / std::log(c_.E * yp[i]) - 1.0);
     }
     return nut;
 }
@@ -73,10 +74,10 @@ std::vector<scalar> NutUSpaldingWallFunction::u_tau(const NearWallInputs& in) co
         if (!(u > tiny)) continue;
         // OpenFOAM's iteration: at most 10 Newton steps, to a relative change of 1 %.
         for (int iter = 0; iter < 10; ++iter) {
-            const scalar kUu = std::min(kappa_ * in.mag_U_p[i] / u, 50.0);
+            const scalar kUu = std::min(c_.kappa * in.mag_U_p[i] / u, 50.0);
             const scalar fkUu = std::exp(kUu) - 1 - kUu * (1 + 0.5 * kUu);
-            const scalar f = -u * in.y[i] / nu + in.mag_U_p[i] / u + (fkUu - kUu * kUu * kUu / 6.0) / E_;
-            const scalar df = in.y[i] / nu + in.mag_U_p[i] / (u * u) + kUu * fkUu / (E_ * u);
+            const scalar f = -u * in.y[i] / nu + in.mag_U_p[i] / u + (fkUu - kUu * kUu * kUu / 6.0) / c_.E;
+            const scalar df = in.y[i] / nu + in.mag_U_p[i] / (u * u) + kUu * fkUu / (c_.E * u);
             const scalar next = u + f / df;
             const scalar err = std::abs((u - next) / u);
             u = next;
@@ -109,12 +110,7 @@ std::vector<scalar> NutLowReWallFunction::y_plus(const NearWallInputs& in) const
 }
 
 CellValueWallFunction::CellValueWallFunction(const PolyMesh& mesh, label patch, const Dict& params, std::span<const scalar> cells)
-    : FixedValue<scalar>(mesh, patch, params, cells),
-      Cmu_(coefficient(params, "Cmu", 0.09)),
-      kappa_(coefficient(params, "kappa", 0.41)),
-      E_(coefficient(params, "E", 9.8)),
-      y_plus_lam_(froude::y_plus_lam(kappa_, E_)) {
-    require_wall(mesh, patch, params);
+    : FixedValue<scalar>(mesh, patch, params, cells), c_(mesh, patch, params) {
     set_face_values(cells);  // zero gradient on start-up, as OpenFOAM
 }
 
@@ -125,19 +121,19 @@ EpsilonWallFunction::EpsilonWallFunction(const PolyMesh& mesh, label patch, cons
 
 void EpsilonWallFunction::contribute(const NearWallInputs& in, std::span<const scalar> weights, std::span<scalar> G,
                                      std::span<scalar> epsilon) const {
-    const scalar Cmu25 = std::pow(Cmu_, 0.25), Cmu75 = std::pow(Cmu_, 0.75);
+    const scalar Cmu25 = std::pow(c_.Cmu, 0.25), Cmu75 = std::pow(c_.Cmu, 0.75);
     const auto own = mesh_.owner();
     const auto start = static_cast<std::size_t>(patch().start);
     for (std::size_t i = 0; i < size(); ++i) {
         const auto c = static_cast<std::size_t>(own[start + i]);
         const scalar k = in.k[c], y = in.y[i], w = weights[i], nu = in.nu[i];
         const scalar y_plus = Cmu25 * y * std::sqrt(k) / nu;
-        if (low_re_correction_ && y_plus < y_plus_lam_) {
+        if (low_re_correction_ && y_plus < c_.y_plus_lam) {
             epsilon[c] += w * 2.0 * k * nu / (y * y);
             continue;
         }
-        epsilon[c] += w * Cmu75 * std::pow(k, 1.5) / (kappa_ * y);
-        G[c] += w * (in.nut_w[i] + nu) * in.mag_grad_U[i] * Cmu25 * std::sqrt(k) / (kappa_ * y);
+        epsilon[c] += w * Cmu75 * std::pow(k, 1.5) / (c_.kappa * y);
+        G[c] += w * (in.nut_w[i] + nu) * in.mag_grad_U[i] * Cmu25 * std::sqrt(k) / (c_.kappa * y);
     }
 }
 
@@ -148,24 +144,24 @@ OmegaWallFunction::OmegaWallFunction(const PolyMesh& mesh, label patch, const Di
 
 void OmegaWallFunction::contribute(const NearWallInputs& in, std::span<const scalar> weights, std::span<scalar> G,
                                    std::span<scalar> omega) const {
-    const scalar Cmu25 = std::pow(Cmu_, 0.25);
+    const scalar Cmu25 = std::pow(c_.Cmu, 0.25);
     const auto own = mesh_.owner();
     const auto start = static_cast<std::size_t>(patch().start);
     for (std::size_t i = 0; i < size(); ++i) {
         const auto c = static_cast<std::size_t>(own[start + i]);
         const scalar k = in.k[c], y = in.y[i], w = weights[i], nu = in.nu[i];
         const scalar omega_vis = 6 * nu / (beta1_ * y * y);
-        const scalar omega_log = std::sqrt(k) / (Cmu25 * kappa_ * y);
+        const scalar omega_log = std::sqrt(k) / (Cmu25 * c_.kappa * y);
         bool production = true;
         if (blended_) {
             omega[c] += w * std::sqrt(omega_vis * omega_vis + omega_log * omega_log);
-        } else if (Cmu25 * y * std::sqrt(k) / nu > y_plus_lam_) {
+        } else if (Cmu25 * y * std::sqrt(k) / nu > c_.y_plus_lam) {
             omega[c] += w * omega_log;
         } else {
             omega[c] += w * omega_vis;
             production = false;
         }
-        if (production) G[c] += w * (in.nut_w[i] + nu) * in.mag_grad_U[i] * Cmu25 * std::sqrt(k) / (kappa_ * y);
+        if (production) G[c] += w * (in.nut_w[i] + nu) * in.mag_grad_U[i] * Cmu25 * std::sqrt(k) / (c_.kappa * y);
     }
 }
 

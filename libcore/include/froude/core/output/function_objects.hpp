@@ -11,6 +11,7 @@
 // (output/wall_function_objects.hpp). Other types are listed once by RunControl as unsupported. In a parallel run rank 0 writes what all ranks hold; fieldMinMax's
 // log lines name the processor (and give its own cell number), as OpenFOAM's.
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -65,6 +66,13 @@ public:
 private:
     std::vector<std::unique_ptr<FunctionObject>> objects_;
 };
+
+/// Calls `make(name, dict, output dir)` for each entry of `control_dict`'s functions whose type
+/// is in `types` (the entry and its `libs` then count as read); the output directory is
+/// `case_root`/postProcessing/<name>/<start_time>.
+void for_each_function(const Dict& control_dict, const std::vector<std::string>& types, const std::filesystem::path& case_root,
+                       const std::string& start_time,
+                       const std::function<void(const std::string&, const std::string&, const Dict&, const std::filesystem::path&)>& make);
 
 /// The cell containing `x` (convex-cell test on the face planes), or -1.
 label find_cell(const PolyMesh& mesh, const Vec3& x);

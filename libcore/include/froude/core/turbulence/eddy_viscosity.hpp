@@ -54,6 +54,10 @@ protected:
     BcContext bc_context() const;
     /// Relaxes, fixes `fixed` cells, solves and records one transport equation.
     void solve(FvMatrix<scalar>& eqn, const std::pair<std::vector<label>, std::vector<scalar>>& fixed, const SolveRecorder& record) const;
+    /// Looks up every scheme and solver entry the transport equations of `fields` use (ddt, div,
+    /// laplacian(D<f>Eff,<f>), and grad(<f>) with `gradients`), so that a missing one is reported
+    /// before the first step.
+    void declare_transport(std::initializer_list<VolField<scalar>*> fields, bool gradients) const;
     /// Keeps the old-time level of `fields` the ddt scheme needs.
     void store_old_times(std::initializer_list<VolField<scalar>*> fields) const;
 

@@ -39,6 +39,13 @@ struct NearWallInputs {
 /// yPlusLam(kappa, E): y+ where the viscous and log laws meet (OpenFOAM's 10 fixed-point steps).
 scalar y_plus_lam(scalar kappa, scalar E);
 
+/// The log-law coefficients every wall function reads from its patch entry (positive), with
+/// yPlusLam; constructing them also checks that the patch is a wall.
+struct WallFunctionCoeffs {
+    WallFunctionCoeffs(const PolyMesh& mesh, label patch, const Dict& params);
+    scalar Cmu, kappa, E, y_plus_lam;
+};
+
 /// Base of the nut wall functions: fixed values the model updates with update().
 class NutWallFunction : public FixedValue<scalar> {
 public:
@@ -47,14 +54,11 @@ public:
     void update(const NearWallInputs& in) { values_ = compute(in); }
     /// y+ of each face (for the y+ report), from the model's near-wall state.
     virtual std::vector<scalar> y_plus(const NearWallInputs& in) const;
-    scalar Cmu() const { return Cmu_; }
-    scalar kappa() const { return kappa_; }
-    scalar E() const { return E_; }
-    scalar y_plus_lam() const { return y_plus_lam_; }
+    const WallFunctionCoeffs& coeffs() const { return c_; }
 
 protected:
     virtual std::vector<scalar> compute(const NearWallInputs& in) const = 0;
-    scalar Cmu_, kappa_, E_, y_plus_lam_;
+    WallFunctionCoeffs c_;
 };
 
 class NutkWallFunction : public NutWallFunction {
@@ -99,7 +103,7 @@ public:
     void set_face_values(std::span<const scalar> cells);
 
 protected:
-    scalar Cmu_, kappa_, E_, y_plus_lam_;
+    WallFunctionCoeffs c_;
 };
 
 class EpsilonWallFunction : public CellValueWallFunction {
