@@ -10,7 +10,6 @@
 #include "froude/core/fvm/fvm.hpp"
 #include "froude/core/io/writer.hpp"
 #include "froude/core/linear/solver_controls.hpp"
-#include "froude/core/turbulence/wall_distance.hpp"
 
 namespace froude {
 
@@ -21,9 +20,7 @@ EddyViscosityModel::EddyViscosityModel(const TurbulenceContext& ctx, const Dict&
       ras_(ras),
       nut_(read_field("nut", "[0 2 -1 0 0 0 0]", "0")),
       nu_eff_(calculated_field<scalar>("nuEff", ctx.fv.mesh(), std::vector<scalar>(static_cast<std::size_t>(ctx.fv.mesh().n_cells())))) {
-    // Coefficients in <model>Coeffs, or directly in the RAS dictionary (OpenFOAM's optionalSubDict).
-    const Dict* sub = ras.sub_or_null(type + "Coeffs");
-    const Dict& d = sub ? *sub : ras;
+    const Dict& d = coeff_dict();
     for (const auto& [name, fallback] : coefficients) {
         scalar v = fallback;
         if (const Entry* e = d.find(name)) {
@@ -38,22 +35,40 @@ EddyViscosityModel::EddyViscosityModel(const TurbulenceContext& ctx, const Dict&
     }
 }
 
+namespace {
+
+/// An example field file body for the error about a missing one.
+std::string example_field(const std::string& name, const std::string& dims, const std::string& value) {
+    const std::string wall = name == "nut" ? "nutkWallFunction; value uniform 0;"
+                             : name == "k" ? "kqRWallFunction; value uniform " + value + ";"
+                                           : name + "WallFunction; value uniform " + value + ";";
+    return "write it as OpenFOAM does, e.g.\n"
+           "    dimensions      " + dims + ";\n"
+           "    internalField   uniform " + value + ";\n"
+           "    boundaryField\n    {\n"
+           "        inlet  { type fixedValue; value uniform " + value + "; }\n"
+           "        walls  { type " + wall + " }\n"
+           "        outlet { type zeroGradient; }\n    }";
+}
+
+}  // namespace
+
 VolField<scalar> EddyViscosityModel::read_field(const std::string& name, const char* dims, const char* example_value) const {
     const std::string rel = ctx_.time_name + "/" + name;
     if (!ctx_.cs.has_file(rel)) {
         throw_file_error((ctx_.cs.time_root() / rel).string(), "the " + type_ + " turbulence model needs the field " + name + ", and there is no such file",
-                         "write it as OpenFOAM does, e.g.\n    dimensions      " + std::string(dims) + ";\n    internalField   uniform " +
-                             example_value + ";\n    boundaryField\n    {\n        inlet  { type fixedValue; value uniform " + example_value +
-                             "; }\n        walls  { type " + (name == "nut" ? "nutkWallFunction; value uniform 0; }" : name == "k" ? "kqRWallFunction; value uniform " + std::string(example_value) + "; }" : name + "WallFunction; value uniform " + example_value + "; }") +
-                             "\n        outlet { type zeroGradient; }\n    }");
+                         example_field(name, dims, example_value));
     }
     return vol_field_from_file<scalar>(name, ctx_.cs.dict(rel), ctx_.fv.mesh(), ctx_.bcs);
 }
 
-bool EddyViscosityModel::coeff_switch(const std::string& name, bool fallback) {
+const Dict& EddyViscosityModel::coeff_dict() const {
     const Dict* sub = ras_.sub_or_null(type_ + "Coeffs");
-    const Dict& d = sub ? *sub : ras_;
-    const bool v = d.get_or<bool>(name, fallback);
+    return sub ? *sub : ras_;
+}
+
+bool EddyViscosityModel::coeff_switch(const std::string& name, bool fallback) {
+    const bool v = coeff_dict().get_or<bool>(name, fallback);
     printed_.emplace_back(name, v ? "true" : "false");
     return v;
 }

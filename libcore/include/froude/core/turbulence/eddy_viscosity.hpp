@@ -27,6 +27,8 @@ protected:
     /// A field of the model read from the start time; a missing file is an error with an example.
     VolField<scalar> read_field(const std::string& name, const char* dims, const char* example_value) const;
     scalar coeff(const std::string& name) const { return coeffs_.at(name); }
+    /// Where the coefficients are: `<model>Coeffs`, or the RAS dictionary itself (OpenFOAM's optionalSubDict).
+    const Dict& coeff_dict() const;
     /// The RAS dictionary's optional switch (F3 of kOmegaSST), logged with the coefficients.
     bool coeff_switch(const std::string& name, bool fallback);
     /// Prints `<model>Coeffs { ... }` when printCoeffs is on.
