@@ -63,3 +63,8 @@ set_tests_properties(vof_restart_and_signals PROPERTIES LABELS "regression" TIME
 add_test(NAME flow_turbulence_input_errors
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/turbulence_errors.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/turbulence-errors)
 set_tests_properties(flow_turbulence_input_errors PROPERTIES LABELS "regression" TIMEOUT 300)
+
+# Exact restart of turbulent SIMPLE runs (pitzDaily, kEpsilon and kOmegaSST).
+add_test(NAME flow_restart_turbulence
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_turbulence.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart-turbulence)
+set_tests_properties(flow_restart_turbulence PROPERTIES LABELS "regression" TIMEOUT 300)

@@ -139,6 +139,7 @@ void TurbulenceModel::restore(const std::vector<FieldData>& data) {
             if (d.name == f->name()) assign_values(*f, d);
         }
     }
+    restored();
 }
 
 void TurbulenceModel::check_finite() {

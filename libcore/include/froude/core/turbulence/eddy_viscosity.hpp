@@ -74,6 +74,7 @@ protected:
     scalar k_min_ = 1e-15, omega_min_ = 1e-15, epsilon_min_ = 1e-15;  ///< RASModel's kMin, ... (OpenFOAM's SMALL)
     /// Sets nuEff = nu + nut on cells and faces (after nut changed).
     void update_nu_eff();
+    void restored() override { update_nu_eff(); }
 };
 
 }  // namespace froude

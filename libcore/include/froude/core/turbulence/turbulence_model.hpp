@@ -86,6 +86,8 @@ public:
     void check_finite();
 
 protected:
+    /// After restore(): what the model derives from its fields (nuEff) made current again.
+    virtual void restored() {}
     /// The wall distance wall functions use on patch p's faces (near_wall_distance()).
     std::span<const scalar> patch_y(std::size_t p) const;
     /// The laminar viscosity in cell c, and on the faces of patch p.
