@@ -140,7 +140,7 @@ endforeach()
 
 # Zero-pressure-gradient flat plate (tutorials/flatPlate, kOmegaSST, Re_L = 1e7) on a
 # sublayer-resolving and on a wall-function mesh: local skin friction within 5 % of Schoenherr's
-# line for Re_x in [1e6, 1e7] (about 90 s and 20 s).
+# line for Re_x in [1e6, 1e7] (about 50 s and 15 s).
 foreach(variant lowRe wallFunction)
     add_test(NAME validation_flatPlate_${variant}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flatPlate/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/flatPlate-${variant} ${variant})
