@@ -151,6 +151,23 @@ NearWallInputs EddyViscosityModel::near_wall(std::size_t p, std::span<const scal
     return in;
 }
 
+void EddyViscosityModel::finish_nut(const VolField<scalar>& k, const VolField<scalar>& second,
+                                    const std::function<scalar(scalar, scalar, std::size_t)>& nut_f) {
+    const auto own = ctx_.fv.mesh().owner();
+    for (std::size_t p = 0; p < nut_.n_patches(); ++p) {
+        if (dynamic_cast<const NutWallFunction*>(&nut_.boundary(p)) || nut_.boundary(p).coupled()) continue;
+        const auto kb = k.boundary(p).values(), sb = second.boundary(p).values();
+        if (nut_.boundary(p).size() != kb.size() || kb.size() != sb.size()) continue;
+        const auto start = static_cast<std::size_t>(nut_.boundary(p).patch().start);
+        std::vector<scalar> v(kb.size());
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = nut_f(kb[i], sb[i], static_cast<std::size_t>(own[start + i]));
+        nut_.boundary(p).restore_values(v);
+    }
+    nut_.correct_boundary(bc_context());
+    update_wall_nut(k.cells());
+    update_nu_eff();
+}
+
 void EddyViscosityModel::update_wall_nut(std::span<const scalar> k) {
     NearWallStore store;
     for (std::size_t p = 0; p < nut_.n_patches(); ++p) {

@@ -22,18 +22,8 @@ void KEpsilon::correct_nut() {
     auto nut = nut_.cells();
     const auto k = k_.cells(), eps = epsilon_.cells();
     for (std::size_t i = 0; i < nut.size(); ++i) nut[i] = Cmu * k[i] * k[i] / eps[i];
-    // Patches without a wall function take the formula's value from the boundary values (calculated).
-    for (std::size_t p = 0; p < nut_.n_patches(); ++p) {
-        if (dynamic_cast<const NutWallFunction*>(&nut_.boundary(p))) continue;
-        const auto kb = k_.boundary(p).values(), eb = epsilon_.boundary(p).values();
-        if (nut_.boundary(p).size() != kb.size() || kb.size() != eb.size() || nut_.boundary(p).coupled()) continue;
-        std::vector<scalar> v(kb.size());
-        for (std::size_t i = 0; i < v.size(); ++i) v[i] = Cmu * kb[i] * kb[i] / eb[i];
-        nut_.boundary(p).restore_values(v);
-    }
-    nut_.correct_boundary(bc_context());
-    update_wall_nut(k_.cells());
-    update_nu_eff();
+    // Patches without a wall function: the formula with the boundary k and epsilon (calculated).
+    finish_nut(k_, epsilon_, [Cmu](scalar kb, scalar eb, std::size_t) { return Cmu * kb * kb / eb; });
 }
 
 void KEpsilon::correct(const SolveRecorder& record, bool final) {

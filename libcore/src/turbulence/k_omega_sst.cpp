@@ -72,22 +72,7 @@ void KOmegaSST::correct_nut(std::span<const scalar> S2, std::span<const scalar> 
     const auto k = k_.cells(), w = omega_.cells();
     for (std::size_t i = 0; i < nut.size(); ++i) nut[i] = a1 * k[i] / std::max(a1 * w[i], b1 * F23[i] * std::sqrt(S2[i]));
     // Patches without a wall function: the formula with the boundary k and omega, F23 and S of the cell.
-    const auto own = ctx_.fv.mesh().owner();
-    for (std::size_t p = 0; p < nut_.n_patches(); ++p) {
-        if (dynamic_cast<const NutWallFunction*>(&nut_.boundary(p)) || nut_.boundary(p).coupled()) continue;
-        const auto kb = k_.boundary(p).values(), wb = omega_.boundary(p).values();
-        if (nut_.boundary(p).size() != kb.size() || kb.size() != wb.size()) continue;
-        const auto start = static_cast<std::size_t>(nut_.boundary(p).patch().start);
-        std::vector<scalar> v(kb.size());
-        for (std::size_t i = 0; i < v.size(); ++i) {
-            const auto c = static_cast<std::size_t>(own[start + i]);
-            v[i] = a1 * kb[i] / std::max(a1 * wb[i], b1 * F23[c] * std::sqrt(S2[c]));
-        }
-        nut_.boundary(p).restore_values(v);
-    }
-    nut_.correct_boundary(bc_context());
-    update_wall_nut(k_.cells());
-    update_nu_eff();
+    finish_nut(k_, omega_, [&](scalar kb, scalar wb, std::size_t c) { return a1 * kb / std::max(a1 * wb, b1 * F23[c] * std::sqrt(S2[c])); });
 }
 
 void KOmegaSST::correct(const SolveRecorder& record, bool final) {

@@ -43,6 +43,11 @@ protected:
     };
     /// Near-wall inputs of patch p (k may be empty), their per-face arrays held in `store`.
     NearWallInputs near_wall(std::size_t p, std::span<const scalar> k, NearWallStore& store) const;
+    /// After the cells of nut are set: on patches without a nut wall function (and not coupled) the
+    /// face value nut_f(k_f, second_f, owner cell) from the boundary values of k and of the model's
+    /// second field; then the wall functions' values and nuEff.
+    void finish_nut(const VolField<scalar>& k, const VolField<scalar>& second,
+                    const std::function<scalar(scalar, scalar, std::size_t)>& nut_f);
     /// Updates the wall values of nut on patches with a nut wall function.
     void update_wall_nut(std::span<const scalar> k);
     /// Applies the epsilon/omega wall functions of `field`: sets the field and G in the wall cells
