@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
         const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
         const bool steady = pimple.mode() == froude::CouplingMode::simple;
         log.line(pimple.banner());
-        froude::IncompressibleFlow flow(cs, fv, pimple, bcs, t0_name, log);
+        const froude::FvSources sources({cs, fv, log}, froude::core_source_registry());
+        froude::IncompressibleFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FieldSet field_set{{&flow.p()}, {&flow.U()}};
         for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);

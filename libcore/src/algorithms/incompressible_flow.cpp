@@ -35,15 +35,17 @@ scalar read_nu(const Dict& tp) {
 }  // namespace
 
 IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
-                                       const std::string& time_name, Log& log)
+                                       const FvSources& sources, const std::string& time_name, Log& log)
     : case_(cs),
       fv_(fv),
       control_(control),
       log_(log),
+      sources_(sources),
       U_(vol_field_from_file<Vec3>("U", cs.dict(time_name + "/U"), fv.mesh(), bcs)),
       p_(vol_field_from_file<scalar>("p", cs.dict(time_name + "/p"), fv.mesh(), bcs)),
       phi_("phi", fv.mesh(), DimensionSet{{0, 3, -1, 0, 0, 0, 0}}, std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_faces()))) {
     nu_ = read_nu(cs.dict("constant/transportProperties"));
+    sources_.check_fields({"U"});
     if (control.mode() == CouplingMode::piso && cs.has_file("constant/turbulenceProperties")) {
         // icoFoam's PISO is laminar; turbulent transient runs use PIMPLE (pimpleFoam).
         const Dict& tp = cs.dict("constant/turbulenceProperties");
@@ -149,6 +151,7 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
     UEqn_.push_back(fvm::ddt(fv_, U_, "ddt(U)") + fvm::div(fv_, phi_, U_, "div(phi,U)") +
                     (piso ? -fvm::laplacian(fv_, nu_, U_, "laplacian(nu,U)") : turbulence_->div_dev_sigma(U_)));
     FvMatrix<Vec3>& UEqn = UEqn_.front();
+    sources_.add(UEqn);
     const bool final = control_.mode() == CouplingMode::pimple && final_outer;
     final_outer_ = final;
     // For p's relaxation: p at the start of the outer iteration (OpenFOAM's prevIter), cells and patches.
@@ -261,6 +264,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     auto U = U_.cells();
     for (std::size_t i = 0; i < n; ++i) U[i] = HbyA.cells()[i] - rAtU_cells[i] * gradp[i];
     U_.correct_boundary(bc_context());
+    sources_.correct(U_);
 }
 
 CourantNumber IncompressibleFlow::courant() const { return courant_number(fv_, phi_.faces()); }

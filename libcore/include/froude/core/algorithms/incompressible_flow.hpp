@@ -21,6 +21,7 @@
 #include "froude/core/fvm/fv_matrix.hpp"
 #include "froude/core/io/case.hpp"
 #include "froude/core/output/log.hpp"
+#include "froude/core/sources/fv_sources.hpp"
 #include "froude/core/turbulence/turbulence_model.hpp"
 
 namespace froude {
@@ -28,8 +29,10 @@ namespace froude {
 class IncompressibleFlow {
 public:
     /// Reads U, p (and phi if present, else S_f . U_f) from `time_name`, nu from transportProperties.
+    /// `sources` (constant/fvOptions) enter the momentum equation in kinematic units and adjust U after
+    /// each pressure correction.
     IncompressibleFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
-                       const std::string& time_name, Log& log);
+                       const FvSources& sources, const std::string& time_name, Log& log);
 
     /// Keeps the old-time levels the ddt scheme needs; call at the start of every time step.
     void start_step();
@@ -73,6 +76,7 @@ private:
     const FvContext& fv_;
     const PimpleControl& control_;
     Log& log_;
+    const FvSources& sources_;
     VolField<Vec3> U_;
     VolField<scalar> p_;
     SurfaceField<scalar> phi_;
