@@ -58,11 +58,12 @@ void set_boundary(VolField<scalar>& vf, F&& value_at_face) {
 }  // namespace
 
 TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
-                           const std::string& time_name, Log& log)
+                           const FvSources& sources, const std::string& time_name, Log& log)
     : case_(cs),
       fv_(fv),
       control_(control),
       log_(log),
+      sources_(sources),
       mixture_(cs.dict("constant/transportProperties")),
       U_(vol_field_from_file<Vec3>("U", cs.dict(time_name + "/U"), fv.mesh(), bcs)),
       p_rgh_(vol_field_from_file<scalar>("p_rgh", cs.dict(time_name + "/p_rgh"), fv.mesh(), bcs)),
@@ -79,6 +80,7 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
       alpha_eqn_(fv, cs.dict("system/fvSolution").sub("solvers"), mixture_, log),
       interface_(fv, mixture_.sigma(), alpha_eqn_.controls().c_alpha) {
     const PolyMesh& mesh = fv.mesh();
+    sources_.check_fields({"U", alpha1_.name()});
     if (cs.has_file(time_name + "/phi")) {
         phi_ = read_surface_field("phi", cs.dict(time_name + "/phi"), mesh);
     } else {
@@ -251,6 +253,10 @@ void TwoPhaseFlow::solve_alpha(Time& time, bool final_outer) {
         alpha1_.set_old_level(1, std::move(step_start));
         std::copy(rho_phi_sum.begin(), rho_phi_sum.end(), rho_phi_.faces().begin());
     }
+    if (!sources_.empty()) {
+        sources_.correct(alpha1_);   // relaxation zones blend alpha towards their target
+        alpha1_.correct_boundary(bc_context());
+    }
     // interFoam's mixture.correct() after the phase fraction: the viscosity from alpha as it is,
     // then the interface once more (which moves the face values of contact-angle walls only: the
     // viscosity keeps the values from before, as interFoam's calcNu does).
@@ -298,6 +304,7 @@ void TwoPhaseFlow::predict_momentum(bool final_outer) {
     auto d = fvc::div_dev2_transpose(fv_, mu, U_, "grad(U)", "div(((rho*nuEff)*dev2(T(grad(U)))))");
     for (auto& v : d) v = -v;
     UEqn.add_source(d);
+    sources_.add(UEqn, &rho_);
     if (const auto a = control_.equation_relaxation("U", final_outer)) UEqn.relax(*a);
     if (control_.momentum_predictor()) {
         // solve(UEqn == reconstruct((f_sigma - ghf snGrad(rho) - snGrad(p_rgh)) |S_f|))
@@ -372,6 +379,7 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
             auto U = U_.cells();
             for (std::size_t i = 0; i < n; ++i) U[i] = HbyA.cells()[i] + rAU_cells[i] * rec[i];
             U_.correct_boundary(bc_context());
+            sources_.correct(U_);
         }
     }
 

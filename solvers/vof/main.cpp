@@ -14,6 +14,7 @@
 #include "froude/core/parallel/parallel_run.hpp"
 #include "froude/vof/bc/register_vof_bcs.hpp"
 #include "froude/vof/interface_height.hpp"
+#include "froude/vof/sources/register_vof_sources.hpp"
 #include "froude/vof/two_phase_flow.hpp"
 
 int main(int argc, char** argv) {
@@ -41,7 +42,10 @@ int main(int argc, char** argv) {
             cs.dict("system/fvSolution").at(pimple.dict_name()).fail("the two-phase solver runs PIMPLE", "a PIMPLE dictionary");
         }
         log.line(pimple.banner());
-        froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, t0_name, log);
+        froude::SourceRegistry source_types = froude::core_source_registry();
+        froude::vof::register_vof_sources(source_types);
+        const froude::FvSources sources({cs, fv, log}, source_types);
+        froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FieldSet field_set{{&flow.p_rgh(), &flow.p(), &flow.alpha()}, {&flow.U()}};
         for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);

@@ -17,7 +17,7 @@ FvSources::FvSources(const SourceContext& ctx, const SourceRegistry& registry) :
     ctx.log.line("Creating finite volume options from \"" + present.front() + "\"\n");
     for (const std::string& name : list.keys()) {
         const Entry& entry = list.at(name);
-        if (!entry.is_dict()) {
+        if (name == "FoamFile" || !entry.is_dict()) {
             entry.mark_read();
             continue;  // FoamFile-level values (e.g. a $macro definition) are not sources
         }

@@ -22,6 +22,7 @@
 #include "froude/core/fvm/fv_matrix.hpp"
 #include "froude/core/io/case.hpp"
 #include "froude/core/output/log.hpp"
+#include "froude/core/sources/fv_sources.hpp"
 #include "froude/core/turbulence/turbulence_model.hpp"
 #include "froude/vof/alpha_equation.hpp"
 
@@ -29,7 +30,10 @@ namespace froude {
 
 class TwoPhaseFlow {
 public:
-    TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs, const std::string& time_name, Log& log);
+    /// `sources` (constant/fvOptions) enter the momentum equation with the mixture density and adjust
+    /// alpha after its solve and U after the pressure correction.
+    TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs, const FvSources& sources,
+                 const std::string& time_name, Log& log);
 
     /// Keeps the old-time levels (U, phi, alpha, rho); call at the start of every time step.
     void start_step();
@@ -79,6 +83,7 @@ private:
     const FvContext& fv_;
     const PimpleControl& control_;
     Log& log_;
+    const FvSources& sources_;
     TwoPhaseMixture mixture_;
     VolField<Vec3> U_;
     VolField<scalar> p_rgh_;
