@@ -1,5 +1,6 @@
 #include "froude/vof/two_phase_flow.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "froude/core/field/calculated_field.hpp"
@@ -126,8 +127,8 @@ void TwoPhaseFlow::declare_inputs() {
     // The scheme and solver entries the loop uses, checked before the first step.
     for (const char* key : {"ddt(rho,U)", "ddt(U)"}) {
         const DdtScheme& s = fv_.ddt_scheme(key);
-        if (s.n_old_times() != 1 || dynamic_cast<const CrankNicolson*>(&s)) {
-            fv_.schemes().lookup(SchemeSection::ddt, key).fail("the two-phase solver advances in time with Euler only (for now)", "Euler");
+        if (s.is_steady() || dynamic_cast<const CrankNicolson*>(&s)) {
+            fv_.schemes().lookup(SchemeSection::ddt, key).fail("the two-phase solver's momentum advances with Euler or backward", "Euler or backward");
         }
     }
     const auto mu = calculated_field<scalar>("(rho*nuEff)", fv_.mesh(), std::vector<scalar>(alpha1_.cells().size(), 1.0));
@@ -211,11 +212,16 @@ void TwoPhaseFlow::update_p() {
     set_p();
 }
 
+int TwoPhaseFlow::momentum_time_levels() const {
+    return std::max({1, fv_.ddt_scheme("ddt(rho,U)").n_old_times(), fv_.ddt_scheme("ddt(U)").n_old_times()});
+}
+
 void TwoPhaseFlow::start_step() {
-    U_.store_old_time(1);
-    phi_.store_old_time(1);
+    const int levels = momentum_time_levels();   // backward: U, rho and phi two steps back
+    U_.store_old_time(levels);
+    phi_.store_old_time(levels);
     alpha1_.store_old_time(1);
-    rho_.store_old_time(1);
+    rho_.store_old_time(levels);
     turbulence_->start_step();
 }
 
@@ -436,6 +442,17 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     // would move the contact-angle walls once more.
     d.restart.push_back({"interface:nHatf", flatten(interface_.nHatf())});
     d.restart.push_back({"interface:K", flatten(interface_.K())});
+    // backward's level two steps back after the restart: the start of this step.
+    if (momentum_time_levels() > 1 && U_.n_old_times() >= 1) {
+        auto keep = [&](std::string key, std::vector<scalar> values) {
+            if (values.empty()) values.push_back(0);  // HDF5 keeps no empty datasets; sizes are checked on reading
+            d.restart.push_back({std::move(key), std::move(values)});
+        };
+        keep("U_0", flatten(U_.old_time(1)));
+        for (std::size_t p = 0; p < U_.n_patches(); ++p) keep("U_0:" + U_.boundary(p).patch().name, flatten(U_.old_boundary(1, p)));
+        keep("phi_0", flatten(phi_.old_time(1)));
+        keep("rho_0", flatten(rho_.old_time(1)));
+    }
     write_time_h5(fv_.mesh(), case_.time_root(), d);
 }
 
@@ -460,12 +477,38 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
     } else {
         interface_.correct(alpha1_);
     }
+    if (const NamedArray* U0 = restart->find_restart("U_0")) restore_old_level(*restart, *U0);
     update_rho();
     update_face_forces();
     const auto rho_f = fvc::interpolate(fv_, rho_, "interpolate(rho)");
     for (std::size_t f = 0; f < rho_f.size(); ++f) rho_phi_.faces()[f] = rho_f[f] * phi_.faces()[f];
     update_p();
     return true;
+}
+
+void TwoPhaseFlow::restore_old_level(const TimeData& d, const NamedArray& U0) {
+    // Through the fields themselves: each takes the old values, keeps them as its old level, and
+    // gets the current ones back (rho: recomputed from alpha by the caller).
+    const std::vector<Vec3> U_now(U_.cells().begin(), U_.cells().end());
+    std::vector<std::vector<Vec3>> Ub_now;
+    for (std::size_t p = 0; p < U_.n_patches(); ++p) Ub_now.emplace_back(U_.boundary(p).values().begin(), U_.boundary(p).values().end());
+    const std::vector<scalar> phi_now(phi_.faces().begin(), phi_.faces().end());
+    assign_values<Vec3>(U_, unflatten<Vec3>(U0.values), [&](std::size_t p) {
+        const NamedArray* a = d.find_restart("U_0:" + U_.boundary(p).patch().name);
+        FROUDE_REQUIRE(a != nullptr, "restart data: no old-time values of U on " + U_.boundary(p).patch().name);
+        return a->values.size() < 3 ? std::vector<Vec3>{} : unflatten<Vec3>(a->values);
+    });
+    const NamedArray* phi0 = d.find_restart("phi_0");
+    const NamedArray* rho0 = d.find_restart("rho_0");
+    FROUDE_REQUIRE(phi0 && phi0->values.size() == phi_now.size(), "restart data: no old-time phi");
+    FROUDE_REQUIRE(rho0 && rho0->values.size() == rho_.cells().size(), "restart data: no old-time rho");
+    std::copy(phi0->values.begin(), phi0->values.end(), phi_.faces().begin());
+    std::copy(rho0->values.begin(), rho0->values.end(), rho_.cells().begin());
+    U_.store_old_time(1);
+    phi_.store_old_time(1);
+    rho_.store_old_time(1);
+    assign_values<Vec3>(U_, U_now, [&](std::size_t p) { return Ub_now[p]; });
+    std::copy(phi_now.begin(), phi_now.end(), phi_.faces().begin());
 }
 
 }  // namespace froude

@@ -10,7 +10,8 @@
 #      at 0.0003 s and continued to 0.0006 s;
 #   4. the same as 1 on damBreak with ddt(alpha) CrankNicolson 0.9 (the off-centred flux takes the
 #      old flux, from its first step after the restart), stopped at 0.05 and continued to 0.1;
-#   5. the same on waveTank2D (wave-making and absorbing conditions), stopped at 0.05 s, continued to 0.1 s.
+#   5. the same on waveTank2D (wave-making conditions, a sponge layer), stopped at 0.05 s, continued to 0.1 s;
+#   6. the same as 4 with ddt(rho,U) and ddt(U) backward.
 # The time compared is written with 17 digits (writePrecision does not change the solution).
 #   restart_vof.sh <froude command> <scratch dir>
 set -euo pipefail
@@ -109,3 +110,18 @@ continue_to "$work/waves-split" 0.1
 "$froude" vof -case "$work/waves-split" > "$work/waves-split/log.vof.2"
 grep -q "Continuing exactly from froude/0.05.h5" "$work/waves-split/log.vof.2"
 same "$work/waves-whole" "$work/waves-split" 0.1
+
+# 6. damBreak with the momentum in backward (two old levels of U, rho and phi: the restart file keeps the
+#    older), stopped at 0.05 and continued to 0.1.
+backward() { sed -i 's/^\(\s*default\s\+Euler;\)$/\1\n    ddt(rho,U)      backward;\n    ddt(U)          backward;/' "$1/system/fvSchemes"; grep -q "ddt(rho,U)      backward" "$1/system/fvSchemes"; }
+make_case "$work/bdf-whole" 0.1 damBreak 0.05
+backward "$work/bdf-whole"
+"$froude" vof -case "$work/bdf-whole" > "$work/bdf-whole/log.vof"
+make_case "$work/bdf-split" 0.05 damBreak 0.05
+backward "$work/bdf-split"
+first_part_digits "$work/bdf-split"
+"$froude" vof -case "$work/bdf-split" > "$work/bdf-split/log.vof.1"
+continue_to "$work/bdf-split" 0.1
+"$froude" vof -case "$work/bdf-split" > "$work/bdf-split/log.vof.2"
+grep -q "Continuing exactly from froude/0.05.h5" "$work/bdf-split/log.vof.2"
+same "$work/bdf-whole" "$work/bdf-split" 0.1

@@ -28,6 +28,9 @@
 
 namespace froude {
 
+struct TimeData;
+struct NamedArray;
+
 class TwoPhaseFlow {
 public:
     /// `sources` (constant/fvOptions) enter the momentum equation with the mixture density and adjust
@@ -79,6 +82,10 @@ private:
     void update_face_forces();
     void update_p();
     void declare_inputs();
+    /// Old-time levels the momentum equation's ddt schemes use (2 for backward).
+    int momentum_time_levels() const;
+    /// U, phi and rho one step back from a restart file (what backward needs two steps back).
+    void restore_old_level(const TimeData& d, const NamedArray& U0);
     Case& case_;
     const FvContext& fv_;
     const PimpleControl& control_;

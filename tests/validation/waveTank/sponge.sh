@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Validation: tutorials/waveTank2D (StokesI, H/lambda = 0.02, a 1.5-wavelength spongeLayer before the end
+# wall) against the wave's theory over t in [20, 28.4] s (tank_check.py):
+#   full   (80 cells per wavelength, 16 per height; issue 6's targets): mean height at 1 to 5 wavelengths
+#          within 3 % of H, phase within 5 % of a period, reflection (gauges 13.0, 13.35, 13.9 m) < 5 %;
+#   coarse (40 and 8): reflection < 5 % only (the sponge's job; the height at this resolution is not a target);
+# and in both the water volume change under 0.1 %.
+#   sponge.sh <froude command> <scratch dir> <resolution: coarse|full> [plot.png]
+set -euo pipefail
+froude=$1 work=$2 resolution=$3 plot=${4:-}
+py=python3   # numpy and matplotlib: Debian's python3 (scripts/install-deps)
+[ -x /usr/bin/python3 ] && py=/usr/bin/python3
+here=$(cd "$(dirname "$0")" && pwd)
+"$here/make_case.sh" "$work" "$resolution" sponge froude
+cd "$work"
+"$froude" blockMesh > log.blockMesh
+"$froude" setFields > log.setFields
+"$froude" vof -strict > log.vof
+args=(-file postProcessing/gauges/0/height.dat -from 20 -depth 1.6 -reflection "5 6 7" -period 1.4221)
+[ -n "$plot" ] && args+=(-plot "$plot")
+"$froude" waveGauges "${args[@]}" > log.waveGauges
+cat log.waveGauges
+if [ "$resolution" = full ]; then tol_h=0.03 tol_p=0.05; else tol_h=none tol_p=none; fi
+"$py" "$here/tank_check.py" postProcessing/gauges/0/height.dat log.waveGauges 0.06294 1.4221 1.6 4.71238898 20 "0 1 2 3 4" \
+    $tol_h $tol_p 0.05
+python3 - log.vof <<'PY'
+import re, sys
+changes = [float(m.group(1)) for m in re.finditer(r"relative change since the start = (\S+)", open(sys.argv[1]).read())]
+print(f"water volume change over the run: {changes[-1]:.3g} (tolerance 1e-3)")
+sys.exit(0 if changes and abs(changes[-1]) < 1e-3 else "FAIL: water volume")
+PY
