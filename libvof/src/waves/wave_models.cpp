@@ -3,12 +3,13 @@
 #include <numbers>
 
 #include "froude/vof/waves/irregular_waves.hpp"
+#include "froude/vof/waves/stokes_fifth.hpp"
 #include "froude/vof/waves/stokes_waves.hpp"
 
 namespace froude::vof {
 
 std::unique_ptr<WaveTheory> make_wave_theory(const Dict& d, scalar depth, scalar g) {
-    const std::string model = d.get_choice("waveModel", {"StokesI", "StokesII", "irregular"});
+    const std::string model = d.get_choice("waveModel", {"StokesI", "StokesII", "StokesV", "irregular"});
     WaveParameters p;
     p.H = d.get<scalar>("waveHeight");
     p.T = d.get<scalar>("wavePeriod");
@@ -37,6 +38,7 @@ std::unique_ptr<WaveTheory> make_wave_theory(const Dict& d, scalar depth, scalar
         if (const Entry* e = d.find(bad->first)) e->fail(bad->second);
         d.fail(bad->second + " (the depth is the still-water depth against the patch, or `waterDepth`)");
     }
+    if (model == "StokesV") return std::make_unique<StokesFifth>(p);
     return std::make_unique<StokesWave>(p, model == "StokesI" ? 1 : 2);
 }
 

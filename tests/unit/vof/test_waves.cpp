@@ -3,10 +3,12 @@
 // irregular seas that carry the spectrum's Hs.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
 #include "froude/vof/waves/irregular_waves.hpp"
+#include "froude/vof/waves/stokes_fifth.hpp"
 #include "froude/vof/waves/stokes_waves.hpp"
 
 using namespace froude;
@@ -126,4 +128,59 @@ TEST(Waves, IrregularSeaCarriesTheSpectrumsHs) {
     SpectrumParameters s2 = s;
     s2.seed = 2;
     EXPECT_NE(IrregularWaves(p, s2).elevation(1.0, 0.0, 3.0), sea.elevation(1.0, 0.0, 3.0));
+}
+
+TEST(Waves, StokesFifthMatchesFentonsFifthOrderSolution) {
+    // Fenton's (1985) fifth-order theory as computed by the program of ChiaCheng-Tsai/FentonStokesClass
+    // ("Solution(Stokes5).res", "Solution(Stokes).res"): h = 1, L/h = 8, H/h = 0.3 and 0.45; dimensionless period
+    // T sqrt(g/h), surface harmonics E_j of k eta and potential harmonics B_j (non-dimensional with g and k).
+    const struct {
+        scalar H, T;
+        std::array<scalar, 5> E, B;
+    } cases[] = {{0.3, 8.5184, {1.1085623e-1, 2.7030818e-2, 6.3316832e-3, 2.1243859e-3, 6.2180771e-4},
+                  {1.3411476e-1, 1.5378594e-2, 1.4247651e-3, 3.5681394e-5, -2.3287527e-5}},
+                 {0.45, 8.2861, {1.5718425e-1, 4.7920523e-2, 1.4808480e-2, 1.0754704e-2, 4.7218523e-3},
+                  {1.8676141e-1, 2.5616893e-2, 3.3736942e-3, 1.8063706e-4, -1.7683966e-4}}};
+    const scalar g = 9.81, k_ref = 2 * pi / 8;
+    for (const auto& c : cases) {
+        WaveParameters p = regular(c.H, c.T / std::sqrt(g), 1.0);
+        p.phase = 0;
+        const StokesFifth w(p);
+        EXPECT_NEAR(w.k(), k_ref, 2e-5 * k_ref) << c.H;   // the period has 5 digits
+        for (std::size_t j = 0; j < 5; ++j) EXPECT_NEAR(w.elevation_harmonics()[j], c.E[j], 2e-6) << c.H << " E" << j + 1;
+        // The bed velocity: u = sqrt(g/k) sum_j j B_j cos(j theta) / cosh(j k h) (Fenton's potential).
+        for (const scalar theta : {0.0, 0.7, 2.0, pi}) {
+            scalar u = 0;
+            for (std::size_t j = 0; j < 5; ++j) {
+                const scalar n = static_cast<scalar>(j + 1);
+                u += std::sqrt(g / k_ref) * n * c.B[j] * std::cos(n * theta) / std::cosh(n * k_ref);
+            }
+            const Vec3 v = w.velocity({theta / w.k(), 0, -1.0}, 0);
+            EXPECT_NEAR(v[0], u, 2e-5 * std::sqrt(g / k_ref)) << c.H << " theta " << theta;
+            EXPECT_NEAR(v[2], 0.0, 1e-12);
+        }
+    }
+}
+
+TEST(Waves, StokesFifthSatisfiesTheSurfaceConditionsToFifthOrder) {
+    // In the frame moving with the wave the surface is a streamline: (u - c) d eta/dx = w there. The
+    // residual of a fifth-order theory falls as eps^6: halving the height divides it by about 64.
+    auto residual = [](scalar H) {
+        WaveParameters p = regular(H, 2.0, 0.8);
+        p.phase = 0;
+        const StokesFifth w(p);
+        const scalar c = w.celerity(), dx = 1e-6 * w.wavelength();
+        scalar worst = 0;
+        for (int i = 0; i < 64; ++i) {
+            const scalar x = w.wavelength() * i / 64.0;
+            const scalar eta = w.elevation(x, 0, 0);
+            const scalar slope = (w.elevation(x + dx, 0, 0) - w.elevation(x - dx, 0, 0)) / (2 * dx);
+            const Vec3 u = w.velocity({x, 0, eta}, 0);
+            worst = std::max(worst, std::abs((u[0] - c) * slope - u[2]) / c);
+        }
+        return worst;
+    };
+    const scalar r1 = residual(0.08), r2 = residual(0.04);
+    EXPECT_LT(r1, 1e-4);
+    EXPECT_GT(r1 / r2, 40.0) << r1 << " " << r2;
 }

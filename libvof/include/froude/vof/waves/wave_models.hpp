@@ -1,6 +1,6 @@
 #pragma once
 // A patch's entry of constant/waveProperties -> a wave theory, with OpenFOAM's keys: waveModel (StokesI,
-// StokesII, irregular), waveHeight (m; Hs for irregular), wavePeriod (s; Tp), waveAngle (deg), wavePhase
+// StokesII, StokesV (Fenton's fifth order: stokes_fifth.hpp), irregular), waveHeight (m; Hs for irregular), wavePeriod (s; Tp), waveAngle (deg), wavePhase
 // (rad, default 1.5 pi as OpenFOAM: the surface starts at the still-water level, falling), rampTime (s),
 // and Froude's current (m/s, along the waves); for irregular seas also gamma, nComponents, omegaMin, omegaMax
 // (in units of omega_p) and seed. Bad values are errors at their entry: a wave steeper than the breaking
