@@ -75,6 +75,10 @@ WavePatch::WavePatch(const PolyMesh& mesh, const Patch& patch, const BcContext& 
     if (!(depth_ > 0)) d.fail("no water against patch '" + patch.name + "' to make waves in (the depth is 0)", "water against the patch (setFields) or waterDepth");
     if (!absorbing_only_) theory_ = make_wave_theory(d, depth_, g_);
     else if (const Entry* e = d.find("initialDepth")) e->mark_read();
+    if (d.get_or<bool>("returnFlow", false)) {
+        if (!theory_) d.at("returnFlow").fail("an absorbing patch makes no waves to compensate", "returnFlow on a wave-making patch");
+        return_speed_ = mean_wave_flux() / depth_;
+    }
 
     alpha_.assign(n, 0.0);
     U_.assign(n, Vec3{});
@@ -95,7 +99,9 @@ WavePatch::WavePatch(const PolyMesh& mesh, const Patch& patch, const BcContext& 
         }
         const scalar per_L = dx > 0 ? L / dx : 0, per_H = dz > 0 ? theory_->parameters().H / dz : 0;
         std::cout << ", wavelength " << L << " m (kh = " << k * depth_ << "), " << per_L << " cells per wavelength, " << per_H
-                  << " per height\n";
+                  << " per height";
+        if (return_speed_ != 0) std::cout << ", return flow " << return_speed_ << " m/s against the waves' mean mass flux";
+        std::cout << "\n";
         if (per_L < 60) std::cout << "Warning: patch " << patch.name << ": fewer than 60 cells per wavelength (" << per_L << ")\n";
         if (per_H < 10) std::cout << "Warning: patch " << patch.name << ": fewer than 10 cells per wave height (" << per_H << ")\n";
         if (active_absorption_ && k * depth_ > 0.1 * std::numbers::pi)
@@ -104,6 +110,24 @@ WavePatch::WavePatch(const PolyMesh& mesh, const Patch& patch, const BcContext& 
     } else {
         std::cout << "\n";
     }
+}
+
+scalar WavePatch::mean_wave_flux() const {
+    // The flux per unit width the faces carry, averaged over four periods after the ramp: the velocity below the
+    // still-water level, and at it for the wetted part above (as update() prescribes), less the current.
+    const WaveParameters& p = theory_->parameters();
+    constexpr int n_t = 1024, n_z = 200;
+    scalar sum = 0;
+    for (int it = 0; it < n_t; ++it) {
+        const scalar t = p.ramp_time + 4 * p.T * (it + 0.5) / n_t;
+        const scalar eta = theory_->elevation(x_paddle_, y_paddle_, t);
+        const scalar top = std::min(eta, 0.0), dz = (top + depth_) / n_z;
+        scalar q = 0;
+        for (int iz = 0; iz < n_z; ++iz) q += (theory_->velocity({x_paddle_, y_paddle_, -depth_ + (iz + 0.5) * dz}, t)[0] - p.current) * dz;
+        if (eta > 0) q += eta * (theory_->velocity({x_paddle_, y_paddle_, 0.0}, t)[0] - p.current);
+        sum += q;
+    }
+    return sum / n_t;
 }
 
 scalar WavePatch::measured_level(const BcContext& ctx) const {
@@ -138,6 +162,11 @@ void WavePatch::update(const BcContext& ctx) {
         const scalar z = std::min(z_[i] - z_min0_, depth_) - depth_;
         const Vec3 u = theory_->velocity({x_paddle_, y_paddle_, z}, t);   // (along x, along y, up), local
         U_[i] = alpha_[i] * u;
+    }
+    if (return_speed_ != 0) {
+        // The waves' mean flux grows with the square of the ramped amplitude.
+        const scalar r = theory_->ramp(t);
+        for (std::size_t i = 0; i < n; ++i) U_[i][0] -= alpha_[i] * return_speed_ * r * r;
     }
     if (active_absorption_) {
         const scalar h_m = measured_level(ctx);

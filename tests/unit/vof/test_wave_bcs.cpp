@@ -174,3 +174,35 @@ TEST(WaveBoundaryConditions, ErrorsAtTheirEntry) {
     e = error_of("inlet { alpha alpha.water; waveModel StokesIII; nPaddle 1; waveHeight 0.05; wavePeriod 2; }");
     EXPECT_NE(e.find("StokesIII"), std::string::npos) << e;
 }
+
+TEST(WaveBoundaryConditions, ReturnFlowCancelsTheWavesMeanMassFlux) {
+    Tank s(std::string(stokes).replace(std::string(stokes).find("activeAbsorption no"), 19, "activeAbsorption no; returnFlow yes"), 0.6);
+    Tank q(stokes, 0.6);
+    const label inlet = s.mesh.find_patch("inlet");
+    const std::vector<Vec3> Uc(static_cast<std::size_t>(s.mesh.n_cells()));
+    WaveVelocity U(s.mesh, inlet, value_dict(), Uc);
+    WaveVelocity plain(q.mesh, inlet, value_dict(), Uc);
+    // Linear theory: the mean flux through the paddle is <eta u(0)> = a^2 omega coth(kh) / 2 (Stokes drift).
+    vof::WaveParameters p;
+    p.H = 0.05, p.T = 3, p.h = 0.6;
+    const vof::StokesWave w(p, 1);
+    const scalar a = 0.025, omega = 2 * std::numbers::pi / 3, kh = w.k() * 0.6;
+    const scalar expected = a * a * omega / std::tanh(kh) / 2 / 0.6;
+    // Over a period after the ramp, the flux the patch carries (U . S_f, inward S is -x) averages to zero with
+    // the return flow and to the drift without it.
+    const auto& faces = s.mesh.patches()[static_cast<std::size_t>(inlet)];
+    scalar with = 0, without = 0;
+    const int n = 200;
+    for (int i = 0; i < n; ++i) {
+        const double t = 3.0 + 3.0 * (i + 0.5) / n;
+        U.evaluate(Uc, s.context(t));
+        plain.evaluate(Uc, q.context(t));
+        for (std::size_t f = 0; f < U.size(); ++f) {
+            const scalar area = s.mesh.face_mag_areas()[static_cast<std::size_t>(faces.start) + f];
+            with += U.values()[f][0] * area / 0.04 / n;   // per unit width (the tank is 0.04 m wide)
+            without += plain.values()[f][0] * area / 0.04 / n;
+        }
+    }
+    EXPECT_NEAR(without, expected * 0.6, 0.03 * expected * 0.6);
+    EXPECT_NEAR(with, 0.0, 0.03 * expected * 0.6);
+}

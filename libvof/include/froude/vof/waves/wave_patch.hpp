@@ -8,6 +8,8 @@
 //   - per face the wetted fraction of its height below the target level h + eta(t) (the phase fraction), and
 //     the velocity (times that fraction) at the face centre, or at the still-water level for faces above it
 //     (no stretching above the mean level, as OpenFOAM);
+//   - returnFlow (Froude's): a uniform return current U_r = M / h against the waves' mean mass flux M through the
+//     paddle (the Stokes drift the prescribed kinematics carry in), so that a closed tank keeps its volume;
 //   - activeAbsorption: the horizontal velocity corrected by (eta_target - eta_measured) sqrt(g / h_measured)
 //     (shallow-water theory), so waves reflected back to the paddle leave; the model shallowWaterAbsorption
 //     (an outlet) does only that, towards the still-water level. Both assume shallow water: a warning says so
@@ -39,8 +41,12 @@ public:
     const WaveTheory* theory() const { return theory_.get(); }
     /// The level (m above the bed) measured from the phase fraction next to the patch.
     scalar measured_level(const BcContext& ctx) const;
+    /// The return current returnFlow subtracts (m/s; 0 without it).
+    scalar return_speed() const { return return_speed_; }
 
 private:
+    /// The waves' period-mean flux per unit width through the paddle (m^2/s), the current left out.
+    scalar mean_wave_flux() const;
     const PolyMesh& mesh_;
     const Patch& patch_;
     const Dict* dict_ = nullptr;
@@ -52,6 +58,7 @@ private:
     scalar x_paddle_ = 0, y_paddle_ = 0, z_span_ = 0, z_min0_ = 0;
     std::vector<scalar> z_, z_min_, z_max_;   // local heights of face centres and face extents
     scalar depth_ = 0;
+    scalar return_speed_ = 0;
     double updated_at_ = -1e300;
     std::vector<scalar> alpha_;
     std::vector<Vec3> U_;
