@@ -1,7 +1,9 @@
 """Compares the gauges of two height.dat files (Froude's interfaceHeight and interFoam's, integrated by
 sets_to_height.py) over a time window: per gauge the zero up-crossing mean wave height, and the elevation
-histories' RMS difference (interpolated onto the reference's times), both as fractions of the target height.
-    compare.py <reference height.dat[.gz]> <height.dat> <H> <from> <gauges "0 1 2"> <height tol> <rms tol> [plot.png]
+histories' difference (interpolated onto the reference's times; its RMS or its largest magnitude, `metric`),
+both as fractions of the target height.
+    compare.py <reference height.dat[.gz]> <height.dat> <H> <from> <gauges "0 1 2"> <height tol> <elevation tol>
+               <metric: rms|max> [plot.png]
 Exits non-zero when a tolerance is exceeded."""
 import gzip
 import sys
@@ -23,9 +25,11 @@ def mean_height(t, eta):
     return float(np.mean(h)) if h else float("nan"), len(h)
 
 
-ref_path, ours_path, H, t0, gauges, tol_h, tol_rms = sys.argv[1:8]
-plot = sys.argv[8] if len(sys.argv) > 8 else None
-H, t0, tol_h, tol_rms = float(H), float(t0), float(tol_h), float(tol_rms)
+ref_path, ours_path, H, t0, gauges, tol_h, tol_e, metric = sys.argv[1:9]
+plot = sys.argv[9] if len(sys.argv) > 9 else None
+H, t0, tol_h, tol_e = float(H), float(t0), float(tol_h), float(tol_e)
+if metric not in ("rms", "max"):
+    sys.exit("metric: rms or max")
 gauges = [int(g) for g in gauges.split()]
 tr, er = load(ref_path)
 to, eo = load(ours_path)
@@ -33,15 +37,16 @@ end = min(tr[-1], to[-1])
 wr, wo = (tr >= t0) & (tr <= end), (to >= t0) & (to <= end)
 ok = True
 print(f"window [{t0}, {end:.4g}] s, target H = {H} m")
-print("gauge   H interFoam   H Froude     dH/H       rms(d eta)/H")
+print("gauge   H interFoam   H Froude     dH/H       rms(d eta)/H   max|d eta|/H")
 for g in gauges:
     hr, nr = mean_height(tr[wr], er[wr, g])
     ho, no = mean_height(to[wo], eo[wo, g])
     diff = np.interp(tr[wr], to, eo[:, g]) - er[wr, g]
     rms = float(np.sqrt(np.mean(diff ** 2)))
-    bad = not (abs(ho - hr) <= tol_h * H and rms <= tol_rms * H and nr > 2 and no > 2)
+    largest = float(np.max(np.abs(diff)))
+    bad = not (abs(ho - hr) <= tol_h * H and (rms if metric == "rms" else largest) <= tol_e * H and nr > 2 and no > 2)
     ok &= not bad
-    print(f"{g:5d}   {hr:10.5f}   {ho:10.5f}   {(ho - hr) / H:+8.2%}   {rms / H:8.2%}{'   FAIL' if bad else ''}")
+    print(f"{g:5d}   {hr:10.5f}   {ho:10.5f}   {(ho - hr) / H:+8.2%}   {rms / H:8.2%}       {largest / H:8.2%}{'   FAIL' if bad else ''}")
 if plot:
     import matplotlib
     matplotlib.use("Agg")
@@ -56,7 +61,7 @@ if plot:
     axes[-1, 0].set_xlabel("t (s)")
     fig.tight_layout()
     fig.savefig(plot, dpi=110)
-print(f"tolerances: |dH| <= {tol_h:.0%} of H, rms <= {tol_rms:.0%} of H")
+print(f"tolerances: |dH| <= {tol_h:.0%} of H, {metric} of the elevation difference <= {tol_e:.0%} of H")
 if not ok:
     sys.exit("FAIL")
 print("PASS")

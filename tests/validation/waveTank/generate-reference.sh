@@ -19,7 +19,7 @@ blockMesh > log.blockMesh
 setFields > log.setFields
 interFoam > log.interFoam
 mkdir -p "$here/reference"
-"$py" "$here/sets_to_height.py" postProcessing/gauges system/controlDict height.dat
+"$py" "$here/sets_to_height.py" postProcessing/gauges system/controlDict height.dat 0
 gzip -9 -c height.dat > "$here/reference/height.interFoam.$resolution.dat.gz"
 grep -E "^(Time =|ExecutionTime)" log.interFoam | gzip -9 > "$here/reference/log.interFoam.$resolution.gz"
 echo "reference written to $here/reference"

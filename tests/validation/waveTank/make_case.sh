@@ -69,7 +69,7 @@ functions
     }}
 }}
 """, t, flags=re.S)
-        return t.replace("application     vof;", "application     interFoam;") + "\n// gauge x: " + " ".join(pts) + "\n"
+        return t.replace("application     vof;", "application     interFoam;")
     edit("system/controlDict", sets)
 elif gauges != "froude":
     sys.exit("gauges: froude or openfoam")
