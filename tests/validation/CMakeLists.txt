@@ -162,9 +162,9 @@ set_tests_properties(validation_pitzDaily_pimpleFoam PROPERTIES LABELS "validati
 # Numerical wave tank (tutorials/waveTank2D, StokesI, H/lambda = 0.02, 20 periods). Against interFoam v1912
 # on the same tank with the shallowWaterAbsorption outlet: at 1 to 5 wavelengths the elevation at every sample
 # and the mean heights within 5 % of H of interFoam's (issue 6's agreement), volume within 0.1 % (coarse: 40
-# cells per wavelength, about 1.5 min, in CI; full: 80, on demand). With the tutorial's sponge layer against the theory:
-# reflection < 5 % (coarse, in CI), and issue 6's targets at full resolution (heights within 3 %, phase
-# within 5 % of a period, reflection < 5 %; on demand).
+# cells per wavelength, about 1.5 min, in CI; full: 80, on demand). With the tutorial's sponge layer, and with
+# a relaxation zone in its place, against the theory: reflection < 5 % (coarse, in CI), and issue 6's targets at
+# full resolution (heights within 3 %, phase within 5 % of a period, reflection < 5 %; on demand).
 foreach(resolution coarse full)
     if(resolution STREQUAL "coarse")
         set(label validation)
@@ -174,7 +174,15 @@ foreach(resolution coarse full)
     add_test(NAME validation_waveTank_interFoam_${resolution}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/waveTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/waveTank-interFoam-${resolution} ${resolution})
     set_tests_properties(validation_waveTank_interFoam_${resolution} PROPERTIES LABELS "${label}" TIMEOUT 3600)
-    add_test(NAME validation_waveTank_sponge_${resolution}
-        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/waveTank/sponge.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/waveTank-sponge-${resolution} ${resolution})
-    set_tests_properties(validation_waveTank_sponge_${resolution} PROPERTIES LABELS "${label}" TIMEOUT 3600)
+    foreach(absorber sponge relaxation)
+        add_test(NAME validation_waveTank_${absorber}_${resolution}
+            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/waveTank/absorption.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/waveTank-${absorber}-${resolution} ${resolution} ${absorber})
+        set_tests_properties(validation_waveTank_${absorber}_${resolution} PROPERTIES LABELS "${label}" TIMEOUT 3600)
+    endforeach()
 endforeach()
+
+# OpenFOAM's waves/stokesI tutorial, unmodified (interfaceHeight gauges added at its sample lines), against
+# interFoam v1912's gauges on the same case: every sample within 5 % of H over [8, 20] s (about 3.5 min).
+add_test(NAME validation_stokesI_interFoam
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stokesI/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/stokesI)
+set_tests_properties(validation_stokesI_interFoam PROPERTIES LABELS "validation" TIMEOUT 1200)

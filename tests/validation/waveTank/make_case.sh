@@ -4,6 +4,7 @@
 #     resolution  full   (80 cells per wavelength, 16 per height: the tutorial's mesh)
 #                 coarse (40 and 8: every block halved in x and z)
 #     outlet      sponge (the tutorial: 7 wavelengths, a 1.5-wavelength spongeLayer before the end wall)
+#                 relaxation (the same with a relaxationZone towards calm water in place of the sponge)
 #                 shallow (6 wavelengths, the waveVelocity/waveAlpha outlet with shallowWaterAbsorption and
 #                          no sources: the configuration OpenFOAM v1912's interFoam runs too)
 #     gauges      froude   (interfaceHeight, as the tutorial)
@@ -30,8 +31,23 @@ if outlet == "shallow":
     edit("0/U", lambda t: re.sub(r"outlet\s*\{[^}]*\}", "outlet\n    {\n        type            waveVelocity;\n        value           uniform (0 0 0);\n    }", t))
     edit("constant/waveProperties", lambda t: t.replace("// ****", "outlet\n{\n    alpha           alpha.water;\n    waveModel       shallowWaterAbsorption;\n    nPaddle         1;\n}\n\n// ****", 1))
     os.remove(os.path.join(d, "constant/fvOptions"))
+elif outlet == "relaxation":
+    def relaxation(t):
+        i, j = t.index("spongeOutlet"), t.index("// ****")
+        return t[:i] + """outletRelaxation
+{
+    type            relaxationZone;
+    origin          (17.3085 0 0);
+    direction       (1 0 0);
+    length          4.7205;
+    waterDepth      1.6;
+    seaLevel        0;
+}
+
+""" + t[j:]
+    edit("constant/fvOptions", relaxation)
 elif outlet != "sponge":
-    sys.exit("outlet: sponge or shallow")
+    sys.exit("outlet: sponge, relaxation or shallow")
 if resolution == "coarse":
     def halve(t):
         return re.sub(r"\((\d+) 1 (\d+)\) simpleGrading", lambda m: f"({int(m.group(1)) // 2} 1 {int(m.group(2)) // 2}) simpleGrading", t)

@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # Validation: tutorials/waveTank2D (StokesI, H/lambda = 0.02, a 1.5-wavelength spongeLayer before the end
-# wall) against the wave's theory over t in [20, 28.4] s (tank_check.py):
+# wall, or in its place a relaxationZone towards calm water) against the wave's theory over t in [20, 28.4] s
+# (tank_check.py):
 #   full   (80 cells per wavelength, 16 per height; issue 6's targets): mean height at 1 to 5 wavelengths
 #          within 3 % of H, phase within 5 % of a period, reflection (gauges 13.0, 13.35, 13.9 m) < 5 %;
-#   coarse (40 and 8): reflection < 5 % only (the sponge's job; the height at this resolution is not a target);
+#   coarse (40 and 8): reflection < 5 % only (the absorber's job; the height at this resolution is not a target);
 # and in both the water volume change under 0.1 %.
-#   sponge.sh <froude command> <scratch dir> <resolution: coarse|full> [plot.png]
+#   absorption.sh <froude command> <scratch dir> <resolution: coarse|full> <absorber: sponge|relaxation> [plot.png]
 set -euo pipefail
-froude=$1 work=$2 resolution=$3 plot=${4:-}
+froude=$1 work=$2 resolution=$3 absorber=$4 plot=${5:-}
 py=python3   # numpy and matplotlib: Debian's python3 (scripts/install-deps)
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
 here=$(cd "$(dirname "$0")" && pwd)
-"$here/make_case.sh" "$work" "$resolution" sponge froude
+"$here/make_case.sh" "$work" "$resolution" "$absorber" froude
 cd "$work"
 "$froude" blockMesh > log.blockMesh
 "$froude" setFields > log.setFields
