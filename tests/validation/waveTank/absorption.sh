@@ -24,9 +24,4 @@ cat log.waveGauges
 if [ "$resolution" = full ]; then tol_h=0.03 tol_p=0.05; else tol_h=none tol_p=none; fi
 "$py" "$here/tank_check.py" postProcessing/gauges/0/height.dat log.waveGauges 0.06294 1.4221 1.6 4.71238898 20 "0 1 2 3 4" \
     $tol_h $tol_p 0.05
-python3 - log.vof <<'PY'
-import re, sys
-changes = [float(m.group(1)) for m in re.finditer(r"relative change since the start = (\S+)", open(sys.argv[1]).read())]
-print(f"water volume change over the run: {changes[-1]:.3g} (tolerance 1e-3)")
-sys.exit(0 if changes and abs(changes[-1]) < 1e-3 else "FAIL: water volume")
-PY
+python3 "$here/volume_check.py" log.vof 1e-3

@@ -19,9 +19,4 @@ cd "$work"
 "$froude" waveGauges -file postProcessing/gauges/0/height.dat -from 20 -depth 1.6 -reflection "5 6 7" -period 1.4221 > log.waveGauges
 cat log.waveGauges
 "$py" "$here/compare.py" "$here/reference/height.interFoam.$resolution.dat.gz" postProcessing/gauges/0/height.dat 0.06294 20 "0 1 2 3 4" 0.05 0.05 max $plot
-python3 - log.vof <<'PY'
-import re, sys
-changes = [float(m.group(1)) for m in re.finditer(r"relative change since the start = (\S+)", open(sys.argv[1]).read())]
-print(f"water volume change over the run: {changes[-1]:.3g} (tolerance 1e-3)")
-sys.exit(0 if changes and abs(changes[-1]) < 1e-3 else "FAIL: water volume")
-PY
+python3 "$here/volume_check.py" log.vof 1e-3
