@@ -7,7 +7,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "froude/core/io/parser.hpp"
 #include "froude/vof/waves/irregular_waves.hpp"
+#include "froude/vof/waves/wave_models.hpp"
 #include "froude/vof/waves/stokes_fifth.hpp"
 #include "froude/vof/waves/stokes_waves.hpp"
 
@@ -183,4 +185,21 @@ TEST(Waves, StokesFifthSatisfiesTheSurfaceConditionsToFifthOrder) {
     const scalar r1 = residual(0.08), r2 = residual(0.04);
     EXPECT_LT(r1, 1e-4);
     EXPECT_GT(r1 / r2, 40.0) << r1 << " " << r2;
+}
+
+TEST(Waves, WaveLengthGivesThePeriodAndMustAgreeWithIt) {
+    // The stokesI tutorial's wave (T = 3 s in 0.6 m: L = 6.9518 m, waves.md).
+    const Dict by_length = parse_dictionary("waveModel StokesI; waveHeight 0.05; waveLength 6.9518;", "constant/waveProperties");
+    EXPECT_NEAR(make_wave_theory(by_length, 0.6, 9.81)->parameters().T, 3.0, 1e-4);
+    const Dict both = parse_dictionary("waveModel StokesI; waveHeight 0.05; wavePeriod 3; waveLength 6.95;", "constant/waveProperties");
+    EXPECT_NEAR(make_wave_theory(both, 0.6, 9.81)->parameters().T, 3.0, 1e-12);
+    const Dict bad = parse_dictionary("waveModel StokesI; waveHeight 0.05; wavePeriod 3; waveLength 5;", "constant/waveProperties");
+    std::string e;
+    try {
+        make_wave_theory(bad, 0.6, 9.81);
+    } catch (const std::exception& x) {
+        e = x.what();
+    }
+    EXPECT_NE(e.find("the dispersion relation gives L = 6.95"), std::string::npos) << e;
+    EXPECT_NE(e.find("waveLength"), std::string::npos) << e;
 }
