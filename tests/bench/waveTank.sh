@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Solver benchmark, Froude `vof` against OpenFOAM v1912 `interFoam` on the same wave cases, one thread each:
-#   stokesI   OpenFOAM's waves/stokesI tutorial as shipped (tests/validation/stokesI/case: 500 x 75 cells,
+#   stokesI   OpenFOAM's waves/stokesI tutorial as shipped (tests/validation/openfoamWaves/stokesI: 500 x 75 cells,
 #             StokesI with active absorption, shallowWaterAbsorption outlet), 0..20 s;
 #   waveTank  tests/validation/waveTank/make_case.sh's full shallow tank (tutorials/waveTank2D's mesh, 480 x 98
 #             cells, the OpenFOAM-compatible outlet), 10 periods (14.221 s).
@@ -42,7 +42,7 @@ for c in "${cases[@]}"; do
     rm -rf "$work"
     mkdir -p "$work"
     case $c in
-        stokesI) "$root/tests/validation/stokesI/make_case.sh" "$work/case" openfoam ;;
+        stokesI) "$root/tests/validation/openfoamWaves/make_case.sh" "$work/case" stokesI openfoam ;;
         waveTank) "$root/tests/validation/waveTank/make_case.sh" "$work/case" full shallow openfoam
                   sed -i 's/^endTime .*/endTime         14.221;/' "$work/case/system/controlDict" ;;
         *) echo "unknown case $c (stokesI, waveTank)" >&2; exit 1 ;;

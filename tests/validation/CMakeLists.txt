@@ -181,8 +181,16 @@ foreach(resolution coarse full)
     endforeach()
 endforeach()
 
-# OpenFOAM's waves/stokesI tutorial, unmodified (interfaceHeight gauges added at its sample lines), against
-# interFoam v1912's gauges on the same case: every sample within 5 % of H over [8, 20] s (about 3.5 min).
-add_test(NAME validation_stokesI_interFoam
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stokesI/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/stokesI)
-set_tests_properties(validation_stokesI_interFoam PROPERTIES LABELS "validation" TIMEOUT 1200)
+# OpenFOAM's waves tutorials, unmodified (interfaceHeight gauges added at their sample lines), against interFoam
+# v1912's gauges on the same cases: every sample within 5 % of H once the waves are established. stokesI
+# (about 3.5 min) in CI; stokesII and stokesV on demand.
+foreach(tutorial stokesI stokesII stokesV)
+    if(tutorial STREQUAL "stokesI")
+        set(label validation)
+    else()
+        set(label validation-full)
+    endif()
+    add_test(NAME validation_${tutorial}_interFoam
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoamWaves/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/${tutorial} ${tutorial})
+    set_tests_properties(validation_${tutorial}_interFoam PROPERTIES LABELS "${label}" TIMEOUT 2400)
+endforeach()
