@@ -7,6 +7,7 @@
 #   run.sh <froude command> <scratch dir> <tutorial> [plot.png]
 set -euo pipefail
 froude=$1 work=$2 tutorial=$3 plot=${4:-}
+[ -z "$plot" ] || plot=$(realpath -m "$plot")   # the comparison runs in the case directory
 py=python3   # numpy and matplotlib: Debian's python3 (scripts/install-deps)
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
 here=$(cd "$(dirname "$0")" && pwd)

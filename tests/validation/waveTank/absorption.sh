@@ -9,6 +9,7 @@
 #   absorption.sh <froude command> <scratch dir> <resolution: coarse|full> <absorber: sponge|relaxation> [plot.png]
 set -euo pipefail
 froude=$1 work=$2 resolution=$3 absorber=$4 plot=${5:-}
+[ -z "$plot" ] || plot=$(realpath -m "$plot")   # the checks run in the case directory
 py=python3   # numpy and matplotlib: Debian's python3 (scripts/install-deps)
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
 here=$(cd "$(dirname "$0")" && pwd)

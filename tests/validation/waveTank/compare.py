@@ -44,7 +44,8 @@ for g in gauges:
     diff = np.interp(tr[wr], to, eo[:, g]) - er[wr, g]
     rms = float(np.sqrt(np.mean(diff ** 2)))
     largest = float(np.max(np.abs(diff)))
-    bad = not (abs(ho - hr) <= tol_h * H and (rms if metric == "rms" else largest) <= tol_e * H and nr > 2 and no > 2)
+    # At least two whole waves in the window for a mean height.
+    bad = not (abs(ho - hr) <= tol_h * H and (rms if metric == "rms" else largest) <= tol_e * H and nr >= 2 and no >= 2)
     ok &= not bad
     print(f"{g:5d}   {hr:10.5f}   {ho:10.5f}   {(ho - hr) / H:+8.2%}   {rms / H:8.2%}       {largest / H:8.2%}{'   FAIL' if bad else ''}")
 if plot:

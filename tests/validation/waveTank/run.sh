@@ -10,6 +10,7 @@ set -euo pipefail
 py=python3   # numpy and matplotlib: Debian's python3 (scripts/install-deps)
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
 froude=$1 work=$2 resolution=$3 plot=${4:-}
+[ -z "$plot" ] || plot=$(realpath -m "$plot")   # the checks run in the case directory
 here=$(cd "$(dirname "$0")" && pwd)
 "$here/make_case.sh" "$work" "$resolution" shallow froude
 cd "$work"
