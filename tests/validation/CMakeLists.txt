@@ -81,7 +81,8 @@ set_tests_properties(validation_decompose_cavity PROPERTIES LABELS "validation" 
 # flow -parallel on 2, 3 and 4 ranks against the serial cavity (1e-8), parallel restart, bad input.
 add_test(NAME validation_parallel_cavity
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/parallel)
-set_tests_properties(validation_parallel_cavity PROPERTIES LABELS "validation" TIMEOUT 600)
+# Up to 4 MPI ranks on the machine: alone, or oversubscribed ranks beside other tests crawl (OpenMPI polls).
+set_tests_properties(validation_parallel_cavity PROPERTIES LABELS "validation" TIMEOUT 600 RUN_SERIAL TRUE)
 
 # The VOF solver on OpenFOAM's damBreak tutorial against interFoam v1912 (front, height, bounds).
 add_test(NAME validation_damBreak_interFoam
