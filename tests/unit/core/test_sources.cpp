@@ -2,6 +2,8 @@
 // volume modes, cell selections (all, cellZone), the activity window, and the errors a wrong source gives.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -15,6 +17,12 @@ using namespace froude;
 namespace fs = std::filesystem;
 
 namespace {
+
+/// A scratch directory of this test alone: ctest runs the tests of one executable in parallel processes.
+fs::path scratch_dir(const std::string& base) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return fs::temp_directory_path() / (base + "_" + info->test_suite_name() + "_" + info->name() + "_" + std::to_string(::getpid()));
+}
 
 /// A 1 x 0.1 x 0.1 channel of 10 cells; the last 4 (x > 0.6) form cellZone 'disk'.
 PolyMesh channel() {
@@ -40,12 +48,18 @@ struct SourceCase {
     VolField<scalar> k = calculated_field<scalar>("k", mesh, std::vector<scalar>(10, 0.5));
 
     explicit SourceCase(const std::string& fv_options, double t = 0)
-        : dir(fs::temp_directory_path() / "froude_sources"), time(control(), t), fv(mesh, schemes, time) {
+        : dir(scratch_dir("froude_sources")), time(control(), t), fv(mesh, schemes, time) {
         fs::remove_all(dir);
         fs::create_directories(dir / "constant");
         std::ofstream(dir / "constant/fvOptions") << fv_options;
         cs = std::make_unique<Case>(dir);
     }
+    ~SourceCase() {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+    SourceCase(const SourceCase&) = delete;
+    SourceCase& operator=(const SourceCase&) = delete;
     static RunControl control() {
         RunControl rc;
         rc.delta_t = 0.1;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -18,6 +20,12 @@ using namespace froude;
 namespace fs = std::filesystem;
 
 namespace {
+
+/// A scratch directory of this test alone: ctest runs the tests of one executable in parallel processes.
+fs::path scratch_dir(const std::string& base) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return fs::temp_directory_path() / (base + "_" + info->test_suite_name() + "_" + info->name() + "_" + std::to_string(::getpid()));
+}
 
 /// A 2-D tank 2 m long, 0.75 m high (z up), 40 x 15 cells of 0.05 m.
 PolyMesh tank() {
@@ -46,7 +54,7 @@ struct TankCase {
     VolField<scalar> alpha = calculated_field<scalar>("alpha.water", mesh, std::vector<scalar>(600, 0.0));
 
     TankCase(const std::string& fv_options, double t)
-        : dir(fs::temp_directory_path() / "froude_vof_sources"), time(control(), t), fv(mesh, schemes, time) {
+        : dir(scratch_dir("froude_vof_sources")), time(control(), t), fv(mesh, schemes, time) {
         fs::remove_all(dir);
         fs::create_directories(dir / "constant");
         std::ofstream(dir / "constant/fvOptions") << fv_options;
@@ -54,6 +62,12 @@ struct TankCase {
         std::ofstream(dir / "constant/waveProperties") << kWaves;
         cs = std::make_unique<Case>(dir);
     }
+    ~TankCase() {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+    TankCase(const TankCase&) = delete;
+    TankCase& operator=(const TankCase&) = delete;
     static RunControl control() {
         RunControl rc;
         rc.delta_t = 0.01;
