@@ -444,14 +444,8 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     d.restart.push_back({"interface:K", flatten(interface_.K())});
     // backward's level two steps back after the restart: the start of this step.
     if (momentum_time_levels() > 1 && U_.n_old_times() >= 1) {
-        auto keep = [&](std::string key, std::vector<scalar> values) {
-            if (values.empty()) values.push_back(0);  // HDF5 keeps no empty datasets; sizes are checked on reading
-            d.restart.push_back({std::move(key), std::move(values)});
-        };
-        keep("U_0", flatten(U_.old_time(1)));
-        for (std::size_t p = 0; p < U_.n_patches(); ++p) keep("U_0:" + U_.boundary(p).patch().name, flatten(U_.old_boundary(1, p)));
-        keep("phi_0", flatten(phi_.old_time(1)));
-        keep("rho_0", flatten(rho_.old_time(1)));
+        add_old_level(d, U_, phi_);
+        d.restart.push_back({"rho_0", flatten(rho_.old_time(1))});
     }
     write_time_h5(fv_.mesh(), case_.time_root(), d);
 }
@@ -477,38 +471,19 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
     } else {
         interface_.correct(alpha1_);
     }
-    if (const NamedArray* U0 = restart->find_restart("U_0")) restore_old_level(*restart, *U0);
+    if (restore_old_level(*restart, U_, phi_, "restart data of " + time_name)) {
+        // rho one step back too (the current rho follows from alpha below).
+        const NamedArray* rho0 = restart->find_restart("rho_0");
+        FROUDE_REQUIRE(rho0 && rho0->values.size() == rho_.cells().size(), "restart data of " + time_name + ": no old-time rho");
+        std::copy(rho0->values.begin(), rho0->values.end(), rho_.cells().begin());
+        rho_.store_old_time(1);
+    }
     update_rho();
     update_face_forces();
     const auto rho_f = fvc::interpolate(fv_, rho_, "interpolate(rho)");
     for (std::size_t f = 0; f < rho_f.size(); ++f) rho_phi_.faces()[f] = rho_f[f] * phi_.faces()[f];
     update_p();
     return true;
-}
-
-void TwoPhaseFlow::restore_old_level(const TimeData& d, const NamedArray& U0) {
-    // Through the fields themselves: each takes the old values, keeps them as its old level, and
-    // gets the current ones back (rho: recomputed from alpha by the caller).
-    const std::vector<Vec3> U_now(U_.cells().begin(), U_.cells().end());
-    std::vector<std::vector<Vec3>> Ub_now;
-    for (std::size_t p = 0; p < U_.n_patches(); ++p) Ub_now.emplace_back(U_.boundary(p).values().begin(), U_.boundary(p).values().end());
-    const std::vector<scalar> phi_now(phi_.faces().begin(), phi_.faces().end());
-    assign_values<Vec3>(U_, unflatten<Vec3>(U0.values), [&](std::size_t p) {
-        const NamedArray* a = d.find_restart("U_0:" + U_.boundary(p).patch().name);
-        FROUDE_REQUIRE(a != nullptr, "restart data: no old-time values of U on " + U_.boundary(p).patch().name);
-        return a->values.size() < 3 ? std::vector<Vec3>{} : unflatten<Vec3>(a->values);
-    });
-    const NamedArray* phi0 = d.find_restart("phi_0");
-    const NamedArray* rho0 = d.find_restart("rho_0");
-    FROUDE_REQUIRE(phi0 && phi0->values.size() == phi_now.size(), "restart data: no old-time phi");
-    FROUDE_REQUIRE(rho0 && rho0->values.size() == rho_.cells().size(), "restart data: no old-time rho");
-    std::copy(phi0->values.begin(), phi0->values.end(), phi_.faces().begin());
-    std::copy(rho0->values.begin(), rho0->values.end(), rho_.cells().begin());
-    U_.store_old_time(1);
-    phi_.store_old_time(1);
-    rho_.store_old_time(1);
-    assign_values<Vec3>(U_, U_now, [&](std::size_t p) { return Ub_now[p]; });
-    std::copy(phi_now.begin(), phi_now.end(), phi_.faces().begin());
 }
 
 }  // namespace froude

@@ -297,11 +297,7 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
     add_bc_states(d, U_);
     add_bc_states(d, p_);
-    if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) {
-        d.restart.push_back({"U_0", flatten(U_.old_time(1))});
-        for (std::size_t p = 0; p < U_.n_patches(); ++p) d.restart.push_back({"U_0:" + U_.boundary(p).patch().name, flatten(U_.old_boundary(1, p))});
-        d.restart.push_back({"phi_0", flatten(phi_.old_time(1))});
-    }
+    if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) add_old_level(d, U_, phi_);
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (auto& [quantity, values] : cn->state()) d.restart.push_back({"ddt0:" + quantity, values});
     }
@@ -323,26 +319,7 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     restore_bc_states(d, U_);
     restore_bc_states(d, p_);
     turbulence_->restore(d.fields);
-    if (const NamedArray* U0 = d.find_restart("U_0")) {
-        // Put the old level in place through the fields themselves: U := U^{n-1}, keep it as the
-        // old time, then U := U^n again.
-        const std::vector<Vec3> U_now(U_.cells().begin(), U_.cells().end());
-        std::vector<std::vector<Vec3>> Ub_now;
-        for (std::size_t p = 0; p < U_.n_patches(); ++p) Ub_now.emplace_back(U_.boundary(p).values().begin(), U_.boundary(p).values().end());
-        const std::vector<scalar> phi_now(phi_.faces().begin(), phi_.faces().end());
-        assign_values<Vec3>(U_, unflatten<Vec3>(U0->values), [&](std::size_t p) {
-            const NamedArray* a = d.find_restart("U_0:" + U_.boundary(p).patch().name);
-            FROUDE_REQUIRE(a != nullptr, file.string() + ": no old-time values of U on " + U_.boundary(p).patch().name);
-            return a->values.size() < 3 ? std::vector<Vec3>{} : unflatten<Vec3>(a->values);
-        });
-        const NamedArray* phi0 = d.find_restart("phi_0");
-        FROUDE_REQUIRE(phi0 && phi0->values.size() == phi_now.size(), file.string() + ": no old-time phi");
-        std::copy(phi0->values.begin(), phi0->values.end(), phi_.faces().begin());
-        U_.store_old_time(1);
-        phi_.store_old_time(1);
-        assign_values<Vec3>(U_, U_now, [&](std::size_t p) { return Ub_now[p]; });
-        std::copy(phi_now.begin(), phi_now.end(), phi_.faces().begin());
-    }
+    restore_old_level(d, U_, phi_, file.string());
     // CrankNicolson's old derivatives (of U and phi), as OpenFOAM reads its ddt0 fields.
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (const NamedArray& a : d.restart) {

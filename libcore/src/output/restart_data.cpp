@@ -26,4 +26,37 @@ std::optional<TimeData> read_restart_state(const std::filesystem::path& time_roo
     return d;
 }
 
+void add_old_level(TimeData& d, const VolField<Vec3>& U, const SurfaceField<scalar>& phi) {
+    auto keep = [&](std::string key, std::vector<scalar> values) {
+        if (values.empty()) values.push_back(0);  // HDF5 keeps no empty datasets; sizes are checked on reading
+        d.restart.push_back({std::move(key), std::move(values)});
+    };
+    keep("U_0", flatten(U.old_time(1)));
+    for (std::size_t p = 0; p < U.n_patches(); ++p) keep("U_0:" + U.boundary(p).patch().name, flatten(U.old_boundary(1, p)));
+    keep("phi_0", flatten(phi.old_time(1)));
+}
+
+bool restore_old_level(const TimeData& d, VolField<Vec3>& U, SurfaceField<scalar>& phi, const std::string& file) {
+    const NamedArray* U0 = d.find_restart("U_0");
+    if (!U0) return false;
+    // Through the fields themselves: U := U^{n-1}, kept as the old time, then U := U^n again.
+    const std::vector<Vec3> U_now(U.cells().begin(), U.cells().end());
+    std::vector<std::vector<Vec3>> Ub_now;
+    for (std::size_t p = 0; p < U.n_patches(); ++p) Ub_now.emplace_back(U.boundary(p).values().begin(), U.boundary(p).values().end());
+    const std::vector<scalar> phi_now(phi.faces().begin(), phi.faces().end());
+    assign_values<Vec3>(U, unflatten<Vec3>(U0->values), [&](std::size_t p) {
+        const NamedArray* a = d.find_restart("U_0:" + U.boundary(p).patch().name);
+        FROUDE_REQUIRE(a != nullptr, file + ": no old-time values of U on " + U.boundary(p).patch().name);
+        return a->values.size() < 3 ? std::vector<Vec3>{} : unflatten<Vec3>(a->values);
+    });
+    const NamedArray* phi0 = d.find_restart("phi_0");
+    FROUDE_REQUIRE(phi0 && phi0->values.size() == phi_now.size(), file + ": no old-time phi");
+    std::copy(phi0->values.begin(), phi0->values.end(), phi.faces().begin());
+    U.store_old_time(1);
+    phi.store_old_time(1);
+    assign_values<Vec3>(U, U_now, [&](std::size_t p) { return Ub_now[p]; });
+    std::copy(phi_now.begin(), phi_now.end(), phi.faces().begin());
+    return true;
+}
+
 }  // namespace froude

@@ -28,10 +28,9 @@ FvSources::FvSources(const SourceContext& ctx, const SourceRegistry& registry) :
         }
         const Entry& type_entry = d.at("type");
         const auto type = type_entry.get<std::string>();
-        const Dict* c = d.sub_or_null(type + "Coeffs");
         ctx.log.line("Selecting finite volume options type " + type);
         ctx.log.line("    Source: " + name);
-        auto source = registry.create_checked(type, type_entry, c ? *c : d, ctx, name, d);
+        auto source = registry.create_checked(type, type_entry, FvSource::coeffs(d, type), ctx, name, d);
         for (const std::string& line : source->summary()) ctx.log.line(line);
         sources_.push_back({std::move(source), &d});
     }
@@ -56,8 +55,7 @@ void FvSources::check_fields(const std::vector<std::string>& solved) const {
     for (const Item& s : sources_) {
         for (const std::string& f : s.source->fields()) {
             if (std::find(solved.begin(), solved.end(), f) == solved.end()) {
-                const Dict* c = s.dict->sub_or_null(s.source->type() + "Coeffs");
-                const Dict& params = c ? *c : *s.dict;
+                const Dict& params = FvSource::coeffs(*s.dict, s.source->type());
                 const Entry* where = params.find("fields");
                 if (!where) where = params.find("injectionRateSuSp");
                 (where ? *where : s.dict->at("type"))

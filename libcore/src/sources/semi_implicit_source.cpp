@@ -10,8 +10,7 @@ namespace froude {
 namespace {
 
 std::vector<std::string> rate_fields(const Dict& dict, const std::string& type) {
-    const Dict* c = dict.sub_or_null(type + "Coeffs");
-    return (c ? *c : dict).sub("injectionRateSuSp").keys();
+    return FvSource::coeffs(dict, type).sub("injectionRateSuSp").keys();
 }
 
 }  // namespace

@@ -13,10 +13,7 @@ namespace {
 
 constexpr scalar min_weight = 0.01;
 
-const Dict& zone_coeffs(const Dict& d) {
-    const Dict* c = d.sub_or_null("relaxationZoneCoeffs");
-    return c ? *c : d;
-}
+const Dict& zone_coeffs(const Dict& d) { return FvSource::coeffs(d, "relaxationZone"); }
 
 std::vector<std::string> zone_fields(const Dict& d) {
     return {"U", zone_coeffs(d).get_or<std::string>("alpha", "alpha.water")};

@@ -19,6 +19,7 @@ SpongeLayer::SpongeLayer(const SourceContext& ctx, const std::string& name, cons
     coefficient_ = c.get<scalar>("coefficient");
     if (!(coefficient_ > 0)) c.at("coefficient").fail("the damping coefficient must be positive", "a_s > 0 (1/s)");
     U_ref_ = c.get_or<Vec3>("Uref", Vec3{});
+    target_.assign(zone_.cells().size(), U_ref_);
 }
 
 void SpongeLayer::add(FvMatrix<Vec3>& eqn, const VolField<scalar>* rho) const {
@@ -28,8 +29,7 @@ void SpongeLayer::add(FvMatrix<Vec3>& eqn, const VolField<scalar>* rho) const {
     for (std::size_t i = 0; i < cells.size(); ++i) {
         c[i] = coefficient_ * xi[i] * xi[i] * (rho ? rho->cells()[static_cast<std::size_t>(cells[i])] : 1.0);
     }
-    const std::vector<Vec3> target(cells.size(), U_ref_);
-    add_relaxation<Vec3>(eqn, cells, c, target);
+    add_relaxation<Vec3>(eqn, cells, c, target_);
 }
 
 std::vector<std::string> SpongeLayer::summary() const {

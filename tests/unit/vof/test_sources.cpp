@@ -15,6 +15,7 @@
 #include "froude/core/sources/fv_sources.hpp"
 #include "froude/vof/sources/register_vof_sources.hpp"
 #include "froude/vof/waves/stokes_waves.hpp"
+#include "../core/test_helpers.hpp"
 
 using namespace froude;
 namespace fs = std::filesystem;
@@ -81,15 +82,6 @@ struct TankCase {
     }
 };
 
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-    return "<no error>";
-}
-
 }  // namespace
 
 TEST(SpongeLayer, SinkGrowsWithTheSquareOfTheDepthIntoTheZone) {
@@ -119,11 +111,11 @@ sponge { type spongeLayer; origin (1.5 0 0); direction (2 0 0); length 0.5; coef
 
 TEST(SpongeLayer, ZoneOutsideTheMeshIsAnError) {
     TankCase c("sponge { type spongeLayer; origin (2.5 0 0); direction (1 0 0); length 1; coefficient 8; }", 0);
-    const std::string e = error_of([&] { c.sources(); });
+    const std::string e = test::error_of([&] { c.sources(); });
     EXPECT_NE(e.find("holds no cell of the mesh"), std::string::npos) << e;
     EXPECT_NE(e.find("origin"), std::string::npos) << e;
     TankCase d("sponge { type spongeLayer; origin (1.5 0 0); direction (1 0 0); length 1; coefficient -1; }", 0);
-    EXPECT_NE(error_of([&] { d.sources(); }).find("must be positive"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { d.sources(); }).find("must be positive"), std::string::npos);
 }
 
 TEST(RelaxationZone, CalmTargetBlendsAlphaWithTheExponentialWeight) {
@@ -165,5 +157,5 @@ TEST(RelaxationZone, WaveTargetFollowsTheTheory) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(eqn.source()[static_cast<std::size_t>(cell)][k] / diag, u[k], 1e-12) << k;
     EXPECT_NE(c.out.str().find("StokesI waves of waveProperties entry 'inlet'"), std::string::npos) << c.out.str();
     TankCase d("gen { type relaxationZone; origin (1 0 0); direction (-1 0 0); length 1; waterDepth 0.5; waves outlet; }", 0);
-    EXPECT_NE(error_of([&] { d.sources(); }).find("no entry 'outlet' in constant/waveProperties"), std::string::npos);
+    EXPECT_NE(test::error_of([&] { d.sources(); }).find("no entry 'outlet' in constant/waveProperties"), std::string::npos);
 }

@@ -28,9 +28,6 @@
 
 namespace froude {
 
-struct TimeData;
-struct NamedArray;
-
 class TwoPhaseFlow {
 public:
     /// `sources` (constant/fvOptions) enter the momentum equation with the mixture density and adjust
@@ -84,8 +81,6 @@ private:
     void declare_inputs();
     /// Old-time levels the momentum equation's ddt schemes use (2 for backward).
     int momentum_time_levels() const;
-    /// U, phi and rho one step back from a restart file (what backward needs two steps back).
-    void restore_old_level(const TimeData& d, const NamedArray& U0);
     Case& case_;
     const FvContext& fv_;
     const PimpleControl& control_;

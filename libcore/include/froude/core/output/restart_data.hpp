@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <string>
 #include <span>
 #include <vector>
 
@@ -46,6 +47,14 @@ void restore_bc_states(const TimeData& d, VolField<T>& f) {
         }
     }
 }
+
+/// Adds U's and phi's old-time level (the start of the step just written) as "U_0", "U_0:<patch>" and "phi_0":
+/// what a two-level ddt scheme (backward, CrankNicolson's derivative) needs one step further back after a restart.
+void add_old_level(TimeData& d, const VolField<Vec3>& U, const SurfaceField<scalar>& phi);
+
+/// Makes the level add_old_level() stored U's and phi's old-time level again (their current values kept);
+/// false when d holds none. `file` names the restart file in errors.
+bool restore_old_level(const TimeData& d, VolField<Vec3>& U, SurfaceField<scalar>& phi, const std::string& file);
 
 /// Adds the arrays every solver's restart carries: the time's state ("time"), the cumulative
 /// continuity error ("state") and the face flux ("phi").

@@ -55,9 +55,10 @@ public:
     /// Lines for the log when the run starts (the selected cells and volume at least).
     virtual std::vector<std::string> summary() const = 0;
 
-protected:
-    /// The coefficients: the entry itself, or its <type>Coeffs sub-dictionary when it has one.
+    /// The coefficients of a source entry: the entry itself, or its <type>Coeffs sub-dictionary when it has one.
     static const Dict& coeffs(const Dict& dict, const std::string& type);
+
+protected:
     /// Adds the implicit relaxation -c_i (psi - target_i) per unit volume in `cells` (c_i >= 0): the
     /// diagonal grows by c_i V_i and the source by c_i V_i target_i.
     template <class T>

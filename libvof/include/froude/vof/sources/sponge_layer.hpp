@@ -32,6 +32,7 @@ private:
     AbsorptionZone zone_;
     scalar coefficient_ = 0;
     Vec3 U_ref_{};
+    std::vector<Vec3> target_;   ///< U_ref for each zone cell (add_relaxation's target)
 };
 
 }  // namespace froude::vof
