@@ -2,20 +2,16 @@
 # Regenerates reference/ for one tutorial with OpenFOAM v1912 (scripts/install-deps --openfoam): interFoam
 # (serial) on the unmodified case to its endTime; the eight `line` sets integrated to elevations above the
 # still-water level (../waveTank/sets_to_height.py), gzipped, with the log's time and execution-time lines.
-#   generate-reference.sh <tutorial> [scratch dir]
+#   generate-reference.sh <tutorial>
 set -euo pipefail
 py=python3   # numpy: Debian's python3 (scripts/install-deps)
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
 here=$(cd "$(dirname "$0")" && pwd)
 tutorial=$1
-work=${2:-/tmp/froude-$tutorial-reference}
+. "$here/../openfoam-env.sh"   # OpenFOAM's environment, a scratch $work removed on exit
 . "$here/params.sh"
-"$here/make_case.sh" "$work" "$tutorial" openfoam
-set +u
-# shellcheck disable=SC1091
-source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true
-set -u
-cd "$work"
+"$here/make_case.sh" "$work/case" "$tutorial" openfoam
+cd "$work/case"
 blockMesh > log.blockMesh
 setFields > log.setFields
 interFoam > log.interFoam
