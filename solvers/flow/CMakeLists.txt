@@ -1,1 +1,1 @@
-froude_add_tool(flow SOURCES main.cpp LIBS froude::core)
+froude_add_tool(flow SOURCES main.cpp LIBS froude::core froude::overset)

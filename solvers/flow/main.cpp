@@ -14,6 +14,7 @@
 #include "froude/core/parallel/parallel_run.hpp"
 #include "froude/core/output/wall_function_objects.hpp"
 #include "froude/core/turbulence/wall_functions.hpp"
+#include "froude/overset/overset_mesh.hpp"
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
@@ -40,7 +41,11 @@ int main(int argc, char** argv) {
         const bool steady = pimple.mode() == froude::CouplingMode::simple;
         log.line(pimple.banner());
         const froude::FvSources sources({cs, fv, log}, froude::core_source_registry());
+        // Overset (constant/dynamicMeshDict: dynamicOversetFvMesh): the cells' coupling before any equation.
+        const auto overset = froude::overset::OversetMesh::from_case(cs, mesh, bcs, t0_name, log);
+        if (overset) overset->update(fv, log);
         froude::IncompressibleFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);
+        if (overset) flow.add_output(overset->cell_types());
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FieldSet field_set{{&flow.p()}, {&flow.U()}};
         for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);

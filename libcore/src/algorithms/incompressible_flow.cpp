@@ -58,6 +58,7 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
     } else {
         log_.line("Reading/calculating face flux field phi");
         auto flux = fvc::flux(fv_, U_, "flux(U)");
+        mask_overset_faces(fv_, flux);
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
     auto relaxation = [&control](const std::string& field, bool final) { return control.equation_relaxation(field, final); };
@@ -179,11 +180,13 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     const auto n = static_cast<std::size_t>(mesh.n_cells());
     std::vector<scalar> rAU_cells = UEqn.A();
     for (auto& a : rAU_cells) a = 1.0 / a;
+    interpolate_overset<scalar>(fv_, rAU_cells);
     const VolField<scalar> rAU = calculated_field<scalar>("(1|A(U))", mesh, rAU_cells);
 
     // HbyA = H/A, taking U's values on patches where U is fixed (OpenFOAM's constrainHbyA).
     std::vector<Vec3> HbyA_cells = UEqn.H();
     for (std::size_t i = 0; i < n; ++i) HbyA_cells[i] *= rAU_cells[i];
+    interpolate_overset<Vec3>(fv_, HbyA_cells);
     VolField<Vec3> HbyA = calculated_field<Vec3>("HbyA", mesh, std::move(HbyA_cells));
     constrain_hbya(HbyA, U_);
 
@@ -192,6 +195,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     const auto rAUf = fvc::interpolate(fv_, rAU, "interpolate((1|A(U)))");
     const auto ddtCorr = fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
     for (std::size_t f = 0; f < phiHbyA.size(); ++f) phiHbyA[f] += rAUf[f] * ddtCorr[f];
+    mask_overset_faces(fv_, phiHbyA);
     if (!p_fixed_level_) adjust_phi(phiHbyA, U_, fv_.comm());
 
     // SIMPLEC (consistent yes): rAtU = 1/(1/rAU - H1) replaces rAU in the pressure equation, with
@@ -232,6 +236,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
         if (last) {
             const auto pf = pEqn.flux();
             for (std::size_t f = 0; f < pf.size(); ++f) phi_.faces()[f] = phiHbyA[f] - pf[f];
+            mask_overset_faces(fv_, phi_.faces());
         }
     }
 
@@ -263,6 +268,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     const auto gradp = fvc::grad(fv_, p_, "grad(p)");
     auto U = U_.cells();
     for (std::size_t i = 0; i < n; ++i) U[i] = HbyA.cells()[i] - rAtU_cells[i] * gradp[i];
+    interpolate_overset<Vec3>(fv_, U);
     U_.correct_boundary(bc_context());
     sources_.correct(U_);
 }
@@ -290,10 +296,12 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     write_file_atomic(dir / "p", write_vol_field(p_, name, precision, binary));
     write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
     for (const VolField<scalar>* f : turbulence_->fields()) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
+    for (const VolField<scalar>* f : outputs_) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
 
     // The same time at full precision for ParaView and for an exact restart.
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_, 17)}, {}};
     for (const VolField<scalar>* f : turbulence_->fields()) d.fields.push_back(to_field_data(*f, 17));
+    for (const VolField<scalar>* f : outputs_) d.fields.push_back(to_field_data(*f, 17));
     add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
     add_bc_states(d, U_);
     add_bc_states(d, p_);

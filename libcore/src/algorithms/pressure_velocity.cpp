@@ -76,8 +76,10 @@ void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U, const Communi
 ContinuityErrors continuity_errors(const FvContext& fv, std::span<const scalar> phi) {
     const auto contErr = fvc::div(fv, phi);
     const auto V = fv.mesh().cell_volumes();
+    const CellCoupling* overset = fv.cell_coupling();
     scalar sum_local = 0, global = 0, total_volume = 0;
     for (std::size_t i = 0; i < V.size(); ++i) {
+        if (overset && !overset->calculated(static_cast<label>(i))) continue;
         sum_local += std::abs(contErr[i]) * V[i];
         global += contErr[i] * V[i];
         total_volume += V[i];
@@ -86,6 +88,23 @@ ContinuityErrors continuity_errors(const FvContext& fv, std::span<const scalar> 
     const scalar dt = fv.time().delta_t();
     total_volume = comm.sum(total_volume);
     return {comm.sum(sum_local) * dt / total_volume, comm.sum(global) * dt / total_volume};
+}
+
+template <class T>
+void interpolate_overset(const FvContext& fv, std::span<T> values) {
+    if (const CellCoupling* c = fv.cell_coupling()) interpolate_receptors(*c, values);
+}
+template void interpolate_overset<scalar>(const FvContext&, std::span<scalar>);
+template void interpolate_overset<Vec3>(const FvContext&, std::span<Vec3>);
+
+void mask_overset_faces(const FvContext& fv, std::span<scalar> phi) {
+    const CellCoupling* c = fv.cell_coupling();
+    if (!c) return;
+    const auto own = fv.mesh().owner();
+    const auto nei = fv.mesh().neighbour();
+    for (std::size_t f = 0; f < phi.size(); ++f) {
+        if (!c->calculated(own[f]) && (f >= nei.size() || !c->calculated(nei[f]))) phi[f] = 0;
+    }
 }
 
 CourantNumber courant_number(const FvContext& fv, std::span<const scalar> phi, std::span<const scalar> mask) {

@@ -57,6 +57,9 @@ void register_for(BcRegistry<T>& r) {
                                               .required("refValue", ParamKind::field, "the value where valueFraction is 1")
                                               .required("refGradient", ParamKind::field, "the normal gradient where valueFraction is 0")
                                               .required("valueFraction", ParamKind::field, "0 (gradient) to 1 (value) per face")));
+    // The overset condition itself is zero gradient: the cells beside it are receptors, whose rows
+    // the overset coupling replaces (liboverset), so its coefficients never reach a solution.
+    add<ZeroGradient, T>(r, "overset", with_value(ParamSchema("overset", "outer boundary of an overset component grid: its cells are interpolated from the other grids")));
     add<Processor, T>(r, "processor", with_value(ParamSchema("processor", "faces shared with another process (decomposePar); values exchanged each evaluation")));
     add<UniformFixedValue, T>(r, "uniformFixedValue", with_value(ParamSchema("uniformFixedValue", "uniform fixed value, a function of time")
                                                                       .required("uniformValue", ParamKind::function1, "the value at time t")));

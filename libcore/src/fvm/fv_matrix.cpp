@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "froude/core/bc/coupled.hpp"
+#include "froude/core/linear/coupled_rows.hpp"
 #include "froude/core/linear/matrix_interfaces.hpp"
 
 namespace froude {
@@ -255,7 +257,10 @@ std::vector<SolveReport> FvMatrix<T>::solve(const SolverControls& controls, cons
             const auto start = static_cast<std::size_t>(mesh.patches()[p].start);
             for (std::size_t i = 0; i < internal_[p].size(); ++i) b[static_cast<std::size_t>(mesh_own[start + i])] += component(boundary_[p][i], c);
         }
+        std::optional<CoupledRows> overset;  // receptor and hole rows, for this solve only
+        if (const CellCoupling* cc = fv_->cell_coupling()) overset.emplace(*cc, A_, b, x);
         SolveReport r = solver.solve(A_, x, b);
+        overset.reset();
         r.field = psi_->name();
         if constexpr (!std::is_same_v<T, scalar>) r.field += "xyz"[c];
         reports.push_back(r);

@@ -6,16 +6,26 @@
 
 namespace froude {
 
-CsrPattern::CsrPattern(const PolyMesh& mesh) {
+CsrPattern::CsrPattern(const PolyMesh& mesh, const CellCoupling* coupling) {
     const auto nc = static_cast<std::size_t>(mesh.n_cells());
     const auto own = mesh.owner();
     const auto nei = mesh.neighbour();
     const std::size_t ni = nei.size();
+    // Columns per row: the diagonal, the face neighbours, then (overset) the donors not yet there.
+    std::vector<std::vector<label>> extra_columns;
+    if (coupling && coupling->n_receptors() > 0) {
+        extra_columns.resize(nc);
+        for (std::size_t k = 0; k < coupling->n_receptors(); ++k) {
+            auto& cols = extra_columns[static_cast<std::size_t>(coupling->receptors[k])];
+            for (auto j = coupling->offsets[k]; j < coupling->offsets[k + 1]; ++j) cols.push_back(coupling->donors[static_cast<std::size_t>(j)]);
+        }
+    }
     std::vector<label> count(nc, 1);  // the diagonal
     for (std::size_t f = 0; f < ni; ++f) {
         ++count[static_cast<std::size_t>(own[f])];
         ++count[static_cast<std::size_t>(nei[f])];
     }
+    for (std::size_t c = 0; c < extra_columns.size(); ++c) count[c] += static_cast<label>(extra_columns[c].size());
     row_offsets_.assign(nc + 1, 0);
     for (std::size_t c = 0; c < nc; ++c) row_offsets_[c + 1] = row_offsets_[c] + count[c];
     columns_.assign(static_cast<std::size_t>(row_offsets_[nc]), -1);
@@ -26,12 +36,21 @@ CsrPattern::CsrPattern(const PolyMesh& mesh) {
         columns_[static_cast<std::size_t>(fill[o]++)] = nei[f];
         columns_[static_cast<std::size_t>(fill[n]++)] = own[f];
     }
-    for (std::size_t c = 0; c < nc; ++c) std::sort(columns_.begin() + row_offsets_[c], columns_.begin() + row_offsets_[c + 1]);
-    auto position = [&](label row, label col) {
-        const auto b = columns_.begin() + row_offsets_[static_cast<std::size_t>(row)];
-        const auto e = columns_.begin() + row_offsets_[static_cast<std::size_t>(row) + 1];
-        return static_cast<label>(std::lower_bound(b, e, col) - columns_.begin());
-    };
+    for (std::size_t c = 0; c < extra_columns.size(); ++c) {
+        for (const label d : extra_columns[c]) columns_[static_cast<std::size_t>(fill[c]++)] = d;
+    }
+    // Sort each row and drop repeated columns (a donor that is also a face neighbour).
+    std::vector<label> packed_offsets(nc + 1, 0);
+    std::size_t out = 0;
+    for (std::size_t c = 0; c < nc; ++c) {
+        const auto b = columns_.begin() + row_offsets_[c], e = columns_.begin() + row_offsets_[c + 1];
+        std::sort(b, e);
+        const auto u = std::unique(b, e);
+        for (auto it = b; it != u; ++it) columns_[out++] = *it;
+        packed_offsets[c + 1] = static_cast<label>(out);
+    }
+    columns_.resize(out);
+    row_offsets_ = std::move(packed_offsets);
     diagonal_.resize(nc);
     for (std::size_t c = 0; c < nc; ++c) diagonal_[c] = position(static_cast<label>(c), static_cast<label>(c));
     face_owner_.assign(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(ni));
@@ -42,6 +61,20 @@ CsrPattern::CsrPattern(const PolyMesh& mesh) {
         face_upper_[f] = position(own[f], nei[f]);
         face_lower_[f] = position(nei[f], own[f]);
     }
+    if (!extra_columns.empty()) {
+        std::vector<char> known(columns_.size(), 0);
+        for (const label k : diagonal_) known[static_cast<std::size_t>(k)] = 1;
+        for (std::size_t f = 0; f < ni; ++f) known[static_cast<std::size_t>(face_upper_[f])] = known[static_cast<std::size_t>(face_lower_[f])] = 1;
+        for (std::size_t k = 0; k < known.size(); ++k)
+            if (!known[k]) extra_.push_back(static_cast<label>(k));
+    }
+}
+
+label CsrPattern::position(label row, label col) const {
+    const auto b = columns_.begin() + row_offsets_[static_cast<std::size_t>(row)];
+    const auto e = columns_.begin() + row_offsets_[static_cast<std::size_t>(row) + 1];
+    const auto it = std::lower_bound(b, e, col);
+    return it != e && *it == col ? static_cast<label>(it - columns_.begin()) : -1;
 }
 
 CsrMatrix::CsrMatrix(std::shared_ptr<const CsrPattern> pattern)
@@ -93,6 +126,8 @@ bool CsrMatrix::is_symmetric() const {
     const auto lo = pattern_->face_lower();
     for (std::size_t f = 0; f < up.size(); ++f)
         if (values_[static_cast<std::size_t>(up[f])] != values_[static_cast<std::size_t>(lo[f])]) return false;
+    for (const label k : pattern_->extra())
+        if (values_[static_cast<std::size_t>(k)] != 0.0) return false;
     return true;
 }
 

@@ -1,5 +1,6 @@
 #include "froude/core/mesh/cell_sources.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "froude/core/io/token_cursor.hpp"
@@ -197,6 +198,88 @@ private:
     bool flipped_ = false;  ///< the outside points lie in the surface's bounded region
 };
 
+/// Sources that select by the mesh's topology, not by a region of space.
+class TopologicalSource : public CellSource {
+public:
+    bool contains(const Vec3&) const override { throw ContractError("this cell source selects by mesh topology, not by position"); }
+};
+
+/// The connected parts of the mesh (through internal faces) holding the cells nearest the points.
+class RegionToCell final : public TopologicalSource {
+public:
+    explicit RegionToCell(const Dict& d) : points_(d.get<std::vector<Vec3>>("insidePoints")) {
+        if (points_.empty()) d.at("insidePoints").fail("no points", "insidePoints ((x y z) ...);");
+        if (const Entry* e = d.find("nErode"); e && e->get<label>() != 0) e->fail("eroding the region is not available", "nErode 0");
+        if (const Entry* e = d.find("set")) e->fail("restricting the region to a set is not available (Froude has no cellSets)", "no set entry");
+    }
+    std::vector<label> select(const PolyMesh& mesh) const override {
+        const auto C = mesh.cell_centres();
+        const auto own = mesh.owner();
+        const auto nei = mesh.neighbour();
+        const auto off = mesh.cell_face_offsets();
+        const auto faces = mesh.cell_face_labels();
+        std::vector<char> in(C.size(), 0);
+        std::vector<label> front;
+        for (const Vec3& x : points_) {
+            std::size_t best = 0;
+            for (std::size_t c = 1; c < C.size(); ++c)
+                if (mag(C[c] - x) < mag(C[best] - x)) best = c;
+            if (!C.empty() && !in[best]) {
+                in[best] = 1;
+                front.push_back(static_cast<label>(best));
+            }
+        }
+        while (!front.empty()) {
+            const auto c = static_cast<std::size_t>(front.back());
+            front.pop_back();
+            for (label k = off[c]; k < off[c + 1]; ++k) {
+                const auto f = static_cast<std::size_t>(faces[static_cast<std::size_t>(k)]);
+                if (f >= nei.size()) continue;
+                const auto other = static_cast<std::size_t>(own[f] == static_cast<label>(c) ? nei[f] : own[f]);
+                if (in[other]) continue;
+                in[other] = 1;
+                front.push_back(static_cast<label>(other));
+            }
+        }
+        std::vector<label> cells;
+        for (std::size_t c = 0; c < in.size(); ++c)
+            if (in[c]) cells.push_back(static_cast<label>(c));
+        return cells;
+    }
+
+private:
+    std::vector<Vec3> points_;
+};
+
+/// The cells of named cellZones (blockMesh's block zone names, constant/polyMesh/cellZones).
+class ZoneToCell final : public TopologicalSource {
+public:
+    explicit ZoneToCell(const Dict& d) {
+        if (const Entry* e = d.find("zones")) names_ = e->get<std::vector<std::string>>();
+        else if (const Entry* z = d.find("zone")) names_ = {z->get<std::string>()};
+        else names_ = {d.at("name").get<std::string>()};  // OpenFOAM's older key
+        where_ = d.find("zones") ? d.find("zones") : d.find("zone") ? d.find("zone") : d.find("name");
+    }
+    std::vector<label> select(const PolyMesh& mesh) const override {
+        std::vector<char> in(static_cast<std::size_t>(mesh.n_cells()), 0);
+        std::vector<std::string> known;
+        for (const Zone& z : mesh.cell_zones()) known.push_back(z.name);
+        for (const std::string& name : names_) {
+            const auto it = std::find(known.begin(), known.end(), name);
+            if (it == known.end()) where_->fail("no cellZone '" + name + "' in the mesh", "the name of a cellZone", known);
+            for (const label c : mesh.cell_zones()[static_cast<std::size_t>(it - known.begin())].items) in[static_cast<std::size_t>(c)] = 1;
+        }
+        std::vector<label> cells;
+        for (std::size_t c = 0; c < in.size(); ++c)
+            if (in[c]) cells.push_back(static_cast<label>(c));
+        return cells;
+    }
+
+private:
+    std::vector<std::string> names_;
+    const Entry* where_ = nullptr;
+};
+
 }  // namespace
 
 void register_cell_sources(CellSourceRegistry& r) {
@@ -211,6 +294,15 @@ void register_cell_sources(CellSourceRegistry& r) {
           ParamSchema("sphereToCell", "cells whose centres lie in the sphere")
               .required("centre", ParamKind::vector3, "centre", "m")
               .required("radius", ParamKind::number, "radius", "m"));
+    r.add("regionToCell", [](const Dict& d) -> std::unique_ptr<CellSource> { return std::make_unique<RegionToCell>(d); },
+          ParamSchema("regionToCell", "the connected parts of the mesh holding the cells nearest the points (one component grid of an overset mesh)")
+              .required("insidePoints", ParamKind::vector_list, "a point in each part", "m")
+              .optional("nErode", ParamKind::integer, "0", "(not available: 0)"));
+    r.add("zoneToCell", [](const Dict& d) -> std::unique_ptr<CellSource> { return std::make_unique<ZoneToCell>(d); },
+          ParamSchema("zoneToCell", "the cells of named cellZones (blockMesh's block zone names)")
+              .optional("zone", ParamKind::word, "", "one cellZone")
+              .optional("zones", ParamKind::word, "", "several cellZones: (a b ...)")
+              .optional("name", ParamKind::word, "", "one cellZone (OpenFOAM's older key)"));
     r.add("surfaceToCell", [](const Dict& d) -> std::unique_ptr<CellSource> { return std::make_unique<SurfaceToCell>(d); },
           ParamSchema("surfaceToCell", "cells inside, outside or cut by a closed STL surface (by their points)")
               .required("file", ParamKind::word, "the STL file, relative to the case directory")

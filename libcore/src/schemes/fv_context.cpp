@@ -145,6 +145,11 @@ const DdtScheme& FvContext::ddt_scheme(const std::string& key) const {
     });
 }
 
+void FvContext::set_cell_coupling(std::shared_ptr<const CellCoupling> coupling) {
+    coupling_ = std::move(coupling);
+    pattern_ = std::make_shared<CsrPattern>(mesh_, coupling_.get());
+}
+
 LinearSolver& FvContext::linear_solver(const std::string& psi, const SolverControls& controls) const {
     const std::string key = psi + " " + controls.solver + " " + controls.preconditioner + " " + controls.smoother;
     auto it = solver_cache_.find(key);

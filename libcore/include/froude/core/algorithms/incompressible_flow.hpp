@@ -59,6 +59,9 @@ public:
     /// Continues from froude/<time>.h5 if it holds restart data (exactly as if never stopped):
     /// U, p, phi, their old-time levels and the step sizes. False if there is none.
     bool restore(const std::string& time_name, Time& time);
+    /// A field written with the solution at every write time (e.g. overset's cellTypes); kept by
+    /// reference, it must outlive this object.
+    void add_output(const VolField<scalar>& field) { outputs_.push_back(&field); }
 
     VolField<Vec3>& U() { return U_; }
     VolField<scalar>& p() { return p_; }
@@ -91,6 +94,7 @@ private:
     bool final_outer_ = false;
     std::vector<FvMatrix<Vec3>> UEqn_;  ///< the current momentum matrix (0 or 1 element)
     std::unique_ptr<TurbulenceModel> turbulence_;
+    std::vector<const VolField<scalar>*> outputs_;
 };
 
 }  // namespace froude

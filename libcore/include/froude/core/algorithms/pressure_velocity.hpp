@@ -29,12 +29,20 @@ void constrain_pressure(VolField<scalar>& p, const VolField<Vec3>& U, std::span<
 void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U, const Communicator& comm);
 
 /// Continuity errors of the flux phi over one step (OpenFOAM's continuityErrs.H): sum local =
-/// dt <|div phi|>_V, global = dt <div phi>_V, volume averages over the whole mesh (all processes).
+/// dt <|div phi|>_V, global = dt <div phi>_V, volume averages over the whole mesh (all processes);
+/// on an overset mesh over the calculated cells only (receptors and holes have no continuity).
 struct ContinuityErrors {
     scalar sum_local = 0;
     scalar global = 0;
 };
 ContinuityErrors continuity_errors(const FvContext& fv, std::span<const scalar> phi);
+
+/// Overset meshes (fv.cell_coupling(); nothing to do otherwise): the receptors' values from their
+/// donors, for a cell field set explicitly (U = HbyA - rAU grad p, HbyA, 1/A).
+template <class T>
+void interpolate_overset(const FvContext& fv, std::span<T> values);
+/// Overset meshes: zero flux on faces that bound no calculated cell (OpenFOAM's faceMask).
+void mask_overset_faces(const FvContext& fv, std::span<scalar> phi);
 
 /// Courant numbers 0.5 sum_f |phi_f| dt / V (mean: volume-weighted, all processes). With `mask`
 /// (one value per cell, 1 or 0) only masked cells count towards the maximum and the mean's sum

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "froude/core/linear/cell_coupling.hpp"
 #include "froude/core/linear/matrix_interfaces.hpp"
 #include "froude/core/mesh/poly_mesh.hpp"
 
@@ -14,7 +15,9 @@ namespace froude {
 
 class CsrPattern {
 public:
-    explicit CsrPattern(const PolyMesh& mesh);
+    /// With an overset `coupling`, each receptor's row also holds its donors' columns (zero in
+    /// every assembled equation until the coupling's rows are put in, FvMatrix::solve).
+    explicit CsrPattern(const PolyMesh& mesh, const CellCoupling* coupling = nullptr);
 
     label n_rows() const { return static_cast<label>(row_offsets_.size()) - 1; }
     std::span<const label> row_offsets() const { return row_offsets_; }
@@ -28,9 +31,13 @@ public:
     std::span<const label> face_owner() const { return face_owner_; }
     std::span<const label> face_neighbour() const { return face_neighbour_; }
     std::size_t n_values() const { return columns_.size(); }
+    /// Position of a_row,col, or -1 if the pattern has no such entry.
+    label position(label row, label col) const;
+    /// Positions of the entries that are neither diagonal nor a face pair (overset donors).
+    std::span<const label> extra() const { return extra_; }
 
 private:
-    std::vector<label> row_offsets_, columns_, diagonal_, face_upper_, face_lower_, face_owner_, face_neighbour_;
+    std::vector<label> row_offsets_, columns_, diagonal_, face_upper_, face_lower_, face_owner_, face_neighbour_, extra_;
 };
 
 /// A square CSR matrix on a shared pattern: this process's rows of the system, and (in a parallel
@@ -60,7 +67,7 @@ public:
     scalar multiply_dot(std::span<const scalar> x, std::span<scalar> y) const;
     /// Row sums of A (OpenFOAM's sumA).
     std::vector<scalar> row_sums() const;
-    /// True if a_ij == a_ji for every face pair (exactly); the pattern holds face pairs only.
+    /// True if a_ij == a_ji for every face pair (exactly) and every other off-diagonal entry is zero.
     bool is_symmetric() const;
 
 private:

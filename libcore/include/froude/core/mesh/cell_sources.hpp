@@ -7,6 +7,9 @@
 //   surfaceToCell   file "constant/triSurface/x.stl"; outsidePoints ((x y z)); includeInside yes;
 //                   includeOutside no; includeCut no;   (cells by their points' side of a closed
 //                   surface: inside when all points are inside, cut when they are on both sides)
+//   regionToCell    insidePoints ((x y z) ...);   (the connected parts of the mesh, through its
+//                   internal faces, holding the cells nearest the points: a component grid)
+//   zoneToCell      zone name;  or  zones (a b);   (the cells of cellZones, e.g. blockMesh's)
 // Registered by name like every other model; an unknown source lists the known ones.
 #include <memory>
 #include <vector>
@@ -34,7 +37,7 @@ public:
 /// Factory argument: the source's dictionary (`boxToCell { box (0 0 0) (1 1 1); }`).
 using CellSourceRegistry = Registry<CellSource, const Dict&>;
 
-/// Registers boxToCell, cylinderToCell, sphereToCell, surfaceToCell.
+/// Registers boxToCell, cylinderToCell, sphereToCell, surfaceToCell, regionToCell, zoneToCell.
 void register_cell_sources(CellSourceRegistry& r);
 
 }  // namespace froude

@@ -36,6 +36,11 @@ public:
     const Time& time() const { return time_; }
     const Communicator& comm() const { return comm_; }
     const std::shared_ptr<const CsrPattern>& pattern() const { return pattern_; }
+    /// Overset constraints on the cells (null for an ordinary mesh). Setting them rebuilds the
+    /// shared pattern with the donors' columns: matrices built before keep the old pattern, so
+    /// set it before assembling a time step's equations. Every FvMatrix::solve then applies them.
+    void set_cell_coupling(std::shared_ptr<const CellCoupling> coupling);
+    const CellCoupling* cell_coupling() const { return coupling_.get(); }
     const LinearSolverRegistry& linear_solvers() const { return linear_solvers_; }
     /// The linear solver for field `psi` with these controls, kept between solves so that set-up
     /// work (AMG hierarchy, direct analysis) is reused: one per field, solver and preconditioner
@@ -82,6 +87,7 @@ private:
     const Time& time_;
     const Communicator& comm_;
     std::shared_ptr<const CsrPattern> pattern_;
+    std::shared_ptr<const CellCoupling> coupling_;
     LinearSolverRegistry linear_solvers_{"linear solver"};
     InterpolationRegistry<scalar> interp_scalar_{"interpolation scheme"};
     InterpolationRegistry<Vec3> interp_vector_{"interpolation scheme"};

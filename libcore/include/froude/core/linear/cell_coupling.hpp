@@ -1,0 +1,37 @@
+#pragma once
+// The constraints an overset mesh puts on its cells, as every equation sees them (the narrow
+// interface of DESIGN.md: liboverset computes it, libcore applies it, and the flow algorithms
+// never include liboverset). Each cell is
+//     calculated    its own finite-volume equation,
+//     interpolated  a receptor: its row reads  phi_r - sum_i w_i phi_{d_i} = 0  over its donors,
+//     hole          inactive (inside a body or covered by a higher-priority grid): phi kept,
+// numbered as OpenFOAM's cellTypes field (0, 1, 2). The donors of receptor k are
+// donors[offsets[k] .. offsets[k+1]) with the weights at the same positions (summing to 1).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "froude/core/mesh/poly_mesh.hpp"
+
+namespace froude {
+
+enum class CellType : std::uint8_t { calculated = 0, interpolated = 1, hole = 2 };
+
+struct CellCoupling {
+    std::vector<CellType> types;  ///< per cell
+    std::vector<label> receptors;
+    std::vector<label> offsets{0};  ///< per receptor, into donors and weights (size receptors + 1)
+    std::vector<label> donors;
+    std::vector<scalar> weights;
+
+    std::size_t n_receptors() const { return receptors.size(); }
+    bool calculated(label cell) const { return types[static_cast<std::size_t>(cell)] == CellType::calculated; }
+};
+
+/// Explicit interpolation of the receptors' values from their donors (OpenFOAM's
+/// oversetFvMesh::interpolate): passes in receptor order until a receptor whose donors include
+/// receptors has settled (at most 20 passes; one when no donor is a receptor).
+template <class T>
+void interpolate_receptors(const CellCoupling& coupling, std::span<T> values);
+
+}  // namespace froude

@@ -1,0 +1,56 @@
+#pragma once
+// The overset connectivity of component grids at their current positions (the in-process
+// Suggar-like step, DESIGN.md), in four passes:
+//   1. holes: cells on the solid side of another grid's walls (or within holeMargin of them);
+//      then cells covered by a higher-priority grid far enough inside it that the two grids'
+//      fringes still find calculated donors (the covering cell more than n (1 + h/h') + 1 layers
+//      from that grid's overset boundary; h, h' the two cells' sizes, n the fringe layers);
+//   2. fringes: the n layers of cells beside holes and at each grid's overset boundary become
+//      receptors (interpolated);
+//   3. donors: for each receptor the cell containing its centre in the other grids, not a hole,
+//      calculated before interpolated, then the higher priority; last update's donor tried first;
+//   4. weights over the donor and its face neighbours (inverseDistance or leastSquares).
+// A receptor with no donor is an orphan: it is counted and located, it falls back to its own
+// equation (a calculated cell whose overset faces act as zero gradient), and the update fails
+// with a NumericalError listing them when there are more than maxOrphans.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "froude/core/linear/cell_coupling.hpp"
+#include "froude/overset/component_grids.hpp"
+#include "froude/overset/interpolation_weights.hpp"
+
+namespace froude::overset {
+
+struct ConnectivitySettings {
+    WeightMethod method = WeightMethod::inverse_distance;
+    label n_layers = 2;        ///< fringe layers (2 for a second-order stencil)
+    scalar hole_margin = 0;    ///< fluid-side distance from a wall within which cells are holes too
+    label max_orphans = 0;     ///< more orphans than this stop the run
+};
+
+struct ConnectivityReport {
+    label holes = 0, receptors = 0, orphans = 0;
+    scalar min_weight = 1;  ///< the smallest weight of all stencils (negative: leastSquares extrapolates)
+    double seconds_holes = 0, seconds_donors = 0, seconds_weights = 0;
+    std::vector<label> orphan_cells;
+    /// "Overset: 1200 holes, 310 receptors, 0 orphans, min weight 0.031; hole cut 0.002 s, donors 0.001 s, weights 0.001 s"
+    std::string summary() const;
+};
+
+class Connectivity {
+public:
+    Connectivity(const ComponentGrids& grids, ConnectivitySettings settings);
+    ~Connectivity();
+
+    /// The cell types, donors and weights at the mesh's current geometry.
+    std::shared_ptr<CellCoupling> update(ConnectivityReport& report);
+
+private:
+    const ComponentGrids& grids_;
+    ConnectivitySettings settings_;
+    std::vector<label> last_donor_;  ///< per cell: its donor at the last update, or -1
+};
+
+}  // namespace froude::overset

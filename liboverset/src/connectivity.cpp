@@ -1,0 +1,204 @@
+#include "froude/overset/connectivity.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+#include "froude/core/util/error.hpp"
+#include "froude/overset/cell_locator.hpp"
+#include "froude/overset/wall_side.hpp"
+
+namespace froude::overset {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string fixed(double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+/// Bounding box of the points of some faces, grown by `margin`.
+std::pair<Vec3, Vec3> faces_box(const PolyMesh& mesh, std::span<const label> faces, scalar margin) {
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const label f : faces) {
+        for (const label p : mesh.face(f)) {
+            for (int d = 0; d < 3; ++d) {
+                lo[d] = std::min(lo[d], mesh.points()[static_cast<std::size_t>(p)][d]);
+                hi[d] = std::max(hi[d], mesh.points()[static_cast<std::size_t>(p)][d]);
+            }
+        }
+    }
+    for (int d = 0; d < 3; ++d) {
+        lo[d] -= margin;
+        hi[d] += margin;
+    }
+    return {lo, hi};
+}
+
+bool in_box(const Vec3& x, const std::pair<Vec3, Vec3>& b) {
+    for (int d = 0; d < 3; ++d)
+        if (x[d] < b.first[d] || x[d] > b.second[d]) return false;
+    return true;
+}
+
+}  // namespace
+
+std::string ConnectivityReport::summary() const {
+    return "Overset: " + std::to_string(holes) + " holes, " + std::to_string(receptors) + " receptors, " + std::to_string(orphans) +
+           " orphans, min weight " + fixed(min_weight, 4) + "; hole cut " + fixed(seconds_holes, 3) + " s, donors " +
+           fixed(seconds_donors, 3) + " s, weights " + fixed(seconds_weights, 3) + " s";
+}
+
+Connectivity::Connectivity(const ComponentGrids& grids, ConnectivitySettings settings)
+    : grids_(grids), settings_(settings), last_donor_(static_cast<std::size_t>(grids.mesh().n_cells()), -1) {
+    if (settings_.n_layers < 1) throw ContractError("overset: nLayers must be at least 1");
+}
+
+Connectivity::~Connectivity() = default;
+
+std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
+    const PolyMesh& mesh = grids_.mesh();
+    const auto nc = static_cast<std::size_t>(mesh.n_cells());
+    const auto C = mesh.cell_centres();
+    const auto V = mesh.cell_volumes();
+    const label nz = grids_.n_zones();
+    auto coupling = std::make_shared<CellCoupling>();
+    auto& type = coupling->types;
+    type.assign(nc, CellType::calculated);
+    report = {};
+
+    // 1. Holes: inside other grids' bodies, then under higher-priority grids.
+    auto t0 = Clock::now();
+    std::vector<std::unique_ptr<CellLocator>> locators;
+    for (label z = 0; z < nz; ++z) locators.push_back(std::make_unique<CellLocator>(mesh, grids_.cells(z)));
+    for (label k = 0; k < nz; ++k) {
+        const auto walls = grids_.wall_faces(k);
+        if (walls.empty()) continue;
+        const WallSide side(mesh, walls);
+        const auto box = faces_box(mesh, walls, settings_.hole_margin);
+        for (std::size_t c = 0; c < nc; ++c) {
+            if (grids_.zone(static_cast<label>(c)) == k || !in_box(C[c], box)) continue;
+            if (side.signed_distance(C[c]) > -settings_.hole_margin) type[c] = CellType::hole;
+        }
+    }
+    const scalar dim = grids_.two_dimensional() ? 2.0 : 3.0;
+    std::vector<CellType> body_cut = type;
+    for (std::size_t c = 0; c < nc; ++c) {
+        if (type[c] == CellType::hole) continue;
+        const label m = grids_.zone(static_cast<label>(c));
+        for (label k = m + 1; k < nz; ++k) {
+            const auto d = locators[static_cast<std::size_t>(k)]->locate(C[c]);
+            if (!d || body_cut[static_cast<std::size_t>(*d)] == CellType::hole) continue;
+            const scalar ratio = std::pow(V[c] / V[static_cast<std::size_t>(*d)], 1.0 / dim);
+            const auto depth = static_cast<label>(std::ceil(static_cast<scalar>(settings_.n_layers) * (1.0 + ratio))) + 1;
+            if (grids_.layer(*d) > depth) {
+                type[c] = CellType::hole;
+                break;
+            }
+        }
+    }
+    report.seconds_holes = since(t0);
+
+    // 2. Fringes: n layers beside holes, and at the overset boundaries.
+    std::vector<label> dist(nc, -1);
+    std::deque<label> front;
+    for (std::size_t c = 0; c < nc; ++c) {
+        if (type[c] == CellType::hole) {
+            dist[c] = 0;
+            front.push_back(static_cast<label>(c));
+        }
+    }
+    while (!front.empty()) {
+        const label c = front.front();
+        front.pop_front();
+        if (dist[static_cast<std::size_t>(c)] >= settings_.n_layers) continue;
+        for (const label n : grids_.neighbours(c)) {
+            if (dist[static_cast<std::size_t>(n)] >= 0) continue;
+            dist[static_cast<std::size_t>(n)] = dist[static_cast<std::size_t>(c)] + 1;
+            type[static_cast<std::size_t>(n)] = CellType::interpolated;
+            front.push_back(n);
+        }
+    }
+    for (std::size_t c = 0; c < nc; ++c) {
+        if (type[c] != CellType::hole && grids_.layer(static_cast<label>(c)) <= settings_.n_layers) type[c] = CellType::interpolated;
+    }
+
+    // 3. Donors.
+    t0 = Clock::now();
+    std::vector<label> receptors, donor;
+    for (std::size_t c = 0; c < nc; ++c) {
+        if (type[c] != CellType::interpolated) continue;
+        const label m = grids_.zone(static_cast<label>(c));
+        label best = -1;
+        bool best_calculated = false;
+        for (label k = nz - 1; k >= 0; --k) {  // higher priority first
+            if (k == m) continue;
+            const label hint = last_donor_[c] >= 0 && grids_.zone(last_donor_[c]) == k ? last_donor_[c] : -1;
+            const auto d = locators[static_cast<std::size_t>(k)]->locate(C[c], hint);
+            if (!d || type[static_cast<std::size_t>(*d)] == CellType::hole) continue;
+            const bool calc = type[static_cast<std::size_t>(*d)] == CellType::calculated;
+            if (best < 0 || (calc && !best_calculated)) {
+                best = *d;
+                best_calculated = calc;
+            }
+            if (best_calculated) break;
+        }
+        last_donor_[c] = best;
+        if (best < 0) {
+            report.orphan_cells.push_back(static_cast<label>(c));
+            continue;
+        }
+        receptors.push_back(static_cast<label>(c));
+        donor.push_back(best);
+    }
+    for (const label o : report.orphan_cells) type[static_cast<std::size_t>(o)] = CellType::calculated;  // the stated fallback
+    report.seconds_donors = since(t0);
+
+    // 4. Weights over the donor and its face neighbours that are not holes.
+    t0 = Clock::now();
+    coupling->receptors = receptors;
+    coupling->offsets.assign(1, 0);
+    std::vector<Vec3> centres;
+    std::vector<label> stencil;
+    for (std::size_t k = 0; k < receptors.size(); ++k) {
+        stencil.assign(1, donor[k]);
+        for (const label n : grids_.neighbours(donor[k]))
+            if (type[static_cast<std::size_t>(n)] != CellType::hole) stencil.push_back(n);
+        centres.clear();
+        for (const label s : stencil) centres.push_back(C[static_cast<std::size_t>(s)]);
+        const auto w = interpolation_weights(settings_.method, C[static_cast<std::size_t>(receptors[k])], centres);
+        for (std::size_t i = 0; i < stencil.size(); ++i) {
+            if (w[i] == 0.0) continue;
+            coupling->donors.push_back(stencil[i]);
+            coupling->weights.push_back(w[i]);
+            report.min_weight = std::min(report.min_weight, w[i]);
+        }
+        coupling->offsets.push_back(static_cast<label>(coupling->donors.size()));
+    }
+    report.seconds_weights = since(t0);
+
+    report.receptors = static_cast<label>(receptors.size());
+    report.orphans = static_cast<label>(report.orphan_cells.size());
+    for (const CellType t : type) report.holes += t == CellType::hole ? 1 : 0;
+    if (report.orphans > settings_.max_orphans) {
+        std::string where;
+        for (std::size_t i = 0; i < std::min<std::size_t>(report.orphan_cells.size(), 10); ++i) {
+            const label o = report.orphan_cells[i];
+            const Vec3& x = C[static_cast<std::size_t>(o)];
+            where += "\n    cell " + std::to_string(o) + " (zone " + std::to_string(grids_.zone(o)) + ") at (" + fixed(x[0], 6) + " " +
+                     fixed(x[1], 6) + " " + fixed(x[2], 6) + ")";
+        }
+        if (report.orphan_cells.size() > 10) where += "\n    ...";
+        throw NumericalError("overset: " + std::to_string(report.orphans) + " orphans (receptors with no donor in another grid), more than maxOrphans " +
+                             std::to_string(settings_.max_orphans) + ":" + where +
+                             "\n  the grids overlap too little for the fringe; enlarge the overlap, reduce nLayers or raise maxOrphans");
+    }
+    return coupling;
+}
+
+}  // namespace froude::overset
