@@ -13,6 +13,12 @@ add_test(NAME validation_poiseuille_prism
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-prism prism)
 set_tests_properties(validation_poiseuille_prism PROPERTIES LABELS "validation-full" TIMEOUT 1800)
 
+# Overset (issue 8): plane Poiseuille flow through a rotated component grid in mid-channel, every
+# non-hole cell within 0.5% of the exact parabola (least-squares weights).
+add_test(NAME validation_overset_poiseuille
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetPoiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-poiseuille leastSquares 5e-3)
+set_tests_properties(validation_overset_poiseuille PROPERTIES LABELS "validation" TIMEOUT 300)
+
 # The channel against OpenFOAM's simpleFoam, on hexahedra and on non-orthogonal prisms.
 add_test(NAME validation_channel_simpleFoam
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/channel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/channel)

@@ -205,6 +205,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     if (consistent) {
         const std::vector<scalar> H1 = UEqn.H1();
         for (std::size_t i = 0; i < n; ++i) rAtU_cells[i] = 1.0 / (1.0 / rAU_cells[i] - H1[i]);
+        interpolate_overset<scalar>(fv_, rAtU_cells);
     }
     std::optional<VolField<scalar>> rAtU_consistent;
     if (consistent) rAtU_consistent.emplace(calculated_field<scalar>("(1|((1|(1|A(U)))-H(1)))", mesh, rAtU_cells));
@@ -222,6 +223,8 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
         for (std::size_t f = 0; f < phiHbyA.size(); ++f) phiHbyA[f] += diff_f[f] * sn_grad_p[f] * mag_sf[f];
         const auto gradp = fvc::grad(fv_, p_, "grad(p)");
         for (std::size_t i = 0; i < n; ++i) HbyA.cells()[i] -= (rAU_cells[i] - rAtU_cells[i]) * gradp[i];
+        interpolate_overset<Vec3>(fv_, HbyA.cells());
+        mask_overset_faces(fv_, phiHbyA);  // again: the correction reached faces no calculated cell sees
         rAtUf_consistent = fvc::interpolate(fv_, rAtU, "interpolate(" + rAtU_name + ")");
         rAtUf = rAtUf_consistent;
     }

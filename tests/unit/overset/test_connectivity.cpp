@@ -6,7 +6,10 @@
 #include <string>
 
 #include "../core/test_helpers.hpp"
+#include "froude/core/field/field_io.hpp"
+#include "froude/core/fvm/fvm.hpp"
 #include "froude/core/io/parser.hpp"
+#include "froude/core/io/time.hpp"
 #include "froude/core/mesh/block_mesh.hpp"
 #include "froude/overset/connectivity.hpp"
 #include "froude/overset/wall_side.hpp"
@@ -125,4 +128,36 @@ TEST(OversetConnectivity, InverseDistanceWeightsArePositive) {
     const Overset o(channel_dict(80, 20, 31, 15, 0.3), {});
     EXPECT_GT(o.report.min_weight, 0.0);
     EXPECT_LT(interpolation_error(o, [](const Vec3&) { return 1.0; }), 1e-14);
+}
+
+TEST(OversetCoupledSolve, LaplaceEquationKeepsTheLinearSolutionAcrossTheFringes) {
+    // laplacian(T) = 0 between T = 4 at the inlet (x = 0) and T = 0 at the outlet (x = 4), zero
+    // gradient on the walls: T = 4 - x. With least-squares weights the receptors' rows are exact for
+    // it and the finite-volume rows too (orthogonal meshes), so the coupled solution is exact.
+    ConnectivitySettings s;
+    s.method = WeightMethod::least_squares;
+    Overset o(channel_dict(40, 10, 16, 8, 0.3), s);
+    RunControl rc;
+    rc.delta_t = 1;
+    rc.end_time = 1;
+    Time time(rc, 0);
+    const Dict schemes = parse_dictionary("ddtSchemes { default Euler; } gradSchemes { default Gauss linear; } divSchemes { default none; } "
+                                          "laplacianSchemes { default Gauss linear corrected; } interpolationSchemes { default linear; } "
+                                          "snGradSchemes { default corrected; }", "fvSchemes");
+    FvContext fv(o.mesh, schemes, time);
+    fv.set_cell_coupling(o.coupling);
+    BcRegistries bcs;
+    register_bcs(bcs);
+    const Dict file = parse_dictionary(R"(FoamFile { class volScalarField; object T; } dimensions [0 0 0 0 0 0 0]; internalField uniform 0;
+boundaryField { inlet { type fixedValue; value uniform 4; } outlet { type fixedValue; value uniform 0; } walls { type zeroGradient; }
+overset { type overset; } frontAndBack { type empty; } })", "0/T");
+    auto T = vol_field_from_file<scalar>("T", file, o.mesh, bcs);
+    const auto solvers = parse_dictionary("T { solver PBiCGStab; preconditioner DILU; tolerance 1e-14; relTol 0; maxIter 2000; }", "fvSolution");
+    auto eq = fvm::laplacian(fv, 1.0, T, "laplacian(T)");
+    eq.solve(SolverControls::from_dict(solvers, "T"));
+    const auto C = o.mesh.cell_centres();
+    scalar err = 0;
+    for (std::size_t c = 0; c < C.size(); ++c)
+        if (o.coupling->types[c] != CellType::hole) err = std::max(err, std::abs(T.cells()[c] - (4.0 - C[c][0])));
+    EXPECT_LT(err, 1e-9);
 }

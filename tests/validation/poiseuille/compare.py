@@ -2,7 +2,8 @@
 """Plane Poiseuille flow check: every cell's velocity of the latest time against
     u(y) = G / (2 nu) y (H - y),  v = 0,   G = (p_in - p_out) / L,
 at the cell centre (the average of the cell's points: exact for the hexahedra and triangular
-prisms used here). Exit 1 when the largest deviation exceeds `tolerance` (a fraction of the exact
+prisms used here). On an overset mesh (a cellTypes field at that time) the holes, which hold no
+solution, are left out. Exit 1 when the largest deviation exceeds `tolerance` (a fraction of the exact
 centreline velocity G H^2 / (8 nu)).
 
     compare.py <case dir> <tolerance>
@@ -39,17 +40,27 @@ def main():
     text = open(os.path.join(case, t, "U")).read()
     m = re.search(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\((.*?)\)\s*;", text, re.S)
     U = [tuple(map(float, v.split())) for v in re.findall(r"\(([^()]*)\)", m.group(2) + ")")]
+    skip = set()
+    types_file = os.path.join(case, t, "cellTypes")
+    if os.path.exists(types_file):
+        text = open(types_file).read()
+        m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\((.*?)\)\s*;", text, re.S)
+        types = [float(v) for v in m.group(2).split()] if m else [0.0] * n_cells
+        skip = {c for c, v in enumerate(types) if v == 2}
     G = DP / L
     umax = G * H * H / (8 * NU)
     worst, where = 0.0, -1
     for c, ps in enumerate(cell_points):
+        if c in skip:
+            continue
         y = sum(pts[p][1] for p in ps) / len(ps)
         exact = G / (2 * NU) * y * (H - y)
         d = max(abs(U[c][0] - exact), abs(U[c][1]))
         if d > worst:
             worst, where = d, c
     ok = worst / umax <= tol
-    print(f"{'PASS' if ok else 'FAIL'}: {n_cells} cells, time {t}: max |U - U_exact| = {worst / umax:.3e} u_max "
+    holes = f" ({len(skip)} holes left out)" if skip else ""
+    print(f"{'PASS' if ok else 'FAIL'}: {n_cells} cells{holes}, time {t}: max |U - U_exact| = {worst / umax:.3e} u_max "
           f"(cell {where}), tolerance {tol:g} u_max")
     return 0 if ok else 1
 
