@@ -10,6 +10,7 @@
 #include "froude/core/io/time.hpp"
 #include "froude/core/io/writer.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/output/force_function_objects.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
 #include "froude/core/output/wall_function_objects.hpp"
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
         for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);
         froude::FunctionObjects functions(cs.dict("system/controlDict"), mesh, cs.root(), t0_name, field_set, comm);
         froude::add_wall_function_objects(functions, cs.dict("system/controlDict"), flow.turbulence(), cs.root(), t0_name);
+        froude::add_force_function_objects(functions, cs.dict("system/controlDict"), flow.turbulence(), flow.p(), cs.root(), t0_name);
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
 

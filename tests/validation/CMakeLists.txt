@@ -13,6 +13,11 @@ add_test(NAME validation_poiseuille_prism
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-prism prism)
 set_tests_properties(validation_poiseuille_prism PROPERTIES LABELS "validation-full" TIMEOUT 1800)
 
+# forces and forceCoeffs against OpenFOAM v1912's files on the developing channel flow.
+add_test(NAME validation_forces_simpleFoam
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forces/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/forces)
+set_tests_properties(validation_forces_simpleFoam PROPERTIES LABELS "validation" TIMEOUT 300)
+
 # Overset (issue 8): plane Poiseuille flow through a rotated component grid in mid-channel, every
 # non-hole cell within 0.5% of the exact parabola (least-squares weights).
 add_test(NAME validation_overset_poiseuille

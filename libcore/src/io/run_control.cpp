@@ -68,7 +68,7 @@ RunControl RunControl::from_dict(const Dict& d) {
     if (const Entry* e = d.find("runTimeModifiable")) e->get<bool>();
     if (const Entry* e = d.find("application")) e->get<std::string>();
     // Function objects Froude has (probes, fieldMinMax; yPlus, wallShearStress with a turbulence
-    // model; interfaceHeight in the two-phase solver) are read by the solver (FunctionObjects);
+    // model; forces, forceCoeffs in the incompressible solver; interfaceHeight in the two-phase solver) are read by the solver (FunctionObjects);
     // every other one asked for is listed once, none is an error.
     if (const Dict* functions = d.sub_or_null("functions")) {
         for (std::size_t i = 0; i < functions->size(); ++i) {
@@ -76,7 +76,8 @@ RunControl RunControl::from_dict(const Dict& d) {
             std::string type = "?";
             if (f.is_dict()) {
                 if (const Entry* t = f.dict().find("type")) type = write_tokens(t->tokens());
-                if (type == "probes" || type == "fieldMinMax" || type == "yPlus" || type == "wallShearStress" || type == "interfaceHeight")
+                if (type == "probes" || type == "fieldMinMax" || type == "yPlus" || type == "wallShearStress" || type == "interfaceHeight" ||
+                    type == "forces" || type == "forceCoeffs")
                     continue;
                 f.dict().mark_all_read();
             }
