@@ -20,10 +20,14 @@ std::string vol_field_class() {
 }
 
 const Entry* find_patch_entry(const Dict& bf, const Patch& p) {
-    if (const Entry* e = bf.find(p.name)) return e;
+    // OpenFOAM's order: the patch's name, then its groups (literal keys only), then patterns; an
+    // empty patch that only a pattern matches takes the empty condition (null here).
+    const Entry* by_name = bf.find(p.name);
+    if (by_name && !by_name->is_pattern()) return by_name;
     for (const auto& g : p.in_groups)
-        if (const Entry* e = bf.find(g)) return e;
-    return nullptr;
+        if (const Entry* e = bf.find(g); e && !e->is_pattern()) return e;
+    if (p.type == "empty") return nullptr;
+    return by_name;
 }
 
 namespace {

@@ -18,7 +18,7 @@ CoupledRows::CoupledRows(const CellCoupling& c, CsrMatrix& A, std::span<scalar> 
             saved_.push_back(v[k]);
             v[k] = 0;
         }
-        return std::abs(d) > 0 ? std::abs(d) : 1.0;
+        return d != 0 ? d : 1.0;  // the diagonal's sign too: the rows keep the matrix's definiteness
     };
     for (std::size_t k = 0; k < c.receptors.size(); ++k) {
         const label r = c.receptors[k];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <unordered_map>
 
 #include "block_mesh_spec.hpp"
@@ -72,6 +73,21 @@ MergedPoints merge_points(const detail::BlockMeshSpec& spec) {
         const auto stride = static_cast<std::size_t>((ni + 1) * (nj + 1));
         for (label k = 0; k < blocks[b].n[2]; ++k) min_spacing = std::min(min_spacing, mag(bpts[b][(static_cast<std::size_t>(k) + 1) * stride] - bpts[b][static_cast<std::size_t>(k) * stride]));
     }
+    // Only the faces blocks share (the same four vertex labels, as blockMesh's topology) merge their
+    // points: blocks that merely touch or overlap in space (an overset mesh's component grids, in
+    // one blockMeshDict) stay apart, as OpenFOAM's blockMesh keeps them.
+    std::map<std::array<label, 4>, int> face_count;
+    auto face_key = [&](std::size_t b, int f) {
+        std::array<label, 4> k{};
+        for (std::size_t i = 0; i < 4; ++i) k[i] = blocks[b].verts[static_cast<std::size_t>(detail::hex_faces[static_cast<std::size_t>(f)][i])];
+        std::sort(k.begin(), k.end());
+        return k;
+    };
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+        for (int f = 0; f < 6; ++f) ++face_count[face_key(b, f)];
+    std::vector<std::array<bool, 6>> shared(blocks.size());
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+        for (int f = 0; f < 6; ++f) shared[b][static_cast<std::size_t>(f)] = face_count[face_key(b, f)] > 1;
     const scalar tol = 1e-4 * min_spacing;
     const scalar cell_size = std::max(tol * 1e3, 1e-300);
     struct Key {
@@ -96,7 +112,9 @@ MergedPoints merge_points(const detail::BlockMeshSpec& spec) {
                 for (label i = 0; i <= ni; ++i) {
                     const auto local = static_cast<std::size_t>(i + (ni + 1) * (j + (nj + 1) * k));
                     const Vec3& x = bpts[b][local];
-                    const bool on_boundary = i == 0 || i == ni || j == 0 || j == nj || k == 0 || k == nk;
+                    const auto& sh = shared[b];
+                    const bool on_boundary = (i == 0 && sh[0]) || (i == ni && sh[1]) || (j == 0 && sh[2]) || (j == nj && sh[3]) ||
+                                             (k == 0 && sh[4]) || (k == nk && sh[5]);
                     label found = -1;
                     const Key key{std::lround(x.x() / cell_size), std::lround(x.y() / cell_size), std::lround(x.z() / cell_size)};
                     if (on_boundary) {

@@ -161,3 +161,101 @@ overset { type overset; } frontAndBack { type empty; } })", "0/T");
         if (o.coupling->types[c] != CellType::hole) err = std::max(err, std::abs(T.cells()[c] - (4.0 - C[c][0])));
     EXPECT_LT(err, 1e-9);
 }
+
+namespace {
+
+/// A 2-D background [-3,3]^2 of n x n cells and an O-grid (cellZone "component") around a cylinder
+/// wall of radius 0.5 out to radius 1.5: 4 blocks of nr x nq cells, corners at 45 degrees.
+std::string cylinder_dict(int n, int nr, int nq) {
+    std::string v = "vertices ((-3 -3 0) (3 -3 0) (3 3 0) (-3 3 0) (-3 -3 1) (3 -3 1) (3 3 1) (-3 3 1)";
+    auto pt = [](double r, double a, double z) {
+        return "(" + std::to_string(r * std::cos(a)) + " " + std::to_string(r * std::sin(a)) + " " + std::to_string(z) + ")";
+    };
+    const double q = std::atan(1.0), half = 2 * q;
+    for (double z : {0.0, 1.0})
+        for (double r : {0.5, 1.5})
+            for (int k = 0; k < 4; ++k) v += " " + pt(r, q + k * half, z);
+    v += ");\n";
+    auto w = [](int z, int outer, int k) { return 8 + 8 * z + 4 * outer + (k % 4); };
+    std::string blocks = "blocks ( hex (0 1 2 3 4 5 6 7) (" + std::to_string(n) + " " + std::to_string(n) + " 1) simpleGrading (1 1 1)\n";
+    std::string edges = "edges (\n", wall, overset, empty;
+    for (int k = 0; k < 4; ++k) {
+        const int b[8] = {w(0, 0, k), w(0, 1, k), w(0, 1, k + 1), w(0, 0, k + 1), w(1, 0, k), w(1, 1, k), w(1, 1, k + 1), w(1, 0, k + 1)};
+        blocks += "  hex (";
+        for (int i = 0; i < 8; ++i) blocks += std::to_string(b[i]) + (i < 7 ? " " : "");
+        blocks += ") component (" + std::to_string(nr) + " " + std::to_string(nq) + " 1) simpleGrading (1 1 1)\n";
+        for (int z = 0; z < 2; ++z)
+            for (int o = 0; o < 2; ++o)
+                edges += "  arc " + std::to_string(w(z, o, k)) + " " + std::to_string(w(z, o, k + 1)) + " " + pt(o ? 1.5 : 0.5, q + (k + 0.5) * half, z) + "\n";
+        auto face = [](int a, int b2, int c, int d) { return "(" + std::to_string(a) + " " + std::to_string(b2) + " " + std::to_string(c) + " " + std::to_string(d) + ") "; };
+        wall += face(w(0, 0, k), w(1, 0, k), w(1, 0, k + 1), w(0, 0, k + 1));
+        overset += face(w(0, 1, k), w(0, 1, k + 1), w(1, 1, k + 1), w(1, 1, k));
+        empty += face(b[0], b[3], b[2], b[1]) + face(b[4], b[5], b[6], b[7]);
+    }
+    return v + blocks + ");\n" + edges + ");\n"
+           "boundary ( sides { type patch; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }\n"
+           "  cylinder { type wall; faces (" + wall + "); }\n  overset { type overset; faces (" + overset + "); }\n"
+           "  frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7) " + empty + "); } );\n";
+}
+
+scalar radius(const Vec3& x) { return std::hypot(x[0], x[1]); }
+
+}  // namespace
+
+TEST(OversetWallSide, SignedDistanceToTheCylinderWall) {
+    const PolyMesh mesh = block_mesh(parse_dictionary(cylinder_dict(12, 6, 16), "blockMeshDict"));
+    const label p = mesh.find_patch("cylinder");
+    std::vector<label> faces;
+    for (label f = mesh.patches()[static_cast<std::size_t>(p)].start; f < mesh.patches()[static_cast<std::size_t>(p)].start + mesh.patches()[static_cast<std::size_t>(p)].size; ++f) faces.push_back(f);
+    const WallSide side(mesh, faces);
+    // 64 facets on a circle of radius 0.5: the polygon lies within 0.5 (1 - cos(pi/64)) = 6e-4 of it.
+    for (double r : {0.05, 0.3, 0.45, 0.55, 0.8, 2.0}) {
+        for (double a : {0.1, 1.3, 2.9, 4.4}) {
+            const scalar d = side.signed_distance({r * std::cos(a), r * std::sin(a), 0.37});
+            EXPECT_NEAR(d, 0.5 - r, 1e-3) << "r " << r << " angle " << a;
+        }
+    }
+}
+
+TEST(OversetConnectivity, TheCylinderCutsItsHoleAndTheFringesFindDonors) {
+    const Overset o(cylinder_dict(60, 10, 16), {});
+    EXPECT_EQ(o.report.orphans, 0);
+    const auto C = o.mesh.cell_centres();
+    for (const label c : o.grids.cells(0)) {  // the background: inside the wall always a hole
+        const scalar r = radius(C[static_cast<std::size_t>(c)]);
+        const CellType t = o.coupling->types[static_cast<std::size_t>(c)];
+        if (r < 0.5) {
+            EXPECT_EQ(t, CellType::hole) << c;
+        }
+        if (r > 1.6) {
+            EXPECT_EQ(t, CellType::calculated) << c;
+        }
+    }
+    for (const label c : o.grids.cells(1)) EXPECT_NE(o.coupling->types[static_cast<std::size_t>(c)], CellType::hole) << c;
+}
+
+TEST(OversetConnectivity, AComponentTouchingTheWallHasNoOrphans) {
+    // The component's lower side lies on the channel's bottom wall (a hull box near the sea bed).
+    const Overset o(channel_dict(80, 20, 31, 15, 0.0, 1.43, 2.57, 0.0, 0.54), {});
+    EXPECT_EQ(o.report.orphans, 0);
+    EXPECT_GT(o.report.holes, 0);
+}
+
+TEST(OversetConnectivity, ReceptorsOutsideTheBackgroundAreOrphans) {
+    // The component sticks out through the top of the channel (y = 1): its receptors above y = 1
+    // have no donor. Counted, located and turned calculated; more than maxOrphans stops the update.
+    ConnectivitySettings s;
+    s.max_orphans = 1000;
+    const Overset o(channel_dict(80, 20, 31, 15, 0.0, 1.43, 2.57, 0.6, 1.3), s);
+    ASSERT_GT(o.report.orphans, 0);
+    const auto C = o.mesh.cell_centres();
+    for (const label c : o.report.orphan_cells) {
+        EXPECT_GT(C[static_cast<std::size_t>(c)][1], 1.0) << c;
+        EXPECT_EQ(o.coupling->types[static_cast<std::size_t>(c)], CellType::calculated);
+    }
+    for (const label r : o.coupling->receptors) EXPECT_LT(C[static_cast<std::size_t>(r)][1], 1.0 + 1e-9) << r;
+    s.max_orphans = 0;
+    const std::string e = test::error_of([&] { Overset(channel_dict(80, 20, 31, 15, 0.0, 1.43, 2.57, 0.6, 1.3), s); });
+    EXPECT_NE(e.find("orphans (receptors with no donor in another grid), more than maxOrphans 0"), std::string::npos) << e;
+    EXPECT_NE(e.find("(zone 1) at ("), std::string::npos) << e;
+}

@@ -17,8 +17,9 @@ struct FieldReadOptions {
     bool keep_unknown_bcs = false;
 };
 
-/// The boundaryField entry for a patch: by name (exact, then pattern), then by its groups; null
-/// if none.
+/// The boundaryField entry for a patch, in OpenFOAM's order: its name, its groups (literal keys),
+/// then a pattern; null if none, and for an empty patch matched only by a pattern (which then
+/// takes the empty condition, as in OpenFOAM).
 const Entry* find_patch_entry(const Dict& boundary_field, const Patch& p);
 
 /// OpenFOAM's class name of a volume field of T: volScalarField, volVectorField, ...
