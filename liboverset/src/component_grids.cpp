@@ -1,5 +1,6 @@
 #include "froude/overset/component_grids.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 
@@ -53,18 +54,44 @@ ComponentGrids::ComponentGrids(const PolyMesh& mesh, std::span<const scalar> zon
     }
 
     layer_.assign(nc, far_from_boundary);
+    overset_faces_.resize(cells_.size());
     std::deque<label> front;
+    Vec3 empty_normal{};
     for (const Patch& p : mesh.patches()) {
-        if (p.type == "empty") two_d_ = true;
         for (label f = p.start; f < p.start + p.size; ++f) {
             const label c = own[static_cast<std::size_t>(f)];
-            if (p.type == "wall") wall_faces_[static_cast<std::size_t>(zone_[static_cast<std::size_t>(c)])].push_back(f);
+            const auto z = static_cast<std::size_t>(zone_[static_cast<std::size_t>(c)]);
+            if (p.type == "empty") {
+                two_d_ = true;
+                const Vec3 a = mesh.face_areas()[static_cast<std::size_t>(f)];
+                empty_normal += dot(a, empty_normal) < 0 ? -1.0 * a : a;
+            }
+            if (p.type == "wall") wall_faces_[z].push_back(f);
+            if (p.type == "overset") overset_faces_[z].push_back(f);
             if (p.type == "overset" && layer_[static_cast<std::size_t>(c)] != 1) {
                 layer_[static_cast<std::size_t>(c)] = 1;
                 front.push_back(c);
             }
         }
     }
+    if (two_d_ && mag(empty_normal) > 0) {  // the depth: the mesh's extent along the empty patches' normal
+        const Vec3 n = empty_normal / mag(empty_normal);
+        scalar lo = 1e300, hi = -1e300;
+        for (const Vec3& x : mesh.points()) {
+            lo = std::min(lo, dot(x, n));
+            hi = std::max(hi, dot(x, n));
+        }
+        depth_ = hi - lo;
+    }
+    boundary_size_.assign(cells_.size(), 0.0);
+    std::vector<label> n_boundary(cells_.size(), 0);
+    for (std::size_t c = 0; c < nc; ++c) {
+        if (layer_[c] != 1) continue;
+        boundary_size_[static_cast<std::size_t>(zone_[c])] += cell_size(static_cast<label>(c));
+        ++n_boundary[static_cast<std::size_t>(zone_[c])];
+    }
+    for (std::size_t z = 0; z < cells_.size(); ++z)
+        if (n_boundary[z] > 0) boundary_size_[z] /= static_cast<scalar>(n_boundary[z]);
     while (!front.empty()) {  // breadth first: layers count cells from the overset boundary
         const label c = front.front();
         front.pop_front();
@@ -74,6 +101,11 @@ ComponentGrids::ComponentGrids(const PolyMesh& mesh, std::span<const scalar> zon
             front.push_back(n);
         }
     }
+}
+
+scalar ComponentGrids::cell_size(label cell) const {
+    const scalar v = mesh_.cell_volumes()[static_cast<std::size_t>(cell)];
+    return two_d_ ? std::sqrt(v / depth_) : std::cbrt(v);
 }
 
 }  // namespace froude::overset

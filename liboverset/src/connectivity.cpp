@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 
+#include "froude/core/mesh/triangle_distance.hpp"
 #include "froude/core/util/error.hpp"
 #include "froude/overset/cell_locator.hpp"
 #include "froude/overset/wall_side.hpp"
@@ -65,7 +66,6 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     const PolyMesh& mesh = grids_.mesh();
     const auto nc = static_cast<std::size_t>(mesh.n_cells());
     const auto C = mesh.cell_centres();
-    const auto V = mesh.cell_volumes();
     const label nz = grids_.n_zones();
     auto coupling = std::make_shared<CellCoupling>();
     auto& type = coupling->types;
@@ -86,17 +86,32 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
             if (side.signed_distance(C[c]) > -settings_.hole_margin) type[c] = CellType::hole;
         }
     }
-    const scalar dim = grids_.two_dimensional() ? 2.0 : 3.0;
+    // Under a higher-priority grid k, a cell is cut out when it lies far enough inside k that its own
+    // fringe (n of its cells) fits between it and k's fringe (n of k's boundary cells), with a
+    // cell to spare: distance to k's overset boundary > n h_c + n h_k + h_c.
+    std::vector<std::unique_ptr<TriangleDistance>> boundary_distance(static_cast<std::size_t>(nz));
+    for (label k = 0; k < nz; ++k) {
+        std::vector<std::array<Vec3, 3>> triangles;
+        for (const label f : grids_.overset_faces(k)) {
+            const auto face = mesh.face(f);
+            const Vec3 centre = mesh.face_centres()[static_cast<std::size_t>(f)];
+            for (std::size_t i = 0; i < face.size(); ++i) {
+                triangles.push_back({mesh.points()[static_cast<std::size_t>(face[i])], mesh.points()[static_cast<std::size_t>(face[(i + 1) % face.size()])], centre});
+            }
+        }
+        boundary_distance[static_cast<std::size_t>(k)] = std::make_unique<TriangleDistance>(triangles);
+    }
+    const auto layers = static_cast<scalar>(settings_.n_layers);
     std::vector<CellType> body_cut = type;
     for (std::size_t c = 0; c < nc; ++c) {
         if (type[c] == CellType::hole) continue;
         const label m = grids_.zone(static_cast<label>(c));
+        const scalar h = grids_.cell_size(static_cast<label>(c));
         for (label k = m + 1; k < nz; ++k) {
             const auto d = locators[static_cast<std::size_t>(k)]->locate(C[c]);
             if (!d || body_cut[static_cast<std::size_t>(*d)] == CellType::hole) continue;
-            const scalar ratio = std::pow(V[c] / V[static_cast<std::size_t>(*d)], 1.0 / dim);
-            const auto depth = static_cast<label>(std::ceil(static_cast<scalar>(settings_.n_layers) * (1.0 + ratio))) + 1;
-            if (grids_.layer(*d) > depth) {
+            const scalar depth = boundary_distance[static_cast<std::size_t>(k)]->distances(std::span<const Vec3>(&C[c], 1))[0];
+            if (depth > layers * h + layers * grids_.boundary_cell_size(k) + h) {
                 type[c] = CellType::hole;
                 break;
             }

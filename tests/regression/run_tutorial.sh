@@ -10,6 +10,8 @@ rm -rf "$work"
 mkdir -p "$work/tutorials" "$work/scripts"
 cp -r "$src" "$work/tutorials/"
 cp "$(dirname "$0")/../../scripts/tutorial-functions" "$work/scripts/"
+mkdir -p "$work/etc"
+cp -r "$(dirname "$0")/../../etc/plot" "$work/etc/"  # the plotting modules tutorials import (etc/plot/shedding.py)
 case_dir="$work/tutorials/$name"
 # A long tutorial runs here to the endTime in gold/<tutorial>/endTime (its first steps), the case
 # files otherwise as shipped.

@@ -13,6 +13,15 @@ add_test(NAME validation_poiseuille_prism
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-prism prism)
 set_tests_properties(validation_poiseuille_prism PROPERTIES LABELS "validation-full" TIMEOUT 1800)
 
+# The overset cylinder at Re = 100 (tutorials/oversetCylinder): St and mean Cd against the literature,
+# 5% on the coarse grids in CI, 2% on the tutorial's grids on demand.
+add_test(NAME validation_overset_cylinder_coarse
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetCylinder/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-cylinder-coarse coarse)
+set_tests_properties(validation_overset_cylinder_coarse PROPERTIES LABELS "validation" TIMEOUT 1200)
+add_test(NAME validation_overset_cylinder_full
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetCylinder/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-cylinder-full full)
+set_tests_properties(validation_overset_cylinder_full PROPERTIES LABELS "validation-full" TIMEOUT 7200)
+
 # forces and forceCoeffs against OpenFOAM v1912's files on the developing channel flow.
 add_test(NAME validation_forces_simpleFoam
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forces/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/forces)

@@ -1,5 +1,6 @@
 // froude blockMesh: writes constant/polyMesh from system/blockMeshDict, numbered as OpenFOAM's
 // blockMesh numbers it, and an XDMF view of the mesh for ParaView.
+#include <algorithm>
 #include <iostream>
 
 #include "froude/core/io/run_context.hpp"
@@ -22,12 +23,15 @@ int main(int argc, char** argv) {
         std::cout << "Creating block mesh from \"" << dict_path << "\"\n";
         const froude::Dict& dict = run.dict(dict_path);
         froude::MeshWriteOptions opts;
+        opts.precision = 10;
         if (run.has_file("system/controlDict")) {
             // Validated as a solver would; blockMesh uses only the output format.
             const froude::Dict& control = run.dict("system/controlDict");
             const auto rc = froude::RunControl::from_dict(control);
             opts.binary = rc.write_binary;
-            opts.precision = rc.write_precision;
+            // Points with at least 10 digits, as OpenFOAM's blockMesh writes them: fewer would
+            // move the points of a 2-D mesh's two planes apart (edges no longer straight in z).
+            opts.precision = std::max(10, rc.write_precision);
             opts.compress = rc.write_compression;
             control.mark_all_read();
         }

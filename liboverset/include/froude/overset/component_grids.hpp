@@ -30,6 +30,12 @@ public:
     std::span<const label> cells(label z) const { return cells_[static_cast<std::size_t>(z)]; }
     /// Wall faces (boundary faces of wall-type patches) owned by zone z's cells.
     std::span<const label> wall_faces(label z) const { return wall_faces_[static_cast<std::size_t>(z)]; }
+    /// Faces of zone z's overset patches (its outer boundary), and the mean size (cube root of the
+    /// volume; square root of the area in 2-D) of the cells beside them: the fringe's cell size.
+    std::span<const label> overset_faces(label z) const { return overset_faces_[static_cast<std::size_t>(z)]; }
+    scalar boundary_cell_size(label z) const { return boundary_size_[static_cast<std::size_t>(z)]; }
+    /// A cell's size: cube root of its volume, or in 2-D the square root of its volume per depth.
+    scalar cell_size(label cell) const;
     /// Cell layers from the zone's overset boundary: 1 for a cell with an overset face, 2 for its
     /// neighbours, ...; far_from_boundary in a zone with no overset patch (a background).
     label layer(label cell) const { return layer_[static_cast<std::size_t>(cell)]; }
@@ -46,7 +52,9 @@ public:
 private:
     const PolyMesh& mesh_;
     std::vector<label> zone_, layer_, nbr_offsets_, nbr_;
-    std::vector<std::vector<label>> cells_, wall_faces_;
+    std::vector<std::vector<label>> cells_, wall_faces_, overset_faces_;
+    std::vector<scalar> boundary_size_;
+    scalar depth_ = 1;  ///< 2-D: the mesh's extent in its empty direction
     bool two_d_ = false;
 };
 

@@ -3,8 +3,9 @@
 // Suggar-like step, DESIGN.md), in four passes:
 //   1. holes: cells on the solid side of another grid's walls (or within holeMargin of them);
 //      then cells covered by a higher-priority grid far enough inside it that the two grids'
-//      fringes still find calculated donors (the covering cell more than n (1 + h/h') + 1 layers
-//      from that grid's overset boundary; h, h' the two cells' sizes, n the fringe layers);
+//      fringes still find calculated donors: further from that grid's overset boundary than
+//      n h + n h_b + h (h the cell's size, h_b the mean size of the other grid's boundary cells,
+//      n the fringe layers), which leaves the finer grid to solve the overlap;
 //   2. fringes: the n layers of cells beside holes and at each grid's overset boundary become
 //      receptors (interpolated);
 //   3. donors: for each receptor the cell containing its centre in the other grids, not a hole,

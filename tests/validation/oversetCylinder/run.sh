@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Validation (issue 8): laminar flow past a circular cylinder at Re = 100 on the overset tutorial's
+# grids (tutorials/oversetCylinder): Strouhal number and mean drag coefficient against the
+# literature, St = 0.165 and Cd = 1.33 to 1.35 (Park, Kwon and Choi 1998; Williamson 1996 for St),
+# each within `tolerance` (a fraction), and zero orphans.
+#   run.sh <froude command> <scratch dir> coarse   background cells of 0.2 D, O-grid 48 x 16, 90 s (CI, 5%)
+#   run.sh <froude command> <scratch dir> full     the tutorial's mesh (0.1 D, 96 x 30), 100 s (2%)
+set -euo pipefail
+froude=$1 work=$2 kind=$3
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../../.." && pwd)
+rm -rf "$work"
+mkdir -p "$work"
+case_dir=$work/$kind
+cp -r "$root/tutorials/oversetCylinder" "$case_dir"
+cd "$case_dir"
+rm -rf constant/polyMesh froude postProcessing log.* ./*.png ./*.xdmf 0.[0-9]* [1-9]*  # a user's earlier run
+cp 0/U.orig 0/U
+cp 0/zoneID.orig 0/zoneID
+if [ "$kind" = coarse ]; then
+    python3 makeBlockMeshDict.py 0.2 48 16
+    sed -i "s/^endTime .*/endTime         90;/; s/^writeInterval .*/writeInterval   90;/" system/controlDict
+    tol=0.05 from=45
+else
+    python3 makeBlockMeshDict.py
+    sed -i "s/^endTime .*/endTime         100;/; s/^writeInterval .*/writeInterval   100;/" system/controlDict
+    tol=0.02 from=50
+fi
+"$froude" blockMesh -case . > log.blockMesh
+"$froude" setFields -case . > log.setFields
+"$froude" flow -case . -strict > log.flow
+grep -m1 "^Overset:.*orphans" log.flow
+grep -q "^Overset:.* 0 orphans" log.flow || { echo "FAIL: orphans"; exit 1; }
+grep "continuity errors" log.flow | tail -1
+py=python3
+[ -x /usr/bin/python3 ] && py=/usr/bin/python3
+"$py" "$here/check.py" postProcessing/forceCoeffs/0/coefficient.dat "$from" "$tol"
