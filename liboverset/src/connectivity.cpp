@@ -197,6 +197,7 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     }
     report.seconds_weights = since(t0);
 
+    coupling->zones.assign(grids_.zones().begin(), grids_.zones().end());
     report.receptors = static_cast<label>(receptors.size());
     report.orphans = static_cast<label>(report.orphan_cells.size());
     for (const CellType t : type) report.holes += t == CellType::hole ? 1 : 0;

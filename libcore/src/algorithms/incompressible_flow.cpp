@@ -249,6 +249,14 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     const int digits = log_.precision();
     log_.line("time step continuity errors : sum local = " + format_scalar(sum_local, digits) + ", global = " +
               format_scalar(global, digits) + ", cumulative = " + format_scalar(cumulative_cont_err_, digits));
+    if (const auto fluxes = overset_interface_flux(fv_, phi_.faces()); !fluxes.empty()) {
+        std::string line = "overset interface flux imbalance :";
+        for (std::size_t z = 0; z < fluxes.size(); ++z) {
+            line += (z ? ", zone " : " zone ") + std::to_string(z) + " = " + format_scalar(fluxes[z].net, digits) + " (" +
+                    format_scalar(fluxes[z].magnitude > 0 ? fluxes[z].net / fluxes[z].magnitude : 0.0, 3) + " of its |phi|)";
+        }
+        log_.line(line);
+    }
 
     if (const auto alpha = control_.mode() != CouplingMode::piso ? control_.field_relaxation("p", final_outer_) : std::nullopt) {
         // p = p_prev + alpha (p - p_prev), p_prev from the start of the outer iteration.

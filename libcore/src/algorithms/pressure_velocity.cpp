@@ -1,5 +1,6 @@
 #include "froude/core/algorithms/pressure_velocity.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "froude/core/bc/fixed_flux_pressure.hpp"
@@ -105,6 +106,30 @@ void mask_overset_faces(const FvContext& fv, std::span<scalar> phi) {
     for (std::size_t f = 0; f < phi.size(); ++f) {
         if (!c->calculated(own[f]) && (f >= nei.size() || !c->calculated(nei[f]))) phi[f] = 0;
     }
+}
+
+std::vector<InterfaceFlux> overset_interface_flux(const FvContext& fv, std::span<const scalar> phi) {
+    const CellCoupling* c = fv.cell_coupling();
+    if (!c) return {};
+    const auto own = fv.mesh().owner();
+    const auto nei = fv.mesh().neighbour();
+    label nz = 1;
+    for (const label z : c->zones) nz = std::max(nz, z + 1);
+    std::vector<InterfaceFlux> out(static_cast<std::size_t>(nz));
+    for (std::size_t f = 0; f < nei.size(); ++f) {
+        const bool co = c->calculated(own[f]), cn = c->calculated(nei[f]);
+        if (co == cn) continue;
+        const label cell = co ? own[f] : nei[f];
+        const scalar out_flux = co ? phi[f] : -phi[f];
+        auto& z = out[c->zones.empty() ? 0 : static_cast<std::size_t>(c->zones[static_cast<std::size_t>(cell)])];
+        z.net += out_flux;
+        z.magnitude += std::abs(out_flux);
+    }
+    for (auto& z : out) {
+        z.net = fv.comm().sum(z.net);
+        z.magnitude = fv.comm().sum(z.magnitude);
+    }
+    return out;
 }
 
 CourantNumber courant_number(const FvContext& fv, std::span<const scalar> phi, std::span<const scalar> mask) {

@@ -32,6 +32,7 @@ fi
 grep -m1 "^Overset:.*orphans" log.flow
 grep -q "^Overset:.* 0 orphans" log.flow || { echo "FAIL: orphans"; exit 1; }
 grep "continuity errors" log.flow | tail -1
+grep "interface flux imbalance" log.flow | tail -1
 py=python3
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
 "$py" "$here/check.py" postProcessing/forceCoeffs/0/coefficient.dat "$from" "$tol"

@@ -18,6 +18,7 @@ python3 "$here/make_case.py" "$root/tutorials/channel" "$case_dir" "$method"
 grep "^Overset:" "$case_dir/log.flow"
 grep "SIMPLE solution converged" "$case_dir/log.flow" || echo "note: residualControl not met by endTime"
 grep "continuity errors" "$case_dir/log.flow" | tail -1
+grep "interface flux imbalance" "$case_dir/log.flow" | tail -1
 python3 "$root/tests/validation/poiseuille/compare.py" "$case_dir" "$tol"
 # The conforming channel on the same background, for comparison (not a pass/fail figure here:
 # validation_poiseuille_hex holds the conforming mesh to 0.1%).

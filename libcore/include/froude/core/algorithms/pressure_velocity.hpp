@@ -44,6 +44,16 @@ void interpolate_overset(const FvContext& fv, std::span<T> values);
 /// Overset meshes: zero flux on faces that bound no calculated cell (OpenFOAM's faceMask).
 void mask_overset_faces(const FvContext& fv, std::span<scalar> phi);
 
+/// Overset meshes: per component grid, the net flux out of its calculated cells into its
+/// receptors (the faces between the two) and the sum of those faces' |phi|. The background's net
+/// is the run's mass imbalance (what enters the hole region its fringe encloses and does not come
+/// back); a component's is its cells' summed continuity error. Empty on an ordinary mesh.
+struct InterfaceFlux {
+    scalar net = 0;
+    scalar magnitude = 0;
+};
+std::vector<InterfaceFlux> overset_interface_flux(const FvContext& fv, std::span<const scalar> phi);
+
 /// Courant numbers 0.5 sum_f |phi_f| dt / V (mean: volume-weighted, all processes). With `mask`
 /// (one value per cell, 1 or 0) only masked cells count towards the maximum and the mean's sum
 /// (OpenFOAM's interface Courant number weights by its nearInterface field this way).

@@ -23,6 +23,7 @@ struct CellCoupling {
     std::vector<label> offsets{0};  ///< per receptor, into donors and weights (size receptors + 1)
     std::vector<label> donors;
     std::vector<scalar> weights;
+    std::vector<label> zones;  ///< per cell: its component grid (0 = background)
 
     std::size_t n_receptors() const { return receptors.size(); }
     bool calculated(label cell) const { return types[static_cast<std::size_t>(cell)] == CellType::calculated; }
