@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
 """Writes system/blockMeshDict of the overset cylinder: a Cartesian background [-15, 40] x [-15, 15]
 (D = 1), graded to cells of `h` in the box [-3, 12] x [-3, 3] around the cylinder and its wake, and
-a disjoint O-grid component (cellZone `cylinder`) from the wall r = 0.5 to r = 1.5, `n_theta`
+a disjoint O-grid component (cellZone `cylinder`) from the wall r = 0.5 to r = r_outer, `n_theta`
 cells round and `n_r` out, graded to a first cell of about h / 8 at the wall. One cell deep
 (z from 0 to 1: Aref = D x 1). The background's cells under the O-grid are cut out by Froude's
 overset connectivity (the cylinder wall and the priority of the O-grid), not by the mesh.
 
-    makeBlockMeshDict.py [h [n_theta n_r]]     defaults 0.1, 96, 30 (the tutorial's mesh)
+    makeBlockMeshDict.py [h [n_theta n_r [r_outer]]]     defaults 0.1, 96, 30, 1.5 (the tutorial's mesh)
+
+The O-grid must be thick enough for the background under it to be cut out: the background's
+fringe (2 of its cells) and the O-grid's (2 of its outer cells) must fit between the hole and the
+O-grid's outer boundary, with a cell to spare (holes where r < r_outer - 2 h - 2 h_outer - h).
 """
 import math
 import sys
@@ -31,6 +35,7 @@ def main():
     h = float(sys.argv[1]) if len(sys.argv) > 1 else 0.1
     n_theta = int(sys.argv[2]) if len(sys.argv) > 2 else 96
     n_r = int(sys.argv[3]) if len(sys.argv) > 3 else 30
+    r1 = float(sys.argv[4]) if len(sys.argv) > 4 else 1.5
     far = 6 * h
     # Background sections in x and y: graded far field, uniform h near the cylinder and wake.
     sx = [(12.0, far, h), (15.0, h, h), (28.0, h, 8 * h)]
@@ -48,7 +53,7 @@ def main():
     nx, gx = sections(sx)
     ny, gy = sections(sy)
     # O-grid: wall r0, outer r1; radial grading from the wall cell h/8 (expansion = last/first).
-    r0, r1 = 0.5, 1.5
+    r0 = 0.5
     outer = 2 * math.pi * r1 / n_theta
     ratio = outer / (h / 8)
     q = 45 * math.pi / 180

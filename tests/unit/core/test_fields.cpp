@@ -233,9 +233,20 @@ TEST(BoundaryConditions, MissingPatchesAreAllReported) {
 TEST(BoundaryConditions, EmptyPatchNeedsEmptyCondition) {
     const PolyMesh mesh = channel();
     const std::string m = error_of([&] {
-        field_from<scalar>("dimensions [0 0 0 0 0 0 0];\ninternalField uniform 0;\nboundaryField { \".*\" { type zeroGradient; } }", mesh, "p");
+        field_from<scalar>("dimensions [0 0 0 0 0 0 0];\ninternalField uniform 0;\nboundaryField { \".*\" { type zeroGradient; } frontAndBack { type zeroGradient; } }", mesh, "p");
     });
     EXPECT_NE(m.find("patch 'frontAndBack' is of type empty, so its condition must be 'empty', not 'zeroGradient'"), std::string::npos) << m;
+}
+
+TEST(BoundaryConditions, AnEmptyPatchMatchedOnlyByAPatternIsEmpty) {
+    // OpenFOAM's order: name, groups, then patterns, except that an empty patch no name or group
+    // matches takes the empty condition (a ".*" entry then covers the other patches only).
+    const PolyMesh mesh = channel();
+    const auto f = field_from<scalar>("dimensions [0 0 0 0 0 0 0];\ninternalField uniform 0;\nboundaryField { \".*\" { type zeroGradient; } }", mesh, "p");
+    const label p = mesh.find_patch("frontAndBack");
+    ASSERT_GE(p, 0);
+    EXPECT_EQ(f.boundary(static_cast<std::size_t>(p)).type(), "empty");
+    EXPECT_EQ(f.boundary(static_cast<std::size_t>(mesh.find_patch("walls"))).type(), "zeroGradient");
 }
 
 TEST(BoundaryConditions, WrongValueCountNamesTheEntry) {

@@ -95,11 +95,11 @@ libs ("libmyBCs.so");
 functions
 {
     #includeFunc residuals(p, U)
-    forces1 { type forces; libs ("libforces.so"); patches (hull); }
+    lines { type streamLine; libs ("libfieldFunctionObjects.so"); fields (U); }
 }
 )D");
     EXPECT_EQ(c.function_objects_warning(),
-              "warning: function objects not available in Froude yet, ignored: residuals (residuals) forces1 (forces)");
+              "warning: function objects not available in Froude yet, ignored: residuals (residuals) lines (streamLine)");
 }
 
 TEST(Time, PrecisionGrowsWhenNamesWouldCollide) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <string>
 
 #include "../core/test_helpers.hpp"
@@ -112,7 +113,9 @@ TEST(OversetConnectivity, LeastSquaresIsExactForLinearFields) {
     ConnectivitySettings s;
     s.method = WeightMethod::least_squares;
     const Overset o(channel_dict(80, 20, 31, 15, 0.3), s);
-    EXPECT_LT(interpolation_error(o, [](const Vec3& x) { return 2.0 + 3.0 * x[0] - 1.5 * x[1]; }), 1e-12);
+    const scalar e = interpolation_error(o, [](const Vec3& x) { return 2.0 + 3.0 * x[0] - 1.5 * x[1]; });
+    std::cout << "linear field, largest receptor error: " << e << "\n";
+    EXPECT_LT(e, 1e-12);
 }
 
 TEST(OversetConnectivity, LeastSquaresConvergesAtSecondOrderOnQuadraticFields) {
@@ -121,6 +124,7 @@ TEST(OversetConnectivity, LeastSquaresConvergesAtSecondOrderOnQuadraticFields) {
     auto quadratic = [](const Vec3& x) { return x[0] * x[0] + 2.0 * x[0] * x[1] - x[1] * x[1]; };
     const scalar coarse = interpolation_error(Overset(channel_dict(40, 10, 16, 8, 0.3), s), quadratic);
     const scalar fine = interpolation_error(Overset(channel_dict(80, 20, 32, 16, 0.3), s), quadratic);
+    std::cout << "quadratic field, largest receptor error: " << coarse << " (coarse), " << fine << " (fine), ratio " << coarse / fine << "\n";
     EXPECT_GT(coarse / fine, 3.0) << coarse << " " << fine;  // 4 for second order
 }
 
@@ -159,6 +163,7 @@ overset { type overset; } frontAndBack { type empty; } })", "0/T");
     scalar err = 0;
     for (std::size_t c = 0; c < C.size(); ++c)
         if (o.coupling->types[c] != CellType::hole) err = std::max(err, std::abs(T.cells()[c] - (4.0 - C[c][0])));
+    std::cout << "coupled Laplace solve, largest error: " << err << "\n";
     EXPECT_LT(err, 1e-9);
 }
 

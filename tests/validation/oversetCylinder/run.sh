@@ -3,7 +3,8 @@
 # grids (tutorials/oversetCylinder): Strouhal number and mean drag coefficient against the
 # literature, St = 0.165 and Cd = 1.33 to 1.35 (Park, Kwon and Choi 1998; Williamson 1996 for St),
 # each within `tolerance` (a fraction), and zero orphans.
-#   run.sh <froude command> <scratch dir> coarse   background cells of 0.2 D, O-grid 48 x 16, 90 s (CI, 5%)
+#   run.sh <froude command> <scratch dir> coarse   background cells of 0.2 D, O-grid 48 x 20 out to 2.5 D (thick
+#                                                 enough for that background to be cut under it), 90 s (CI, 5%)
 #   run.sh <froude command> <scratch dir> full     the tutorial's mesh (0.1 D, 96 x 30), 100 s (2%)
 set -euo pipefail
 froude=$1 work=$2 kind=$3
@@ -18,7 +19,7 @@ rm -rf constant/polyMesh froude postProcessing log.* ./*.png ./*.xdmf 0.[0-9]* [
 cp 0/U.orig 0/U
 cp 0/zoneID.orig 0/zoneID
 if [ "$kind" = coarse ]; then
-    python3 makeBlockMeshDict.py 0.2 48 16
+    python3 makeBlockMeshDict.py 0.2 48 20 2.5
     sed -i "s/^endTime .*/endTime         90;/; s/^writeInterval .*/writeInterval   90;/" system/controlDict
     tol=0.05 from=45
 else
