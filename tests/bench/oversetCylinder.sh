@@ -14,6 +14,7 @@ froude=$root/build/release/bin/froude
 work=${1:-$(mktemp -d)}
 set +u; source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || { echo "OpenFOAM is not installed: scripts/install-deps --openfoam" >&2; exit 1; }; set -u
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); one thread"
+mkdir -p "$work"
 rm -rf "$work/cylinder"
 cp -r /usr/share/doc/openfoam-examples/examples/incompressible/overPimpleDyMFoam/cylinder "$work/cylinder"
 find "$work/cylinder" -name '*.gz' -exec gunzip {} +
