@@ -26,12 +26,16 @@ ConnectivitySettings read_settings(const Dict& fv_schemes, Log& log) {
 
 }  // namespace
 
+bool OversetMesh::requested(Case& cs) {
+    if (!cs.has_file("constant/dynamicMeshDict")) return false;
+    const Entry* type = cs.dict("constant/dynamicMeshDict").find("dynamicFvMesh");
+    return type && type->get<std::string>() == "dynamicOversetFvMesh";
+}
+
 std::unique_ptr<OversetMesh> OversetMesh::from_case(Case& cs, const PolyMesh& mesh, const BcRegistries& bcs,
                                                     const std::string& time_name, Log& log) {
-    if (!cs.has_file("constant/dynamicMeshDict")) return nullptr;
+    if (!requested(cs)) return nullptr;
     const Dict& dm = cs.dict("constant/dynamicMeshDict");
-    const Entry* type = dm.find("dynamicFvMesh");
-    if (!type || type->get<std::string>() != "dynamicOversetFvMesh") return nullptr;
     // The component grids are static: accept only motion that moves nothing.
     if (const Entry* solver = dm.find("solver")) {
         if (solver->get<std::string>() != "displacementLaplacian") {

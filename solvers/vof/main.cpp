@@ -16,6 +16,7 @@
 #include "froude/vof/interface_height.hpp"
 #include "froude/vof/sources/register_vof_sources.hpp"
 #include "froude/vof/two_phase_flow.hpp"
+#include "froude/overset/overset_mesh.hpp"
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
@@ -44,6 +45,10 @@ int main(int argc, char** argv) {
         log.line(pimple.banner());
         froude::SourceRegistry source_types = froude::core_source_registry();
         froude::vof::register_vof_sources(source_types);
+        if (froude::overset::OversetMesh::requested(cs)) {
+            // Not silently a plain mesh: the component grids would be solved apart, uncoupled.
+            cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("an overset mesh, which vof does not solve yet", "flow for an overset case; vof on a static mesh (no dynamicOversetFvMesh)");
+        }
         const froude::FvSources sources({cs, fv, log}, source_types);
         froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");

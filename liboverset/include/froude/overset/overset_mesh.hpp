@@ -25,6 +25,8 @@ namespace froude::overset {
 
 class OversetMesh {
 public:
+    /// Whether constant/dynamicMeshDict asks for overset (dynamicFvMesh dynamicOversetFvMesh).
+    static bool requested(Case& cs);
     /// Null unless the case asks for overset. Reads zoneID from `time_name` and the settings.
     static std::unique_ptr<OversetMesh> from_case(Case& cs, const PolyMesh& mesh, const BcRegistries& bcs,
                                                   const std::string& time_name, Log& log);
