@@ -79,8 +79,6 @@ WallSide::WallSide(const PolyMesh& mesh, std::span<const label> wall_faces) : im
 
 WallSide::~WallSide() = default;
 
-bool WallSide::empty() const { return impl_->triangles.empty(); }
-
 scalar WallSide::signed_distance(const Vec3& x) const {
     const Impl& m = *impl_;
     if (m.triangles.empty()) return -std::numeric_limits<scalar>::infinity();

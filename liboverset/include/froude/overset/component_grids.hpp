@@ -39,8 +39,6 @@ public:
     /// Cell layers from the zone's overset boundary: 1 for a cell with an overset face, 2 for its
     /// neighbours, ...; far_from_boundary in a zone with no overset patch (a background).
     label layer(label cell) const { return layer_[static_cast<std::size_t>(cell)]; }
-    /// Whether the cell has a face on an overset patch.
-    bool on_overset_boundary(label cell) const { return layer(cell) == 1; }
     /// Face neighbours of each cell (CSR), within its zone by construction.
     std::span<const label> neighbours(label cell) const {
         return {nbr_.data() + nbr_offsets_[static_cast<std::size_t>(cell)],

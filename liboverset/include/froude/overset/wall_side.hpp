@@ -18,7 +18,6 @@ public:
     WallSide(const WallSide&) = delete;
     WallSide& operator=(const WallSide&) = delete;
 
-    bool empty() const;
     /// Signed distance (positive inside the solid); -infinity for an empty set (no solid anywhere).
     scalar signed_distance(const Vec3& x) const;
 
