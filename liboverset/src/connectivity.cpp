@@ -50,8 +50,13 @@ bool in_box(const Vec3& x, const std::pair<Vec3, Vec3>& b) {
 }  // namespace
 
 std::string ConnectivityReport::summary() const {
+    std::string moved;
+    if (uncovered > 0 || uncovered_without_donor > 0) {
+        moved = ", " + std::to_string(uncovered) + " uncovered" +
+                (uncovered_without_donor > 0 ? " (" + std::to_string(uncovered_without_donor) + " without donor, kept)" : std::string());
+    }
     return "Overset: " + std::to_string(holes) + " holes, " + std::to_string(receptors) + " receptors, " + std::to_string(orphans) +
-           " orphans, min weight " + fixed(min_weight, 4) + "; hole cut " + fixed(seconds_holes, 3) + " s, donors " +
+           " orphans" + moved + ", min weight " + fixed(min_weight, 4) + "; hole cut " + fixed(seconds_holes, 3) + " s, donors " +
            fixed(seconds_donors, 3) + " s, weights " + fixed(seconds_weights, 3) + " s";
 }
 
@@ -143,15 +148,13 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
         if (type[c] != CellType::hole && grids_.layer(static_cast<label>(c)) <= settings_.n_layers) type[c] = CellType::interpolated;
     }
 
-    // 3. Donors.
+    // 3. Donors: in the other grids, higher priority first, calculated before interpolated.
     t0 = Clock::now();
-    std::vector<label> receptors, donor;
-    for (std::size_t c = 0; c < nc; ++c) {
-        if (type[c] != CellType::interpolated) continue;
+    auto find_donor = [&](std::size_t c) {
         const label m = grids_.zone(static_cast<label>(c));
         label best = -1;
         bool best_calculated = false;
-        for (label k = nz - 1; k >= 0; --k) {  // higher priority first
+        for (label k = nz - 1; k >= 0; --k) {
             if (k == m) continue;
             const label hint = last_donor_[c] >= 0 && grids_.zone(last_donor_[c]) == k ? last_donor_[c] : -1;
             const auto d = locators[static_cast<std::size_t>(k)]->locate(C[c], hint);
@@ -164,6 +167,12 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
             if (best_calculated) break;
         }
         last_donor_[c] = best;
+        return best;
+    };
+    std::vector<label> receptors, donor;
+    for (std::size_t c = 0; c < nc; ++c) {
+        if (type[c] != CellType::interpolated) continue;
+        const label best = find_donor(c);
         if (best < 0) {
             report.orphan_cells.push_back(static_cast<label>(c));
             continue;
@@ -172,33 +181,55 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
         donor.push_back(best);
     }
     for (const label o : report.orphan_cells) type[static_cast<std::size_t>(o)] = CellType::calculated;  // the stated fallback
+    // Cells a moving grid uncovered (holes at the last update, live now) take their first values from donors too.
+    std::vector<label> uncovered, uncovered_donor;
+    if (last_types_.size() == nc) {
+        for (std::size_t c = 0; c < nc; ++c) {
+            if (last_types_[c] != CellType::hole || type[c] == CellType::hole) continue;
+            const label best = find_donor(c);
+            if (best < 0) {
+                ++report.uncovered_without_donor;
+                continue;
+            }
+            uncovered.push_back(static_cast<label>(c));
+            uncovered_donor.push_back(best);
+        }
+    }
     report.seconds_donors = since(t0);
 
     // 4. Weights over the donor and its face neighbours that are not holes.
     t0 = Clock::now();
-    coupling->receptors = receptors;
-    coupling->offsets.assign(1, 0);
     std::vector<Vec3> centres;
     std::vector<label> stencil;
-    for (std::size_t k = 0; k < receptors.size(); ++k) {
-        stencil.assign(1, donor[k]);
-        for (const label n : grids_.neighbours(donor[k]))
+    auto add_stencil = [&](label cell, label d, std::vector<label>& donors, std::vector<scalar>& weights, std::vector<label>& offsets) {
+        stencil.assign(1, d);
+        for (const label n : grids_.neighbours(d))
             if (type[static_cast<std::size_t>(n)] != CellType::hole) stencil.push_back(n);
         centres.clear();
         for (const label s : stencil) centres.push_back(C[static_cast<std::size_t>(s)]);
-        const auto w = interpolation_weights(settings_.method, C[static_cast<std::size_t>(receptors[k])], centres);
+        const auto w = interpolation_weights(settings_.method, C[static_cast<std::size_t>(cell)], centres);
         for (std::size_t i = 0; i < stencil.size(); ++i) {
             if (w[i] == 0.0) continue;
-            coupling->donors.push_back(stencil[i]);
-            coupling->weights.push_back(w[i]);
+            donors.push_back(stencil[i]);
+            weights.push_back(w[i]);
             report.min_weight = std::min(report.min_weight, w[i]);
         }
-        coupling->offsets.push_back(static_cast<label>(coupling->donors.size()));
+        offsets.push_back(static_cast<label>(donors.size()));
+    };
+    coupling->receptors = receptors;
+    coupling->offsets.assign(1, 0);
+    for (std::size_t k = 0; k < receptors.size(); ++k) add_stencil(receptors[k], donor[k], coupling->donors, coupling->weights, coupling->offsets);
+    coupling->uncovered = uncovered;
+    coupling->uncovered_offsets.assign(1, 0);
+    for (std::size_t k = 0; k < uncovered.size(); ++k) {
+        add_stencil(uncovered[k], uncovered_donor[k], coupling->uncovered_donors, coupling->uncovered_weights, coupling->uncovered_offsets);
     }
     report.seconds_weights = since(t0);
 
     coupling->zones.assign(grids_.zones().begin(), grids_.zones().end());
     report.receptors = static_cast<label>(receptors.size());
+    report.uncovered = static_cast<label>(uncovered.size());
+    last_types_ = type;
     report.orphans = static_cast<label>(report.orphan_cells.size());
     for (const CellType t : type) report.holes += t == CellType::hole ? 1 : 0;
     if (report.orphans > settings_.max_orphans) {

@@ -35,15 +35,6 @@ bool OversetMesh::requested(Case& cs) {
 std::unique_ptr<OversetMesh> OversetMesh::from_case(Case& cs, const PolyMesh& mesh, const BcRegistries& bcs,
                                                     const std::string& time_name, Log& log) {
     if (!requested(cs)) return nullptr;
-    const Dict& dm = cs.dict("constant/dynamicMeshDict");
-    // The component grids are static: accept only motion that moves nothing.
-    if (const Entry* solver = dm.find("solver")) {
-        if (solver->get<std::string>() != "displacementLaplacian") {
-            solver->fail("displacementLaplacian (with zero pointDisplacement: Froude's overset grids do not move yet)");
-        }
-        log.line("Overset: the component grids are static (the displacementLaplacian motion solver is not run)");
-        dm.mark_all_read();
-    }
     const VolField<scalar> zone = vol_field_from_file<scalar>("zoneID", cs.dict(time_name + "/zoneID"), mesh, bcs);
     auto om = std::make_unique<OversetMesh>(mesh, zone.cells(), (cs.time_root() / time_name / "zoneID").string(),
                                             read_settings(cs.dict("system/fvSchemes"), log));

@@ -10,6 +10,7 @@
 #include "froude/core/io/time.hpp"
 #include "froude/core/io/writer.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/motion/mesh_motion.hpp"
 #include "froude/core/output/force_function_objects.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
@@ -32,9 +33,20 @@ int main(int argc, char** argv) {
         const auto control = froude::RunControl::from_dict(cs.dict("system/controlDict"));
         log.set_precision(control.write_precision);  // as OpenFOAM's log
         const auto [t0, t0_name] = cs.start_time(control);
-        const froude::PolyMesh mesh = froude::read_poly_mesh(cs.time_root() / "constant" / "polyMesh");
+        froude::PolyMesh mesh = froude::read_poly_mesh(cs.time_root() / "constant" / "polyMesh");
         froude::Time time(control, t0);
         froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time, comm);
+        // A moving mesh (constant/dynamicMeshDict): its points at the start time, from constant/polyMesh.
+        const auto motion = froude::MeshMotion::from_case(cs, mesh);
+        auto move_mesh = [&] {
+            motion->move(mesh, time.value());
+            fv.set_mesh_motion(motion->face_motion(mesh, time.value()));
+        };
+        if (motion) {
+            if (comm.parallel()) cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("a moving mesh runs on one process only (for now)", "a serial run");
+            for (const auto& line : motion->summary()) log.line(line);
+            move_mesh();
+        }
         froude::BcRegistries bcs;
         froude::register_bcs(bcs);
         froude::register_turbulence_bcs(bcs);
@@ -85,6 +97,13 @@ int main(int argc, char** argv) {
             if (!time.advance()) break;
             log.line("Time = " + time.name() + "\n");
             flow.start_step();
+            if (motion) {
+                // The mesh moves once per step, before the outer correctors (moveMeshOuterCorrectors no).
+                move_mesh();
+                const std::shared_ptr<const froude::CellCoupling> previous = overset ? overset->shared_coupling() : nullptr;
+                if (overset) overset->update(fv, log);
+                flow.mesh_moved(previous.get());
+            }
             if (pimple.mode() == froude::CouplingMode::piso) diverging(report_courant(), "at time");
             froude::PimpleLoop outer(pimple);
             while (outer.next(flow.step_residuals(), [&](const std::string& s) { log.line(s); })) {

@@ -16,6 +16,7 @@
 #include "froude/vof/interface_height.hpp"
 #include "froude/vof/sources/register_vof_sources.hpp"
 #include "froude/vof/two_phase_flow.hpp"
+#include "froude/core/motion/mesh_motion.hpp"
 #include "froude/overset/overset_mesh.hpp"
 
 int main(int argc, char** argv) {
@@ -48,6 +49,9 @@ int main(int argc, char** argv) {
         if (froude::overset::OversetMesh::requested(cs)) {
             // Not silently a plain mesh: the component grids would be solved apart, uncoupled.
             cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("an overset mesh, which vof does not solve yet", "flow for an overset case; vof on a static mesh (no dynamicOversetFvMesh)");
+        }
+        if (froude::MeshMotion::from_case(cs, mesh)) {
+            cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("a moving mesh, which vof does not solve yet", "flow for a moving mesh; vof on a static mesh (staticFvMesh)");
         }
         const froude::FvSources sources({cs, fv, log}, source_types);
         froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);

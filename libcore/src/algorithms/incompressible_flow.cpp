@@ -53,7 +53,8 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
         if (sim.get<std::string>() != "laminar") sim.fail("a turbulence model with PISO (icoFoam's algorithm)", "laminar, or a PIMPLE dictionary in system/fvSolution for pimpleFoam's algorithm");
         tp.mark_all_read();
     }
-    if (cs.has_file(time_name + "/phi")) {
+    const bool phi_from_file = cs.has_file(time_name + "/phi");
+    if (phi_from_file) {
         phi_ = read_surface_field("phi", cs.dict(time_name + "/phi"), fv.mesh());
     } else {
         log_.line("Reading/calculating face flux field phi");
@@ -61,8 +62,19 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
         mask_overset_faces(fv_, flux);
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
+    if (fv.moving()) {
+        // The flux written is relative to the mesh; computed from U it is absolute.
+        Uf_.emplace("Uf", fv.mesh(), DimensionSet{{0, 1, -1, 0, 0, 0, 0}}, fvc::interpolate(fv_, U_, "interpolate(U)"));
+        std::vector<scalar> absolute(phi_.faces().begin(), phi_.faces().end());
+        if (phi_from_file) make_relative(absolute, -1.0);
+        correct_Uf(absolute);
+        if (!phi_from_file) make_relative(phi_.faces());
+    }
     auto relaxation = [&control](const std::string& field, bool final) { return control.equation_relaxation(field, final); };
     turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, relaxation, bcs, U_, phi_, nu_, time_name, log});
+    if (fv.moving() && turbulence_->nut()) {
+        cs.dict("constant/turbulenceProperties").at("simulationType").fail("a turbulence model on a moving mesh is not available yet (its wall distance does not follow the walls)", "laminar");
+    }
     p_fixed_level_ = fv.comm().any(p_.has_fixed_level());
     // pRefCell numbers the whole mesh's cells: a processor mesh maps its own through cellProcAddressing.
     std::vector<label> global_cells;
@@ -124,6 +136,8 @@ BcContext IncompressibleFlow::bc_context() const {
     ctx.flux = phi_.faces();
     ctx.U = &U_;
     ctx.comm = &fv_.comm();
+    ctx.mesh_flux = fv_.mesh_flux();
+    ctx.mesh_velocity = fv_.mesh_velocity();
     ctx.scalar_field = [this](const std::string& name) -> const VolField<scalar>* { return name == p_.name() ? &p_ : nullptr; };
     return ctx;
 }
@@ -133,6 +147,7 @@ void IncompressibleFlow::start_step() {
     const int levels = std::max(1, fv_.ddt_scheme("ddt(U)").n_old_times());
     U_.store_old_time(levels);
     phi_.store_old_time(levels);
+    if (Uf_) Uf_->store_old_time(levels);
     turbulence_->start_step();
 }
 
@@ -193,10 +208,15 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     // Rhie-Chow face flux with the ddt correction.
     std::vector<scalar> phiHbyA = fvc::flux(fv_, HbyA, "flux(HbyA)");
     const auto rAUf = fvc::interpolate(fv_, rAU, "interpolate((1|A(U)))");
-    const auto ddtCorr = fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
+    const auto ddtCorr = Uf_ ? fvc::ddt_corr(fv_, U_, *Uf_, "ddt(U)") : fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
     for (std::size_t f = 0; f < phiHbyA.size(); ++f) phiHbyA[f] += rAUf[f] * ddtCorr[f];
     mask_overset_faces(fv_, phiHbyA);
-    if (!p_fixed_level_) adjust_phi(phiHbyA, U_, fv_.comm());
+    if (!p_fixed_level_) {
+        // The boundary fluxes balance relative to the moving walls (OpenFOAM: makeRelative, adjustPhi, makeAbsolute).
+        make_relative(phiHbyA);
+        adjust_phi(phiHbyA, U_, fv_.comm());
+        make_relative(phiHbyA, -1.0);
+    }
 
     // SIMPLEC (consistent yes): rAtU = 1/(1/rAU - H1) replaces rAU in the pressure equation, with
     // the flux and HbyA corrected by the difference (OpenFOAM's pEqn.H). Plain SIMPLE/PIMPLE: rAtU = rAU.
@@ -282,6 +302,66 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     interpolate_overset<Vec3>(fv_, U);
     U_.correct_boundary(bc_context());
     sources_.correct(U_);
+    if (Uf_) {
+        correct_Uf(phi_.faces());
+        make_relative(phi_.faces());
+    }
+}
+
+void IncompressibleFlow::make_relative(std::span<scalar> phi, scalar sign) const {
+    const auto mesh_phi = fv_.mesh_flux();
+    if (mesh_phi.empty()) return;
+    for (std::size_t f = 0; f < phi.size(); ++f) phi[f] -= sign * mesh_phi[f];
+    mask_overset_faces(fv_, phi);
+}
+
+void IncompressibleFlow::correct_Uf(std::span<const scalar> phi_absolute) {
+    const PolyMesh& mesh = fv_.mesh();
+    const auto Uf = fvc::interpolate(fv_, U_, "interpolate(U)");
+    const CellCoupling* c = fv_.cell_coupling();
+    const auto own = mesh.owner();
+    const auto nei = mesh.neighbour();
+    auto out = Uf_->faces();
+    for (std::size_t f = 0; f < out.size(); ++f) {
+        out[f] = Uf[f];
+        if (c && !c->calculated(own[f]) && (f >= nei.size() || !c->calculated(nei[f]))) continue;  // carries no flux
+        const scalar mag_sf = mesh.face_mag_areas()[f];
+        if (!(mag_sf > 0)) continue;
+        const Vec3 n = mesh.face_areas()[f] / mag_sf;
+        out[f] += (phi_absolute[f] / mag_sf - dot(n, Uf[f])) * n;
+    }
+}
+
+void IncompressibleFlow::mesh_moved(const CellCoupling* previous) {
+    U_.geometry_changed();
+    p_.geometry_changed();
+    const CellCoupling* c = fv_.cell_coupling();
+    if (c && !c->uncovered.empty()) {
+        fill_uncovered<Vec3>(*c, U_.cells());
+        fill_uncovered<scalar>(*c, p_.cells());
+        for (int level = 1; level <= U_.n_old_times(); ++level) {
+            auto old = U_.old_level(level);
+            fill_uncovered<Vec3>(*c, old.cells);
+            U_.set_old_level(level, std::move(old));
+        }
+    }
+    U_.correct_boundary(bc_context());
+    p_.correct_boundary(bc_context());
+    if (!c) return;
+    // Faces that carry flux again (a bounding cell became calculated) start from the face velocity.
+    const PolyMesh& mesh = fv_.mesh();
+    const auto own = mesh.owner();
+    const auto nei = mesh.neighbour();
+    auto active = [&](const CellCoupling& k, std::size_t f) { return k.calculated(own[f]) || (f < nei.size() && k.calculated(nei[f])); };
+    const auto Ui = Uf_ ? std::vector<Vec3>{} : fvc::interpolate(fv_, U_, "interpolate(U)");
+    const auto mesh_phi = fv_.mesh_flux();
+    auto phi = phi_.faces();
+    for (std::size_t f = 0; f < phi.size(); ++f) {
+        if (!active(*c, f) || (previous && active(*previous, f))) continue;
+        const Vec3& u = Uf_ ? Uf_->faces()[f] : Ui[f];
+        phi[f] = dot(mesh.face_areas()[f], u) - (mesh_phi.empty() ? 0.0 : mesh_phi[f]);
+    }
+    mask_overset_faces(fv_, phi);
 }
 
 CourantNumber IncompressibleFlow::courant() const { return courant_number(fv_, phi_.faces()); }
@@ -308,6 +388,11 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
     for (const VolField<scalar>* f : turbulence_->fields()) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
     for (const VolField<scalar>* f : outputs_) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
+    if (fv_.moving()) {
+        // The moved points, where OpenFOAM's readers look for them.
+        std::filesystem::create_directories(dir / "polyMesh");
+        write_points_file(fv_.mesh(), dir / "polyMesh" / "points", MeshWriteOptions{binary, std::max(precision, 10), false});
+    }
 
     // The same time at full precision for ParaView and for an exact restart.
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_, 17)}, {}};

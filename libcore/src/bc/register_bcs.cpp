@@ -12,6 +12,7 @@
 #include "froude/core/bc/fixed_value.hpp"
 #include "froude/core/bc/inlet_outlet.hpp"
 #include "froude/core/bc/mixed.hpp"
+#include "froude/core/bc/moving_wall_velocity.hpp"
 #include "froude/core/bc/no_slip.hpp"
 #include "froude/core/bc/symmetry.hpp"
 #include "froude/core/bc/uniform_fixed_value.hpp"
@@ -74,9 +75,9 @@ void register_bcs(BcRegistries& r) {
     register_for(r.tensor_bcs);
     r.vector_bcs.add("movingWallVelocity",
                      [](const PolyMesh& m, label p, const Dict& d, std::span<const Vec3> cells) -> std::unique_ptr<BoundaryCondition<Vec3>> {
-                         return std::make_unique<FixedValue<Vec3>>(m, p, d, cells);
+                         return std::make_unique<MovingWallVelocity>(m, p, d, cells);
                      },
-                     ParamSchema("movingWallVelocity", "velocity of a moving wall (on a static mesh: the fixed value)")
+                     ParamSchema("movingWallVelocity", "wall moving with the mesh: the face velocity, no flux through it (on a static mesh: the fixed value)")
                          .required("value", ParamKind::field, "the wall velocity"));
     r.vector_bcs.add("flowRateInletVelocity",
                      [](const PolyMesh& m, label p, const Dict& d, std::span<const Vec3> cells) -> std::unique_ptr<BoundaryCondition<Vec3>> {

@@ -210,20 +210,20 @@ std::vector<scalar> ddt_corr_crank_nicolson(const FvContext& fv, const CrankNico
 
 }  // namespace
 
-std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<scalar>& phi, const std::string& key) {
+namespace {
+
+/// ddtCorr of Euler and backward from the old fluxes phi0 (and phi00 for two levels), as the face
+/// values at the current geometry.
+std::vector<scalar> ddt_corr_from_old_fluxes(const FvContext& fv, const DdtScheme& scheme, const VolField<Vec3>& U, int n_old,
+                                             std::span<const scalar> phi0, std::span<const scalar> phi00) {
     const PolyMesh& mesh = fv.mesh();
     std::vector<scalar> corr(static_cast<std::size_t>(mesh.n_faces()), 0.0);
-    const DdtScheme& scheme = fv.ddt_scheme(key);
-    if (scheme.is_steady() || U.n_old_times() < 1 || phi.n_old_times() < 1) return corr;
-    const int n_old = std::min(U.n_old_times(), phi.n_old_times());
-    if (const auto* cn = dynamic_cast<const CrankNicolson*>(&scheme)) return ddt_corr_crank_nicolson(fv, *cn, U, phi);
     const auto c = scheme.coefficients(fv.time(), n_old);
     const bool two_levels = n_old >= 2 && c[2] != 0;
     const scalar rdt = 1.0 / fv.time().delta_t();
     const auto U0 = U.old_time(1);
-    const auto phi0 = phi.old_time(1);
     const auto U00 = two_levels ? U.old_time(2) : U0;
-    const auto phi00 = two_levels ? phi.old_time(2) : phi0;
+    if (!two_levels) phi00 = phi0;
     const auto Sf = mesh.face_areas();
     const auto U0f = old_level_faces(fv, U, 1, U0, [&](std::size_t p) { return U.old_boundary(1, p); });
     const auto U00f = two_levels ? old_level_faces(fv, U, 2, U00, [&](std::size_t p) { return U.old_boundary(2, p); }) : std::vector<Vec3>{};
@@ -254,6 +254,33 @@ std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const
         }
     }
     return corr;
+}
+
+}  // namespace
+
+std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<scalar>& phi, const std::string& key) {
+    const DdtScheme& scheme = fv.ddt_scheme(key);
+    if (scheme.is_steady() || U.n_old_times() < 1 || phi.n_old_times() < 1) return std::vector<scalar>(static_cast<std::size_t>(fv.mesh().n_faces()), 0.0);
+    const int n_old = std::min(U.n_old_times(), phi.n_old_times());
+    if (const auto* cn = dynamic_cast<const CrankNicolson*>(&scheme)) return ddt_corr_crank_nicolson(fv, *cn, U, phi);
+    return ddt_corr_from_old_fluxes(fv, scheme, U, n_old, phi.old_time(1), n_old >= 2 ? phi.old_time(2) : phi.old_time(1));
+}
+
+std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<Vec3>& Uf, const std::string& key) {
+    const DdtScheme& scheme = fv.ddt_scheme(key);
+    const PolyMesh& mesh = fv.mesh();
+    if (scheme.is_steady() || U.n_old_times() < 1 || Uf.n_old_times() < 1) return std::vector<scalar>(static_cast<std::size_t>(mesh.n_faces()), 0.0);
+    if (dynamic_cast<const CrankNicolson*>(&scheme)) {
+        fv.schemes().lookup(SchemeSection::ddt, key).fail("CrankNicolson on a moving mesh is not available", "Euler or backward");
+    }
+    const int n_old = std::min(U.n_old_times(), Uf.n_old_times());
+    const auto Sf = mesh.face_areas();
+    std::vector<std::vector<scalar>> old(static_cast<std::size_t>(n_old), std::vector<scalar>(Sf.size()));
+    for (int l = 0; l < n_old; ++l) {
+        const auto u = Uf.old_time(l + 1);
+        for (std::size_t f = 0; f < Sf.size(); ++f) old[static_cast<std::size_t>(l)][f] = dot(Sf[f], u[f]);
+    }
+    return ddt_corr_from_old_fluxes(fv, scheme, U, n_old, old[0], old.back());
 }
 
 template std::vector<scalar> interpolate<scalar>(const FvContext&, const VolField<scalar>&, const std::string&);

@@ -32,6 +32,19 @@ void interpolate_receptors(const CellCoupling& c, std::span<T> values) {
     }
 }
 
+template <class T>
+void fill_uncovered(const CellCoupling& c, std::span<T> values) {
+    for (std::size_t k = 0; k < c.uncovered.size(); ++k) {
+        T v{};
+        for (auto j = static_cast<std::size_t>(c.uncovered_offsets[k]); j < static_cast<std::size_t>(c.uncovered_offsets[k + 1]); ++j) {
+            v += c.uncovered_weights[j] * values[static_cast<std::size_t>(c.uncovered_donors[j])];
+        }
+        values[static_cast<std::size_t>(c.uncovered[k])] = v;
+    }
+}
+
+template void fill_uncovered<scalar>(const CellCoupling&, std::span<scalar>);
+template void fill_uncovered<Vec3>(const CellCoupling&, std::span<Vec3>);
 template void interpolate_receptors<scalar>(const CellCoupling&, std::span<scalar>);
 template void interpolate_receptors<Vec3>(const CellCoupling&, std::span<Vec3>);
 

@@ -162,6 +162,13 @@ void PolyMesh::compute_geometry() {
     }
 }
 
+void PolyMesh::move_points(std::vector<Vec3> points) {
+    FROUDE_REQUIRE(points.size() == points_.size(), "moved points: " + std::to_string(points.size()) + " for a mesh of " +
+                                                        std::to_string(points_.size()));
+    points_ = std::move(points);
+    compute_geometry();
+}
+
 void PolyMesh::build_cell_faces() const {
     const std::size_t nc = static_cast<std::size_t>(n_cells_);
     cell_face_offsets_.assign(nc + 1, 0);

@@ -176,28 +176,31 @@ PolyMesh read_poly_mesh(const fs::path& dir) {
     return mesh;
 }
 
+void write_points_file(const PolyMesh& mesh, const fs::path& file, const MeshWriteOptions& opts) {
+    const bool bin = opts.binary;
+    std::string s = write_header("vectorField", "points", bin);
+    const auto pts = mesh.points();
+    s += std::to_string(pts.size()) + "\n(";
+    if (bin) {
+        append_raw(s, reinterpret_cast<const double*>(pts.data()), pts.size() * 3);
+        s += ")\n";
+    } else {
+        s += "\n";
+        for (const Vec3& p : pts) {
+            s += "(" + format_scalar(p.x(), opts.precision) + " " + format_scalar(p.y(), opts.precision) + " " +
+                 format_scalar(p.z(), opts.precision) + ")\n";
+        }
+        s += ")\n";
+    }
+    write_file_atomic(file, s + foam_footer(), opts.compress);
+}
+
 void write_poly_mesh(const PolyMesh& mesh, const fs::path& dir, const MeshWriteOptions& opts) {
     const bool bin = opts.binary;
     const std::string note = "nPoints:" + std::to_string(mesh.n_points()) + "  nCells:" + std::to_string(mesh.n_cells()) +
                              "  nFaces:" + std::to_string(mesh.n_faces()) +
                              "  nInternalFaces:" + std::to_string(mesh.n_internal_faces());
-    {
-        std::string s = write_header("vectorField", "points", bin);
-        const auto pts = mesh.points();
-        s += std::to_string(pts.size()) + "\n(";
-        if (bin) {
-            append_raw(s, reinterpret_cast<const double*>(pts.data()), pts.size() * 3);
-            s += ")\n";
-        } else {
-            s += "\n";
-            for (const Vec3& p : pts) {
-                s += "(" + format_scalar(p.x(), opts.precision) + " " + format_scalar(p.y(), opts.precision) + " " +
-                     format_scalar(p.z(), opts.precision) + ")\n";
-            }
-            s += ")\n";
-        }
-        write_file_atomic(dir / "points", s + foam_footer(), opts.compress);
-    }
+    write_points_file(mesh, dir / "points", opts);
     {
         std::string s = write_header(bin ? "faceCompactList" : "faceList", "faces", bin);
         if (bin) {

@@ -17,16 +17,20 @@ FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& t
     register_grad_schemes(grad_vector_);
     register_ddt_schemes(ddt_);
 
-    const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
+    compute_geometry();
+}
+
+void FvContext::compute_geometry() {
+    const auto n_int = static_cast<std::size_t>(mesh_.n_internal_faces());
     delta_coeffs_.resize(n_int);
     non_orth_delta_coeffs_.resize(n_int);
     non_orth_correction_.resize(n_int);
-    const auto own = mesh.owner();
-    const auto nei = mesh.neighbour();
-    const auto C = mesh.cell_centres();
+    const auto own = mesh_.owner();
+    const auto nei = mesh_.neighbour();
+    const auto C = mesh_.cell_centres();
     for (std::size_t f = 0; f < n_int; ++f) {
         const Vec3 d = C[static_cast<std::size_t>(nei[f])] - C[static_cast<std::size_t>(own[f])];
-        const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];
+        const Vec3 n = mesh_.face_areas()[f] / mesh_.face_mag_areas()[f];
         delta_coeffs_[f] = 1.0 / mag(d);
         non_orth_delta_coeffs_[f] = 1.0 / std::max(dot(n, d), 0.05 * mag(d));
         non_orth_correction_[f] = n - d * non_orth_delta_coeffs_[f];
@@ -34,10 +38,10 @@ FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& t
     // As OpenFOAM's polyMesh::solutionD: a direction with area on empty patches is not solved.
     Vec3 empty_dir{};
     scalar total = 0;
-    for (const Patch& p : mesh.patches()) {
+    for (const Patch& p : mesh_.patches()) {
         if (!is_empty(p)) continue;
         for (label f = p.start; f < p.start + p.size; ++f) {
-            const Vec3 s = mesh.face_areas()[static_cast<std::size_t>(f)];
+            const Vec3 s = mesh_.face_areas()[static_cast<std::size_t>(f)];
             for (int c = 0; c < 3; ++c) empty_dir[c] += std::abs(s[c]);
         }
     }
@@ -49,6 +53,19 @@ FvContext::FvContext(const PolyMesh& mesh, const Dict& fv_schemes, const Time& t
     if (total > 0) {
         for (int c = 0; c < 3; ++c) solution_directions_[static_cast<std::size_t>(c)] = empty_dir[c] / total <= 1e-6;
     }
+}
+
+void FvContext::set_mesh_motion(MeshFaceMotion motion) {
+    FROUDE_REQUIRE(motion.flux.size() == static_cast<std::size_t>(mesh_.n_faces()) && motion.velocity.size() == motion.flux.size(),
+                   "mesh motion: one flux and one velocity per face");
+    mesh_motion_ = std::move(motion);
+    compute_geometry();
+    // Everything built from the old geometry is rebuilt on next use.
+    skew_correction_.clear();
+    grad_scalar_cache_.clear();
+    grad_vector_cache_.clear();
+    least_squares_scalar_.reset();
+    least_squares_vector_.reset();
 }
 
 template <>

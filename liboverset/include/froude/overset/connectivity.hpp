@@ -11,6 +11,8 @@
 //   3. donors: for each receptor the cell containing its centre in the other grids, not a hole,
 //      calculated before interpolated, then the higher priority; last update's donor tried first;
 //   4. weights over the donor and its face neighbours (inverseDistance or leastSquares).
+// When the grids have moved, cells that were holes and are live now ("uncovered") get a donor
+// stencil too, for the solver to set their values from before it solves.
 // A receptor with no donor is an orphan: it is counted and located, it falls back to its own
 // equation (a calculated cell whose overset faces act as zero gradient), and the update fails
 // with a NumericalError listing them when there are more than maxOrphans.
@@ -33,6 +35,8 @@ struct ConnectivitySettings {
 
 struct ConnectivityReport {
     label holes = 0, receptors = 0, orphans = 0;
+    label uncovered = 0;                ///< holes of the last update live now (a grid moved)
+    label uncovered_without_donor = 0;  ///< of those, found no donor: their old values are kept
     scalar min_weight = 1;  ///< the smallest weight of all stencils (negative: leastSquares extrapolates)
     double seconds_holes = 0, seconds_donors = 0, seconds_weights = 0;
     std::vector<label> orphan_cells;
@@ -52,6 +56,7 @@ private:
     const ComponentGrids& grids_;
     ConnectivitySettings settings_;
     std::vector<label> last_donor_;  ///< per cell: its donor at the last update, or -1
+    std::vector<CellType> last_types_;  ///< the cell types of the last update (empty before the first)
 };
 
 }  // namespace froude::overset

@@ -6,10 +6,10 @@
 //   fvSchemes oversetInterpolation    method inverseDistance | leastSquares | cellVolumeWeight
 //                                     (computed as inverseDistance), and Froude's nLayers (2),
 //                                     holeMargin (0 m) and maxOrphans (0);
-// and update() computes the connectivity, hands it to the discretisation and logs one line.
-// The cellTypes field (0 calculated, 1 interpolated, 2 hole) is written with the solution.
-// Component grids do not move yet: a motion solver in dynamicMeshDict is an error unless its
-// motion is zero (OpenFOAM's cylinder tutorial: displacementLaplacian with zero displacement).
+// and update() computes the connectivity at the grids' current positions, hands it to the
+// discretisation and logs one line; a solver whose grids move (MeshMotion, libcore) calls it
+// after every move. The cellTypes field (0 calculated, 1 interpolated, 2 hole) is written with
+// the solution.
 #include <memory>
 #include <string>
 
@@ -38,6 +38,8 @@ public:
 
     const ComponentGrids& grids() const { return grids_; }
     const CellCoupling& coupling() const { return *coupling_; }
+    /// The coupling of the last update, shared (a moving run keeps it to compare with the next).
+    std::shared_ptr<const CellCoupling> shared_coupling() const { return coupling_; }
     const ConnectivityReport& report() const { return report_; }
     /// 0 calculated, 1 interpolated, 2 hole, per cell (written with the solution).
     const VolField<scalar>& cell_types() const { return cell_types_; }

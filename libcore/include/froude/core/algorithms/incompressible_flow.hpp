@@ -11,7 +11,13 @@
 // constant/turbulenceProperties selects RAS; the stress term - laplacian(nuEff, U) -
 // div(nuEff dev2(T(grad U))) in PIMPLE and SIMPLE, - laplacian(nu, U) in icoFoam's PISO); reads
 // constant/transportProperties (nu). The solver main drives the loops.
+// On a moving mesh (FvContext::moving(), laminar) phi is the flux relative to the mesh, as
+// OpenFOAM keeps it: convection takes it as it is, the pressure equation works on the absolute
+// flux (phiHbyA, continuity errors) and phi = phi_absolute - phi_mesh after each corrector. The
+// face velocity Uf (OpenFOAM's) carries the old fluxes to the moved faces for the ddt correction,
+// ddtCorr(U, Uf); it is S_f-normal-consistent with the absolute flux on faces that carry flux.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +65,11 @@ public:
     /// Continues from froude/<time>.h5 if it holds restart data (exactly as if never stopped):
     /// U, p, phi, their old-time levels and the step sizes. False if there is none.
     bool restore(const std::string& time_name, Time& time);
+    /// The mesh has moved (MeshMotion::move, FvContext::set_mesh_motion) and, on an overset mesh, the
+    /// cells' coupling was updated from `previous` (null: static overset or none): the patches'
+    /// geometry is refreshed, cells a grid uncovered take their values (and old levels) from donors,
+    /// and faces that carry flux again get S_f . Uf - phi_mesh. Call after start_step().
+    void mesh_moved(const CellCoupling* previous);
     /// A field written with the solution at every write time (e.g. overset's cellTypes); kept by
     /// reference, it must outlive this object.
     void add_output(const VolField<scalar>& field) { outputs_.push_back(&field); }
@@ -75,6 +86,10 @@ private:
     void record(const std::vector<SolveReport>& reports, const std::string& field);
     /// Time, face flux and velocity for the boundary conditions.
     BcContext bc_context() const;
+    /// Moving mesh: Uf = U_f + n (phi_abs/|S_f| - n . U_f) on faces that carry flux, U_f elsewhere.
+    void correct_Uf(std::span<const scalar> phi_absolute);
+    /// Moving mesh: phi -= phi_mesh (sign +1) or phi += phi_mesh (sign -1), masked faces kept at zero.
+    void make_relative(std::span<scalar> phi, scalar sign = 1.0) const;
     Case& case_;
     const FvContext& fv_;
     const PimpleControl& control_;
@@ -83,6 +98,7 @@ private:
     VolField<Vec3> U_;
     VolField<scalar> p_;
     SurfaceField<scalar> phi_;
+    std::optional<SurfaceField<Vec3>> Uf_;  ///< moving mesh only: the face velocity with its old levels
     scalar nu_ = 0;
     bool p_fixed_level_ = false;  ///< some condition on some process fixes p's level
     label p_ref_cell_ = -1;       ///< this process's cell holding pRefValue, or -1

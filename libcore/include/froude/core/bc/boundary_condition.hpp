@@ -44,6 +44,9 @@ struct BcContext {
     std::function<const Dict&(const std::string&)> case_dict{};
     /// Gravity (m/s^2), for conditions that need the vertical (waves); null without gravity.
     const Vec3* g = nullptr;
+    /// A moving mesh: per mesh face the volume flux its motion sweeps and its velocity; empty on a static mesh.
+    std::span<const scalar> mesh_flux{};
+    std::span<const Vec3> mesh_velocity{};
 
     /// phi on the faces of patch `p` (empty if no flux was given).
     std::span<const scalar> patch_flux(const Patch& p) const { return on_patch(flux, p); }

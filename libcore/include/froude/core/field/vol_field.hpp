@@ -39,6 +39,10 @@ public:
     /// True if some patch is coupled (processor): its faces are internal faces of the whole problem.
     bool has_coupled_patches() const;
 
+    /// The mesh moved: the boundary conditions drop what they computed from its geometry.
+    void geometry_changed() {
+        for (auto& bc : boundary_) bc->geometry_changed();
+    }
     /// Re-evaluates every boundary condition from the cell values.
     void correct_boundary(const BcContext& ctx = {});
 

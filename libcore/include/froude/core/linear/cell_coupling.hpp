@@ -24,6 +24,13 @@ struct CellCoupling {
     std::vector<label> donors;
     std::vector<scalar> weights;
     std::vector<label> zones;  ///< per cell: its component grid (0 = background)
+    /// Cells live now that were holes at the previous update (a moving grid uncovered them), each
+    /// with a donor stencil in the other grids as a receptor has (same layout): their values, and
+    /// their old-time levels, are set from it once before the step's equations (fill_uncovered).
+    std::vector<label> uncovered;
+    std::vector<label> uncovered_offsets{0};
+    std::vector<label> uncovered_donors;
+    std::vector<scalar> uncovered_weights;
 
     std::size_t n_receptors() const { return receptors.size(); }
     bool calculated(label cell) const { return types[static_cast<std::size_t>(cell)] == CellType::calculated; }
@@ -34,5 +41,9 @@ struct CellCoupling {
 /// receptors has settled (at most 20 passes; one when no donor is a receptor).
 template <class T>
 void interpolate_receptors(const CellCoupling& coupling, std::span<T> values);
+
+/// The uncovered cells' values from their stencils (one pass: their donors are not uncovered cells).
+template <class T>
+void fill_uncovered(const CellCoupling& coupling, std::span<T> values);
 
 }  // namespace froude

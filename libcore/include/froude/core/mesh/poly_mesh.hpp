@@ -83,6 +83,8 @@ public:
     std::span<const label> cell_face_labels() const;
 
     void compute_geometry();
+    /// New positions of the points (same number, same topology); the geometry is recomputed.
+    void move_points(std::vector<Vec3> points);
     /// Bytes held by topology and geometry (for the memory benchmark).
     std::size_t memory_bytes() const;
 

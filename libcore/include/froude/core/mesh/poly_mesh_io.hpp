@@ -18,6 +18,8 @@ struct MeshWriteOptions {
 PolyMesh read_poly_mesh(const std::filesystem::path& dir);
 /// Writes the mesh into `dir` (created), each file atomically.
 void write_poly_mesh(const PolyMesh& mesh, const std::filesystem::path& dir, const MeshWriteOptions& opts = {});
+/// Writes the points file alone (a moving mesh's <time>/polyMesh/points), atomically.
+void write_points_file(const PolyMesh& mesh, const std::filesystem::path& file, const MeshWriteOptions& opts = {});
 
 /// A labelList file of constant/polyMesh (owner, cellProcAddressing, ...).
 std::vector<label> read_label_list_file(const std::filesystem::path& file);

@@ -17,6 +17,7 @@
 #include "froude/core/io/time.hpp"
 #include "froude/core/linear/csr_matrix.hpp"
 #include "froude/core/linear/linear_solver.hpp"
+#include "froude/core/motion/mesh_face_motion.hpp"
 #include "froude/core/parallel/communicator.hpp"
 #include "froude/core/schemes/ddt/ddt_scheme.hpp"
 #include "froude/core/schemes/fv_schemes.hpp"
@@ -41,6 +42,15 @@ public:
     /// set it before assembling a time step's equations. Every FvMatrix::solve then applies them.
     void set_cell_coupling(std::shared_ptr<const CellCoupling> coupling);
     const CellCoupling* cell_coupling() const { return coupling_.get(); }
+    /// A moving mesh: after its points moved (MeshMotion::move), the faces' mesh flux and velocity
+    /// at the new time; the discretisation's geometry is recomputed and schemes built on the old
+    /// geometry are rebuilt on next use. Matrices assembled before are stale.
+    void set_mesh_motion(MeshFaceMotion motion);
+    /// Whether the mesh moves (set_mesh_motion was called).
+    bool moving() const { return !mesh_motion_.flux.empty(); }
+    /// Per face: the volume flux its motion sweeps (m^3/s), and its velocity; empty on a static mesh.
+    std::span<const scalar> mesh_flux() const { return mesh_motion_.flux; }
+    std::span<const Vec3> mesh_velocity() const { return mesh_motion_.velocity; }
     const LinearSolverRegistry& linear_solvers() const { return linear_solvers_; }
     /// The linear solver for field `psi` with these controls, kept between solves so that set-up
     /// work (AMG hierarchy, direct analysis) is reused: one per field, solver and preconditioner
@@ -82,12 +92,14 @@ public:
     const GradRegistry<T>& grad_registry() const;
 
 private:
+    void compute_geometry();
     const PolyMesh& mesh_;
     FvSchemes schemes_;
     const Time& time_;
     const Communicator& comm_;
     std::shared_ptr<const CsrPattern> pattern_;
     std::shared_ptr<const CellCoupling> coupling_;
+    MeshFaceMotion mesh_motion_;
     LinearSolverRegistry linear_solvers_{"linear solver"};
     InterpolationRegistry<scalar> interp_scalar_{"interpolation scheme"};
     InterpolationRegistry<Vec3> interp_vector_{"interpolation scheme"};
