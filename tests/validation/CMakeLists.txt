@@ -22,6 +22,11 @@ add_test(NAME validation_overset_cylinder_full
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetCylinder/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-cylinder-full full)
 set_tests_properties(validation_overset_cylinder_full PROPERTIES LABELS "validation-full" TIMEOUT 7200)
 
+# Moving overset grids: a cylinder translating through fluid at rest against the fixed cylinder in a stream (Galilean check).
+add_test(NAME validation_overset_galilean
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetGalilean/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-galilean)
+set_tests_properties(validation_overset_galilean PROPERTIES LABELS "validation" TIMEOUT 900)
+
 # forces and forceCoeffs against OpenFOAM v1912's files on the developing channel flow.
 add_test(NAME validation_forces_simpleFoam
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forces/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/forces)

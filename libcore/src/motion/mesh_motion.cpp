@@ -68,7 +68,10 @@ void check_separate(const PolyMesh& mesh, const MeshMotion::MovingZone& z, const
 
 std::unique_ptr<MeshMotion> MeshMotion::from_case(Case& cs, const PolyMesh& mesh) {
     if (!cs.has_file("constant/dynamicMeshDict")) return nullptr;
-    const Dict& dm = cs.dict("constant/dynamicMeshDict");
+    return from_dict(cs.dict("constant/dynamicMeshDict"), mesh);
+}
+
+std::unique_ptr<MeshMotion> MeshMotion::from_dict(const Dict& dm, const PolyMesh& mesh) {
     const std::string type = dm.get_choice_or("dynamicFvMesh", {"staticFvMesh", "dynamicMotionSolverFvMesh", "dynamicOversetFvMesh"}, "staticFvMesh");
     if (type == "staticFvMesh") return nullptr;
     for (const char* k : {"motionSolverLibs", "motionSolver"}) (void)dm.find(k);

@@ -38,6 +38,8 @@ public:
     /// The motion constant/dynamicMeshDict asks for; null when the mesh is static (no file,
     /// staticFvMesh, or a static overset mesh).
     static std::unique_ptr<MeshMotion> from_case(Case& cs, const PolyMesh& mesh);
+    /// The same from the dictionary's contents.
+    static std::unique_ptr<MeshMotion> from_dict(const Dict& dynamic_mesh_dict, const PolyMesh& mesh);
     MeshMotion(const PolyMesh& mesh, std::vector<MovingZone> zones);
 
     /// Moves the zones' points to their positions at time t; the geometry is recomputed.
