@@ -35,9 +35,10 @@ bool OversetMesh::requested(Case& cs) {
 std::unique_ptr<OversetMesh> OversetMesh::from_case(Case& cs, const PolyMesh& mesh, const BcRegistries& bcs,
                                                     const std::string& time_name, Log& log) {
     if (!requested(cs)) return nullptr;
-    const VolField<scalar> zone = vol_field_from_file<scalar>("zoneID", cs.dict(time_name + "/zoneID"), mesh, bcs);
+    VolField<scalar> zone = vol_field_from_file<scalar>("zoneID", cs.dict(time_name + "/zoneID"), mesh, bcs);
     auto om = std::make_unique<OversetMesh>(mesh, zone.cells(), (cs.time_root() / time_name / "zoneID").string(),
                                             read_settings(cs.dict("system/fvSchemes"), log));
+    om->zone_id_.emplace(std::move(zone));
     log.line("Overset: " + std::to_string(om->grids().n_zones()) + " component grids");
     return om;
 }

@@ -58,7 +58,10 @@ int main(int argc, char** argv) {
         const auto overset = froude::overset::OversetMesh::from_case(cs, mesh, bcs, t0_name, log);
         if (overset) overset->update(fv, log);
         froude::IncompressibleFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);
-        if (overset) flow.add_output(overset->cell_types());
+        if (overset) {
+            flow.add_output(overset->cell_types());
+            flow.add_output(*overset->zone_id());
+        }
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FieldSet field_set{{&flow.p()}, {&flow.U()}};
         for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);

@@ -53,6 +53,11 @@ add_test(NAME flow_divergence_stops
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/divergence.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/divergence)
 set_tests_properties(flow_divergence_stops PROPERTIES LABELS "regression" TIMEOUT 300)
 
+# Exact restart on a moving overset mesh (points from the motion, Uf and old levels from the h5 file).
+add_test(NAME flow_restart_moving_overset
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_moving.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart-moving)
+set_tests_properties(flow_restart_moving_overset PROPERTIES LABELS "regression" TIMEOUT 600)
+
 # Exact restart and SIGTERM handling of the two-phase solver (adjustable steps and write times).
 add_test(NAME vof_restart_and_signals
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_vof.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart-vof)

@@ -402,6 +402,11 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     add_bc_states(d, U_);
     add_bc_states(d, p_);
     if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) add_old_level(d, U_, phi_);
+    if (Uf_) {
+        // A moving mesh's face velocity and its level at the step's start (the ddt correction's old fluxes).
+        d.restart.push_back({"Uf", flatten<Vec3>(Uf_->faces())});
+        if (Uf_->n_old_times() >= 1) d.restart.push_back({"Uf_0", flatten<Vec3>(Uf_->old_time(1))});
+    }
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (auto& [quantity, values] : cn->state()) d.restart.push_back({"ddt0:" + quantity, values});
     }
@@ -424,6 +429,22 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     restore_bc_states(d, p_);
     turbulence_->restore(d.fields);
     restore_old_level(d, U_, phi_, file.string());
+    if (Uf_) {
+        const NamedArray* Uf = d.find_restart("Uf");
+        const NamedArray* Uf0 = d.find_restart("Uf_0");
+        auto faces = Uf_->faces();
+        auto take = [&](const NamedArray& a) {
+            const auto v = unflatten<Vec3>(a.values);
+            FROUDE_REQUIRE(v.size() == faces.size(), file.string() + ": Uf of another mesh");
+            std::copy(v.begin(), v.end(), faces.begin());
+        };
+        FROUDE_REQUIRE(Uf != nullptr, file.string() + ": no face velocity Uf (the file was not written by a moving-mesh run)");
+        if (Uf0) {
+            take(*Uf0);
+            Uf_->store_old_time(1);
+        }
+        take(*Uf);
+    }
     // CrankNicolson's old derivatives (of U and phi), as OpenFOAM reads its ddt0 fields.
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (const NamedArray& a : d.restart) {

@@ -9,48 +9,10 @@
 set -euo pipefail
 froude=$1 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../../.." && pwd)
 rm -rf "$work"
 mkdir -p "$work"
-prepare() {  # <case name>
-    local c=$work/$1
-    cp -r "$root/tutorials/oversetCylinder" "$c"
-    rm -rf "$c"/constant/polyMesh "$c"/froude "$c"/postProcessing "$c"/log.* "$c"/*.png "$c"/*.xdmf
-    (cd "$c" && python3 makeBlockMeshDict.py 0.2 48 20 2.5 > /dev/null)
-    cp "$c/0/zoneID.orig" "$c/0/zoneID"
-    cp "$c/0/U.orig" "$c/0/U"
-    # No wake kick: only the zoneID region of setFieldsDict.
-    python3 - "$c/system/setFieldsDict" <<'PY'
-import re, sys
-p = sys.argv[1]
-s = open(p).read()
-open(p, "w").write(re.sub(r"    boxToCell\n    \{.*?\n    \}\n", "", s, flags=re.S))
-PY
-    sed -i -E "s/^endTime[[:space:]]+[^;]+;/endTime         9;/; s/^writeInterval[[:space:]]+[^;]+;/writeInterval   9;/" "$c/system/controlDict"
-}
-prepare fixed
-prepare moving
-# The moving cylinder: fluid at rest, the O-grid's cellZone in linearMotion, a movingWallVelocity wall.
-cat > "$work/moving/constant/dynamicMeshDict" <<'EOF2'
-FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
-dynamicFvMesh   dynamicOversetFvMesh;
-solver          multiSolidBodyMotionSolver;
-multiSolidBodyMotionSolverCoeffs
-{
-    cylinder
-    {
-        solidBodyMotionFunction linearMotion;
-        linearMotionCoeffs { velocity (1 0 0); }
-    }
-}
-EOF2
-sed -i -E -e "s/^internalField.*/internalField   uniform (0 0 0);/" \
-    -e "s/inlet +\{ type fixedValue; value uniform \(1 0 0\); \}/inlet           { type fixedValue; value uniform (0 0 0); }/" \
-    -e "s/value uniform \(1 0 0\); \}/value uniform (0 0 0); }/" \
-    -e "s/cylinder +\{ type noSlip; \}/cylinder        { type movingWallVelocity; value uniform (0 0 0); }/" "$work/moving/0/U"
-sed -i "s/dragDir .*/dragDir         (-1 0 0);/" "$work/moving/system/controlDict"
-grep -q movingWallVelocity "$work/moving/0/U"
-grep -q "internalField   uniform (0 0 0)" "$work/moving/0/U"
+"$here/make_case.sh" "$work/fixed" fixed
+"$here/make_case.sh" "$work/moving" moving
 for c in fixed moving; do
     (cd "$work/$c" && "$froude" blockMesh -case . > log.blockMesh && "$froude" setFields -case . > log.setFields &&
         "$froude" flow -case . -strict > log.flow)

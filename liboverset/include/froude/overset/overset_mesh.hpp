@@ -8,9 +8,10 @@
 //                                     holeMargin (0 m) and maxOrphans (0);
 // and update() computes the connectivity at the grids' current positions, hands it to the
 // discretisation and logs one line; a solver whose grids move (MeshMotion, libcore) calls it
-// after every move. The cellTypes field (0 calculated, 1 interpolated, 2 hole) is written with
-// the solution.
+// after every move. The cellTypes field (0 calculated, 1 interpolated, 2 hole) and zoneID are written
+// with the solution.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "froude/core/bc/register_bcs.hpp"
@@ -43,6 +44,9 @@ public:
     const ConnectivityReport& report() const { return report_; }
     /// 0 calculated, 1 interpolated, 2 hole, per cell (written with the solution).
     const VolField<scalar>& cell_types() const { return cell_types_; }
+    /// The zoneID field read from the start time (from_case), written with the solution so that a
+    /// run continues from any written time; null for an OversetMesh built from values.
+    const VolField<scalar>* zone_id() const { return zone_id_ ? &*zone_id_ : nullptr; }
 
 private:
     ComponentGrids grids_;
@@ -50,6 +54,7 @@ private:
     std::shared_ptr<const CellCoupling> coupling_;
     ConnectivityReport report_;
     VolField<scalar> cell_types_;
+    std::optional<VolField<scalar>> zone_id_;
 };
 
 }  // namespace froude::overset
