@@ -56,8 +56,10 @@ void adjust_phi(std::vector<scalar>& phi, const VolField<Vec3>& U, const Communi
     mass_in = comm.sum(mass_in);
     fixed_out = comm.sum(fixed_out);
     adjustable_out = comm.sum(adjustable_out);
-    const scalar total = mass_in + fixed_out + adjustable_out;
-    if (total <= 0) return;
+    // The scale of the flow, as OpenFOAM's totalFlux: the summed |phi| of the internal faces.
+    scalar internal = 0;
+    for (label f = 0; f < mesh.n_internal_faces(); ++f) internal += std::abs(phi[static_cast<std::size_t>(f)]);
+    const scalar total = 1e-300 + comm.sum(internal);
     if (adjustable_out > 1e-300 && adjustable_out / total > 1e-15) {
         const scalar factor = (mass_in - fixed_out) / adjustable_out;
         for (std::size_t p = 0; p < U.n_patches(); ++p) {
