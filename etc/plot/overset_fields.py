@@ -89,12 +89,14 @@ def plot_vorticity(C, U, types, png, box, title, inside=None, outline=None, max_
     mask = edge > max_edge
     if inside:
         mask |= inside(x.mean(axis=1), y.mean(axis=1))
+    # Slivers (nearly collinear centres of a polar grid) would give meaningless gradients.
+    mask |= mtri.TriAnalyzer(tri).circle_ratios(rescale=False) < 0.01
     tri.set_mask(mask)
     dudy = mtri.LinearTriInterpolator(tri, U[w, 0]).gradient(C[w, 0], C[w, 1])[1]
     dvdx = mtri.LinearTriInterpolator(tri, U[w, 1]).gradient(C[w, 0], C[w, 1])[0]
-    omega = np.ma.filled(dvdx - dudy, 0.0)
+    omega = np.nan_to_num(np.ma.filled(dvdx - dudy, np.nan), nan=0.0)
     fig, ax = plt.subplots(figsize=figsize)
-    c = ax.tricontourf(tri, np.clip(omega, -limit, limit), levels=np.linspace(-limit, limit, 25), cmap="RdBu_r")
+    c = ax.tricontourf(tri, omega, levels=np.linspace(-limit, limit, 25), cmap="RdBu_r", extend="both")
     if outline:
         outline(ax)
     ax.set_aspect("equal")
