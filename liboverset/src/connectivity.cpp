@@ -217,6 +217,8 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
         offsets.push_back(static_cast<label>(donors.size()));
     };
     coupling->receptors = receptors;
+    coupling->hole_side.resize(receptors.size());
+    for (std::size_t k = 0; k < receptors.size(); ++k) coupling->hole_side[k] = dist[static_cast<std::size_t>(receptors[k])] > 0 ? 1 : 0;
     coupling->offsets.assign(1, 0);
     for (std::size_t k = 0; k < receptors.size(); ++k) add_stencil(receptors[k], donor[k], coupling->donors, coupling->weights, coupling->offsets);
     coupling->uncovered = uncovered;

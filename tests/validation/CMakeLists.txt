@@ -27,6 +27,11 @@ add_test(NAME validation_overset_galilean
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetGalilean/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-galilean)
 set_tests_properties(validation_overset_galilean PROPERTIES LABELS "validation" TIMEOUT 900)
 
+# The fringe mass correction on the rotor in a closed box (with it and without it).
+add_test(NAME validation_overset_mass
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetMass/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-mass)
+set_tests_properties(validation_overset_mass PROPERTIES LABELS "validation" TIMEOUT 600)
+
 # forces and forceCoeffs against OpenFOAM v1912's files on the developing channel flow.
 add_test(NAME validation_forces_simpleFoam
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forces/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/forces)

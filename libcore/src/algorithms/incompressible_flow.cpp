@@ -4,6 +4,8 @@
 #include <functional>
 #include <optional>
 
+#include "froude/core/algorithms/overset_mass.hpp"
+
 #include "froude/core/bc/fixed_flux_pressure.hpp"
 #include "froude/core/bc/inlet_outlet.hpp"
 #include "froude/core/field/calculated_field.hpp"
@@ -76,6 +78,12 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
         cs.dict("constant/turbulenceProperties").at("simulationType").fail("a turbulence model on a moving mesh is not available yet (its wall distance does not follow the walls)", "laminar");
     }
     p_fixed_level_ = fv.comm().any(p_.has_fixed_level());
+    if (fv.cell_coupling()) {
+        // OpenFOAM's key for fringe mass conservation; Froude's correction (algorithms/overset_mass.hpp), on by default.
+        overset_mass_ = control.dict().get_or<bool>("oversetAdjustPhi", true);
+        log_.line(overset_mass_ ? "Overset: fringe mass correction on (oversetAdjustPhi: Froude's conservative potential correction, not OpenFOAM's flux scaling)"
+                                : "Overset: fringe mass correction off (oversetAdjustPhi no)");
+    }
     // pRefCell numbers the whole mesh's cells: a processor mesh maps its own through cellProcAddressing.
     std::vector<label> global_cells;
     if (fv.comm().parallel()) global_cells = read_label_list_file(cs.time_root() / "constant" / "polyMesh" / "cellProcAddressing");
@@ -127,6 +135,21 @@ std::map<std::string, scalar> IncompressibleFlow::initial_residuals() const {
 
 SolverControls IncompressibleFlow::controls(const std::string& field, bool final) const {
     return SolverControls::from_dict(case_.dict("system/fvSolution").sub("solvers"), field, final);
+}
+
+SolverControls IncompressibleFlow::overset_mass_controls(bool final) const {
+    // fvSolution's pcorr if it has one (OpenFOAM's flux-correction potential), else GAMG to p's
+    // final tolerance or a hundredth of the start: the fringe's net flux is exact whatever the
+    // potential's accuracy, which sets only how well each cell keeps its balance.
+    const Dict& solvers = case_.dict("system/fvSolution").sub("solvers");
+    if (solvers.find("pcorr")) return SolverControls::from_dict(solvers, "pcorr", final);
+    SolverControls c;
+    c.field = "pcorr";
+    c.solver = "GAMG";
+    c.smoother = "GaussSeidel";
+    c.tolerance = controls("p", final).tolerance;
+    c.rel_tol = 0.01;
+    return c;
 }
 
 BcContext IncompressibleFlow::bc_context() const {
@@ -260,6 +283,16 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
             const auto pf = pEqn.flux();
             for (std::size_t f = 0; f < pf.size(); ++f) phi_.faces()[f] = phiHbyA[f] - pf[f];
             mask_overset_faces(fv_, phi_.faces());
+        }
+    }
+    if (overset_mass_) {
+        const auto mass = conserve_overset_mass(fv_, phi_.faces(), rAtUf, p_, overset_mass_controls(final), [this](const SolveReport& r) { log_.solve(r); });
+        if (mass.corrected) {
+            std::string line = "overset fringe mass correction :";
+            for (std::size_t z = 0; z < mass.imbalance.size(); ++z) {
+                if (mass.imbalance[z] != 0) line += " zone " + std::to_string(z) + " imbalance " + format_scalar(mass.imbalance[z], log_.precision());
+            }
+            log_.line(line);
         }
     }
 

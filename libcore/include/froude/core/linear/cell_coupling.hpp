@@ -24,6 +24,9 @@ struct CellCoupling {
     std::vector<label> donors;
     std::vector<scalar> weights;
     std::vector<label> zones;  ///< per cell: its component grid (0 = background)
+    /// Per receptor: 1 if it lies in the fringe round a hole (a fringe that encloses other grids,
+    /// across which no net flux may pass), 0 if only at its grid's outer boundary.
+    std::vector<char> hole_side;
     /// Cells live now that were holes at the previous update (a moving grid uncovered them), each
     /// with a donor stencil in the other grids as a receptor has (same layout): their values, and
     /// their old-time levels, are set from it once before the step's equations (fill_uncovered).
