@@ -109,6 +109,10 @@ void IncompressibleFlow::declare_inputs() {
         controls("p", false);
     }
     if (control_.mode() != CouplingMode::simple) controls("p", true);
+    if (overset_mass_) {
+        overset_mass_controls(false);
+        if (control_.mode() != CouplingMode::simple) overset_mass_controls(true);
+    }
     for (const bool final : {false, true}) {
         if (control_.mode() == CouplingMode::piso) break;  // icoFoam reads no relaxation factors
         control_.equation_relaxation("U", final);
