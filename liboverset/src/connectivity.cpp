@@ -93,7 +93,8 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     }
     // Under a higher-priority grid k, a cell is cut out when it lies far enough inside k that its own
     // fringe (n of its cells) fits between it and k's fringe (n of k's boundary cells), with a
-    // cell to spare: distance to k's overset boundary > n h_c + n h_k + h_c.
+    // cell to spare: distance to k's overset boundary > n h_c + n h_k + h_c; and not where k's
+    // covering cell is within 2n + 1 layers of one of k's body holes (below).
     std::vector<std::unique_ptr<TriangleDistance>> boundary_distance(static_cast<std::size_t>(nz));
     for (label k = 0; k < nz; ++k) {
         std::vector<std::array<Vec3, 3>> triangles;
@@ -108,13 +109,37 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     }
     const auto layers = static_cast<scalar>(settings_.n_layers);
     std::vector<CellType> body_cut = type;
+    // Cells of a grid within 2n + 1 layers of its body holes (another grid's wall cuts them): that
+    // grid's fringe round the body and a donor layer, which a lower-priority grid must keep live for
+    // them (two bodies nearly touching: each grid's cells beside its own wall serve the other's fringe).
+    const label near_limit = 2 * settings_.n_layers + 1;
+    std::vector<label> near_body(nc, far_from_boundary);
+    {
+        std::deque<label> q;
+        for (std::size_t c = 0; c < nc; ++c) {
+            if (body_cut[c] == CellType::hole) {
+                near_body[c] = 0;
+                q.push_back(static_cast<label>(c));
+            }
+        }
+        while (!q.empty()) {
+            const label c = q.front();
+            q.pop_front();
+            if (near_body[static_cast<std::size_t>(c)] >= near_limit) continue;
+            for (const label n : grids_.neighbours(c)) {
+                if (near_body[static_cast<std::size_t>(n)] != far_from_boundary) continue;
+                near_body[static_cast<std::size_t>(n)] = near_body[static_cast<std::size_t>(c)] + 1;
+                q.push_back(n);
+            }
+        }
+    }
     for (std::size_t c = 0; c < nc; ++c) {
         if (type[c] == CellType::hole) continue;
         const label m = grids_.zone(static_cast<label>(c));
         const scalar h = grids_.cell_size(static_cast<label>(c));
         for (label k = m + 1; k < nz; ++k) {
             const auto d = locators[static_cast<std::size_t>(k)]->locate(C[c]);
-            if (!d || body_cut[static_cast<std::size_t>(*d)] == CellType::hole) continue;
+            if (!d || near_body[static_cast<std::size_t>(*d)] <= near_limit) continue;  // a body hole of k, or k's fringe round it
             const scalar depth = boundary_distance[static_cast<std::size_t>(k)]->distances(std::span<const Vec3>(&C[c], 1))[0];
             if (depth > layers * h + layers * grids_.boundary_cell_size(k) + h) {
                 type[c] = CellType::hole;

@@ -48,8 +48,8 @@ std::string channel_dict(int nx, int ny, int mx, int my, double angle, double x0
 std::vector<scalar> zone_ids(const PolyMesh& mesh) {
     std::vector<scalar> z(static_cast<std::size_t>(mesh.n_cells()), 0.0);
     for (const Zone& zone : mesh.cell_zones())
-        if (zone.name == "component")
-            for (const label c : zone.items) z[static_cast<std::size_t>(c)] = 1.0;
+        if (zone.name == "component" || zone.name == "componentB")
+            for (const label c : zone.items) z[static_cast<std::size_t>(c)] = zone.name == "component" ? 1.0 : 2.0;
     return z;
 }
 
@@ -169,39 +169,59 @@ overset { type overset; } frontAndBack { type empty; } })", "0/T");
 
 namespace {
 
-/// A 2-D background [-3,3]^2 of n x n cells and an O-grid (cellZone "component") around a cylinder
-/// wall of radius 0.5 out to radius 1.5: 4 blocks of nr x nq cells, corners at 45 degrees.
-std::string cylinder_dict(int n, int nr, int nq) {
-    std::string v = "vertices ((-3 -3 0) (3 -3 0) (3 3 0) (-3 3 0) (-3 -3 1) (3 -3 1) (3 3 1) (-3 3 1)";
-    auto pt = [](double r, double a, double z) {
-        return "(" + std::to_string(r * std::cos(a)) + " " + std::to_string(r * std::sin(a)) + " " + std::to_string(z) + ")";
+/// The blocks of an O-grid (cellZone `zone`) round a cylinder wall of radius r0 centred at (cx, 0),
+/// out to radius r1: 4 blocks of nr x nq cells, corners at 45 degrees, vertex labels from `base`.
+struct OGrid {
+    std::string vertices, blocks, edges, wall, overset, empty;
+};
+OGrid o_grid(double cx, double r0, double r1, int nr, int nq, const std::string& zone, int base) {
+    OGrid g;
+    auto pt = [cx](double r, double a, double z) {
+        return "(" + std::to_string(cx + r * std::cos(a)) + " " + std::to_string(r * std::sin(a)) + " " + std::to_string(z) + ")";
     };
     const double q = std::atan(1.0), half = 2 * q;
     for (double z : {0.0, 1.0})
-        for (double r : {0.5, 1.5})
-            for (int k = 0; k < 4; ++k) v += " " + pt(r, q + k * half, z);
-    v += ");\n";
-    auto w = [](int z, int outer, int k) { return 8 + 8 * z + 4 * outer + (k % 4); };
-    std::string blocks = "blocks ( hex (0 1 2 3 4 5 6 7) (" + std::to_string(n) + " " + std::to_string(n) + " 1) simpleGrading (1 1 1)\n";
-    std::string edges = "edges (\n", wall, overset, empty;
+        for (double r : {r0, r1})
+            for (int k = 0; k < 4; ++k) g.vertices += " " + pt(r, q + k * half, z);
+    auto w = [base](int z, int outer, int k) { return base + 8 * z + 4 * outer + (k % 4); };
+    auto face = [](int a, int b2, int c, int d) { return "(" + std::to_string(a) + " " + std::to_string(b2) + " " + std::to_string(c) + " " + std::to_string(d) + ") "; };
     for (int k = 0; k < 4; ++k) {
         const int b[8] = {w(0, 0, k), w(0, 1, k), w(0, 1, k + 1), w(0, 0, k + 1), w(1, 0, k), w(1, 1, k), w(1, 1, k + 1), w(1, 0, k + 1)};
-        blocks += "  hex (";
-        for (int i = 0; i < 8; ++i) blocks += std::to_string(b[i]) + (i < 7 ? " " : "");
-        blocks += ") component (" + std::to_string(nr) + " " + std::to_string(nq) + " 1) simpleGrading (1 1 1)\n";
+        g.blocks += "  hex (";
+        for (int i = 0; i < 8; ++i) g.blocks += std::to_string(b[i]) + (i < 7 ? " " : "");
+        g.blocks += ") " + zone + " (" + std::to_string(nr) + " " + std::to_string(nq) + " 1) simpleGrading (1 1 1)\n";
         for (int z = 0; z < 2; ++z)
             for (int o = 0; o < 2; ++o)
-                edges += "  arc " + std::to_string(w(z, o, k)) + " " + std::to_string(w(z, o, k + 1)) + " " + pt(o ? 1.5 : 0.5, q + (k + 0.5) * half, z) + "\n";
-        auto face = [](int a, int b2, int c, int d) { return "(" + std::to_string(a) + " " + std::to_string(b2) + " " + std::to_string(c) + " " + std::to_string(d) + ") "; };
-        wall += face(w(0, 0, k), w(1, 0, k), w(1, 0, k + 1), w(0, 0, k + 1));
-        overset += face(w(0, 1, k), w(0, 1, k + 1), w(1, 1, k + 1), w(1, 1, k));
-        empty += face(b[0], b[3], b[2], b[1]) + face(b[4], b[5], b[6], b[7]);
+                g.edges += "  arc " + std::to_string(w(z, o, k)) + " " + std::to_string(w(z, o, k + 1)) + " " + pt(o ? r1 : r0, q + (k + 0.5) * half, z) + "\n";
+        g.wall += face(w(0, 0, k), w(1, 0, k), w(1, 0, k + 1), w(0, 0, k + 1));
+        g.overset += face(w(0, 1, k), w(0, 1, k + 1), w(1, 1, k + 1), w(1, 1, k));
+        g.empty += face(b[0], b[3], b[2], b[1]) + face(b[4], b[5], b[6], b[7]);
     }
-    return v + blocks + ");\n" + edges + ");\n"
+    return g;
+}
+
+/// A 2-D background [-3,3]^2 of n x n cells and O-grids (cellZones "component", "componentB", ...)
+/// round cylinders of radius 0.5 at (cx_i, 0), out to radius r1.
+std::string cylinders_dict(int n, int nr, int nq, const std::vector<double>& cx, double r1 = 1.5) {
+    std::string v = "vertices ((-3 -3 0) (3 -3 0) (3 3 0) (-3 3 0) (-3 -3 1) (3 -3 1) (3 3 1) (-3 3 1)";
+    std::string blocks = "blocks ( hex (0 1 2 3 4 5 6 7) (" + std::to_string(n) + " " + std::to_string(n) + " 1) simpleGrading (1 1 1)\n";
+    std::string edges = "edges (\n", wall, overset, empty;
+    for (std::size_t i = 0; i < cx.size(); ++i) {
+        const OGrid g = o_grid(cx[i], 0.5, r1, nr, nq, i == 0 ? "component" : "componentB", 8 + 16 * static_cast<int>(i));
+        v += g.vertices;
+        blocks += g.blocks;
+        edges += g.edges;
+        wall += g.wall;
+        overset += g.overset;
+        empty += g.empty;
+    }
+    return v + ");\n" + blocks + ");\n" + edges + ");\n"
            "boundary ( sides { type patch; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }\n"
            "  cylinder { type wall; faces (" + wall + "); }\n  overset { type overset; faces (" + overset + "); }\n"
            "  frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7) " + empty + "); } );\n";
 }
+
+std::string cylinder_dict(int n, int nr, int nq) { return cylinders_dict(n, nr, nq, {0.0}); }
 
 scalar radius(const Vec3& x) { return std::hypot(x[0], x[1]); }
 
@@ -237,6 +257,33 @@ TEST(OversetConnectivity, TheCylinderCutsItsHoleAndTheFringesFindDonors) {
         }
     }
     for (const label c : o.grids.cells(1)) EXPECT_NE(o.coupling->types[static_cast<std::size_t>(c)], CellType::hole) << c;
+}
+
+TEST(OversetConnectivity, TwoBodiesOneAndAHalfCellsApart) {
+    // Two cylinders whose walls are 1.5 background cells (0.15) apart, each in its own O-grid out to
+    // r = 1 (the O-grids overlap each other): every grid's cells inside the other body are holes,
+    // each O-grid keeps its cells beside its own wall, and every receptor finds a donor (before the
+    // covered grid's cells near a body hole were kept, 24 receptors of the second O-grid round the
+    // first body were orphans).
+    const double gap = 0.15, cx = 0.5 + 0.5 * gap;
+    const Overset o(cylinders_dict(60, 10, 24, {-cx, cx}, 1.0), {});
+    EXPECT_EQ(o.report.orphans, 0);
+    const auto C = o.mesh.cell_centres();
+    for (label c = 0; c < o.mesh.n_cells(); ++c) {
+        const Vec3& x = C[static_cast<std::size_t>(c)];
+        const label z = o.grids.zone(c);
+        const bool in_a = std::hypot(x[0] + cx, x[1]) < 0.5, in_b = std::hypot(x[0] - cx, x[1]) < 0.5;
+        const CellType t = o.coupling->types[static_cast<std::size_t>(c)];
+        if ((in_a && z != 1) || (in_b && z != 2)) {
+            EXPECT_EQ(t, CellType::hole) << "cell " << c << " of grid " << z << " inside a body";
+        }
+        // Each O-grid keeps its cells beside its own wall (two of its cells, 0.1), also where the
+        // other, higher-priority O-grid covers them: the gap between the walls is solved by both.
+        const scalar from_a = std::hypot(x[0] + cx, x[1]) - 0.5, from_b = std::hypot(x[0] - cx, x[1]) - 0.5;
+        if ((z == 1 && from_a < 0.1 && !in_b) || (z == 2 && from_b < 0.1 && !in_a)) {
+            EXPECT_NE(t, CellType::hole) << "cell " << c << " of grid " << z << " beside its own wall";
+        }
+    }
 }
 
 TEST(OversetConnectivity, AComponentTouchingTheWallHasNoOrphans) {

@@ -5,7 +5,9 @@
 //      then cells covered by a higher-priority grid far enough inside it that the two grids'
 //      fringes still find calculated donors: further from that grid's overset boundary than
 //      n h + n h_b + h (h the cell's size, h_b the mean size of the other grid's boundary cells,
-//      n the fringe layers), which leaves the finer grid to solve the overlap;
+//      n the fringe layers), which leaves the finer grid to solve the overlap, except where that
+//      grid's own cells lie within 2n + 1 layers of a body hole cut in it (its fringe round another
+//      body needs the covered grid's cells as donors: bodies nearly touching);
 //   2. fringes: the n layers of cells beside holes and at each grid's overset boundary become
 //      receptors (interpolated);
 //   3. donors: for each receptor the cell containing its centre in the other grids, not a hole,
