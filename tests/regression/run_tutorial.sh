@@ -35,13 +35,13 @@ if [ -f "$case_dir/log.maneuver" ]; then
     gold_files+=(maneuver.txt)
 fi
 # For a tutorial that runs a solver: the solver's log lines of its last time step (residuals,
-# iterations, local continuity error; timings and the round-off-sized global errors and phase
-# fraction minima removed).
+# iterations, local continuity error; timings, as the overset connectivity's, and the
+# round-off-sized global errors and phase fraction minima removed).
 for solver in flow vof; do
     if [ -f "$case_dir/log.$solver" ]; then
         last=$(grep '^Time = ' "$case_dir/log.$solver" | tail -1)
         awk -v last="$last" '$0 == last {keep = 1} keep && /^ExecutionTime/ {exit} keep' "$case_dir/log.$solver" |
-            sed -e 's/, global = .*//' -e 's/Min(\([^)]*\)) = [-0-9.e+]*/Min(\1) = (round-off)/' > "$work/$solver.txt"
+            sed -e 's/, global = .*//' -e 's/Min(\([^)]*\)) = [-0-9.e+]*/Min(\1) = (round-off)/' -e 's/; hole cut .*//' > "$work/$solver.txt"
         gold_files+=("$solver.txt")
     fi
 done
