@@ -41,6 +41,30 @@ std::pair<Vec3, Vec3> faces_box(const PolyMesh& mesh, std::span<const label> fac
     return {lo, hi};
 }
 
+/// Cell layers from the holes of `type` through each grid's face neighbours, up to `limit` (holes 0,
+/// their neighbours 1, ...); -1 beyond the limit or where no hole is.
+std::vector<label> layers_from_holes(const ComponentGrids& grids, const std::vector<CellType>& type, label limit) {
+    std::vector<label> dist(type.size(), -1);
+    std::deque<label> front;
+    for (std::size_t c = 0; c < type.size(); ++c) {
+        if (type[c] == CellType::hole) {
+            dist[c] = 0;
+            front.push_back(static_cast<label>(c));
+        }
+    }
+    while (!front.empty()) {
+        const label c = front.front();
+        front.pop_front();
+        if (dist[static_cast<std::size_t>(c)] >= limit) continue;
+        for (const label n : grids.neighbours(c)) {
+            if (dist[static_cast<std::size_t>(n)] >= 0) continue;
+            dist[static_cast<std::size_t>(n)] = dist[static_cast<std::size_t>(c)] + 1;
+            front.push_back(n);
+        }
+    }
+    return dist;
+}
+
 bool in_box(const Vec3& x, const std::pair<Vec3, Vec3>& b) {
     for (int d = 0; d < 3; ++d)
         if (x[d] < b.first[d] || x[d] > b.second[d]) return false;
@@ -113,33 +137,14 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     // grid's fringe round the body and a donor layer, which a lower-priority grid must keep live for
     // them (two bodies nearly touching: each grid's cells beside its own wall serve the other's fringe).
     const label near_limit = 2 * settings_.n_layers + 1;
-    std::vector<label> near_body(nc, far_from_boundary);
-    {
-        std::deque<label> q;
-        for (std::size_t c = 0; c < nc; ++c) {
-            if (body_cut[c] == CellType::hole) {
-                near_body[c] = 0;
-                q.push_back(static_cast<label>(c));
-            }
-        }
-        while (!q.empty()) {
-            const label c = q.front();
-            q.pop_front();
-            if (near_body[static_cast<std::size_t>(c)] >= near_limit) continue;
-            for (const label n : grids_.neighbours(c)) {
-                if (near_body[static_cast<std::size_t>(n)] != far_from_boundary) continue;
-                near_body[static_cast<std::size_t>(n)] = near_body[static_cast<std::size_t>(c)] + 1;
-                q.push_back(n);
-            }
-        }
-    }
+    const std::vector<label> near_body = layers_from_holes(grids_, body_cut, near_limit);
     for (std::size_t c = 0; c < nc; ++c) {
         if (type[c] == CellType::hole) continue;
         const label m = grids_.zone(static_cast<label>(c));
         const scalar h = grids_.cell_size(static_cast<label>(c));
         for (label k = m + 1; k < nz; ++k) {
             const auto d = locators[static_cast<std::size_t>(k)]->locate(C[c]);
-            if (!d || near_body[static_cast<std::size_t>(*d)] <= near_limit) continue;  // a body hole of k, or k's fringe round it
+            if (!d || near_body[static_cast<std::size_t>(*d)] >= 0) continue;  // a body hole of k, or k's fringe round it
             const scalar depth = boundary_distance[static_cast<std::size_t>(k)]->distances(std::span<const Vec3>(&C[c], 1))[0];
             if (depth > layers * h + layers * grids_.boundary_cell_size(k) + h) {
                 type[c] = CellType::hole;
@@ -150,24 +155,9 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     report.seconds_holes = since(t0);
 
     // 2. Fringes: n layers beside holes, and at the overset boundaries.
-    std::vector<label> dist(nc, -1);
-    std::deque<label> front;
+    const std::vector<label> dist = layers_from_holes(grids_, type, settings_.n_layers);
     for (std::size_t c = 0; c < nc; ++c) {
-        if (type[c] == CellType::hole) {
-            dist[c] = 0;
-            front.push_back(static_cast<label>(c));
-        }
-    }
-    while (!front.empty()) {
-        const label c = front.front();
-        front.pop_front();
-        if (dist[static_cast<std::size_t>(c)] >= settings_.n_layers) continue;
-        for (const label n : grids_.neighbours(c)) {
-            if (dist[static_cast<std::size_t>(n)] >= 0) continue;
-            dist[static_cast<std::size_t>(n)] = dist[static_cast<std::size_t>(c)] + 1;
-            type[static_cast<std::size_t>(n)] = CellType::interpolated;
-            front.push_back(n);
-        }
+        if (dist[c] > 0) type[c] = CellType::interpolated;
     }
     for (std::size_t c = 0; c < nc; ++c) {
         if (type[c] != CellType::hole && grids_.layer(static_cast<label>(c)) <= settings_.n_layers) type[c] = CellType::interpolated;
