@@ -27,6 +27,11 @@ add_test(NAME validation_overset_galilean
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetGalilean/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-galilean)
 set_tests_properties(validation_overset_galilean PROPERTIES LABELS "validation" TIMEOUT 900)
 
+# Galilean invariance of moving meshes: the cavity translating as a whole against the cavity at rest.
+add_test(NAME validation_moving_cavity_galilean
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/movingCavity/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/moving-cavity)
+set_tests_properties(validation_moving_cavity_galilean PROPERTIES LABELS "validation" TIMEOUT 300)
+
 # The fringe mass correction on the rotor in a closed box (with it and without it).
 add_test(NAME validation_overset_mass
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetMass/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-mass)

@@ -213,9 +213,11 @@ std::vector<scalar> ddt_corr_crank_nicolson(const FvContext& fv, const CrankNico
 namespace {
 
 /// ddtCorr of Euler and backward from the old fluxes phi0 (and phi00 for two levels), as the face
-/// values at the current geometry.
+/// values at the current geometry; the coupling coefficient scales by |phi0 - phi_mesh| (the old
+/// flux relative to the faces, `mesh_flux` empty on a static mesh).
 std::vector<scalar> ddt_corr_from_old_fluxes(const FvContext& fv, const DdtScheme& scheme, const VolField<Vec3>& U, int n_old,
-                                             std::span<const scalar> phi0, std::span<const scalar> phi00) {
+                                             std::span<const scalar> phi0, std::span<const scalar> phi00,
+                                             std::span<const scalar> mesh_flux = {}) {
     const PolyMesh& mesh = fv.mesh();
     std::vector<scalar> corr(static_cast<std::size_t>(mesh.n_faces()), 0.0);
     const auto c = scheme.coefficients(fv.time(), n_old);
@@ -231,7 +233,7 @@ std::vector<scalar> ddt_corr_from_old_fluxes(const FvContext& fv, const DdtSchem
     // beta = 1 - min(|phi^n - S_f . U^n_f| / (|phi^n| + small), 1) (the one-level difference for
     // every scheme, as OpenFOAM's backward scheme does too).
     auto coupled = [&](std::size_t f, scalar phi_corr, scalar one_level_corr) {
-        corr[f] = ddt_coupling(phi0[f], one_level_corr) * rdt * phi_corr;
+        corr[f] = ddt_coupling(mesh_flux.empty() ? phi0[f] : phi0[f] - mesh_flux[f], one_level_corr) * rdt * phi_corr;
     };
     const auto n_int = static_cast<std::size_t>(mesh.n_internal_faces());
     for (std::size_t f = 0; f < n_int; ++f) {
@@ -280,7 +282,7 @@ std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const
         const auto u = Uf.old_time(l + 1);
         for (std::size_t f = 0; f < Sf.size(); ++f) old[static_cast<std::size_t>(l)][f] = dot(Sf[f], u[f]);
     }
-    return ddt_corr_from_old_fluxes(fv, scheme, U, n_old, old[0], old.back());
+    return ddt_corr_from_old_fluxes(fv, scheme, U, n_old, old[0], old.back(), fv.mesh_flux());
 }
 
 template std::vector<scalar> interpolate<scalar>(const FvContext&, const VolField<scalar>&, const std::string&);

@@ -51,7 +51,10 @@ std::vector<T> sn_grad_correction(const FvContext& fv, const VolField<T>& vf, co
 
 std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<scalar>& phi, const std::string& key);
 /// On a moving mesh (OpenFOAM's ddtCorr(U, Uf)): the old fluxes are S_f . Uf^old at the current
-/// geometry, Uf the face velocity kept with its old levels. Euler and backward.
+/// geometry, Uf the face velocity kept with its old levels. Euler and backward. The coupling
+/// coefficient weighs the correction against the old flux relative to the moving faces (OpenFOAM
+/// takes the absolute flux), which keeps the scheme Galilean invariant: a mesh translating with
+/// the flow sees the flow of the mesh at rest.
 std::vector<scalar> ddt_corr(const FvContext& fv, const VolField<Vec3>& U, const SurfaceField<Vec3>& Uf, const std::string& key);
 
 /// div(nu dev2(T(grad U))) per cell: the explicit part of the Newtonian stress divergence of
