@@ -5,7 +5,6 @@
 #include <optional>
 
 #include "froude/core/algorithms/overset_mass.hpp"
-
 #include "froude/core/bc/fixed_flux_pressure.hpp"
 #include "froude/core/bc/inlet_outlet.hpp"
 #include "froude/core/field/calculated_field.hpp"
