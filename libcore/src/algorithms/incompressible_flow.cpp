@@ -289,7 +289,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
         }
     }
     if (overset_mass_) {
-        const auto mass = conserve_overset_mass(fv_, phi_.faces(), rAtUf, p_, overset_mass_controls(final), [this](const SolveReport& r) { log_.solve(r); });
+        const auto mass = conserve_overset_mass(fv_, phi_.faces(), rAtUf, p_, p_ref_cell_, overset_mass_controls(final), [this](const SolveReport& r) { log_.solve(r); });
         if (mass.corrected) {
             std::string line = "overset fringe mass correction :";
             for (std::size_t z = 0; z < mass.imbalance.size(); ++z) {

@@ -5,7 +5,7 @@
 namespace froude {
 
 OversetMassReport conserve_overset_mass(const FvContext& fv, std::span<scalar> phi, std::span<const scalar> gamma_faces,
-                                        const VolField<scalar>& p, const SolverControls& controls,
+                                        const VolField<scalar>& p, label reference_cell, const SolverControls& controls,
                                         const std::function<void(const SolveReport&)>& record) {
     OversetMassReport report;
     const CellCoupling* c = fv.cell_coupling();
@@ -92,11 +92,17 @@ OversetMassReport conserve_overset_mass(const FvContext& fv, std::span<scalar> p
         q[k] = -report.imbalance[z] * magSf[faces[k].face] / area[z];
         b[faces[k].cell] -= q[k];
     }
-    // A grid with p fixed nowhere: psi is set by one pinned cell (its balance follows from the others').
+    // A grid with p fixed nowhere: psi is set by one pinned cell, whose balance then takes -eps: p's
+    // reference cell if the grid holds it (the pressure equation left +eps there), else its first cell.
     std::vector<char> pinned_zone(static_cast<std::size_t>(nz), 0), row_off(nc, 0);
+    if (reference_cell >= 0 && active(static_cast<std::size_t>(reference_cell))) {
+        const auto z = static_cast<std::size_t>(c->zones[static_cast<std::size_t>(reference_cell)]);
+        if (!fixed[z]) pinned_zone[z] = 2;
+    }
     for (std::size_t i = 0; i < nc; ++i) {
         const auto z = static_cast<std::size_t>(c->zones[i]);
-        const bool pin = active(i) && !fixed[z] && !pinned_zone[z];
+        const bool pin = active(i) && !fixed[z] &&
+                         (pinned_zone[z] == 0 || (pinned_zone[z] == 2 && static_cast<label>(i) == reference_cell));
         if (pin) pinned_zone[z] = 1;
         row_off[i] = !active(i) || pin;
         if (!row_off[i]) continue;

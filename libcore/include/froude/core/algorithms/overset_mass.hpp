@@ -9,8 +9,9 @@
 //     sum_f a_f (psi_P - psi_N) = - sum_{fringe faces of P} q_f,   q_f = -eps |S_f| / sum |S_f|,
 //     a_f = (1/A)_f |S_f| deltaCoeff_f,  psi = 0 on the boundaries where p is fixed
 // (the pressure equation's own coefficients, without its non-orthogonal part; a grid with no fixed
-// p has one cell pinned instead), phi += a_f (psi_P - psi_N) and q_f on the fringe faces: every
-// calculated cell still conserves, and the fringe's net flux is zero to the solver's tolerance.
+// p has one cell pinned instead: p's reference cell, where the pressure equation left the
+// imbalance, so that it is removed there), phi += a_f (psi_P - psi_N) and q_f on the fringe faces:
+// every calculated cell still conserves, and the fringe's net flux is zero to round-off.
 // OpenFOAM v1912's oversetAdjustPhi scales the fringe fluxes of phiHbyA instead, which leaves the
 // pressure equation free to undo it.
 #include <functional>
@@ -30,9 +31,9 @@ struct OversetMassReport {
 
 /// The correction above on `phi` (absolute fluxes; calculated cells conserving); `gamma_faces` the
 /// pressure equation's diffusivity per face (1/A interpolated), `p` for the patches that fix its
-/// value. `record` logs the solve. Nothing to do on an ordinary mesh or when no grid has a hole fringe.
+/// value, `reference_cell` p's reference cell (-1: none). `record` logs the solve. Nothing to do on an ordinary mesh or when no grid has a hole fringe.
 OversetMassReport conserve_overset_mass(const FvContext& fv, std::span<scalar> phi, std::span<const scalar> gamma_faces,
-                                        const VolField<scalar>& p, const SolverControls& controls,
+                                        const VolField<scalar>& p, label reference_cell, const SolverControls& controls,
                                         const std::function<void(const SolveReport&)>& record);
 
 }  // namespace froude
