@@ -360,7 +360,7 @@ void IncompressibleFlow::correct_Uf(std::span<const scalar> phi_absolute) {
     auto out = Uf_->faces();
     for (std::size_t f = 0; f < out.size(); ++f) {
         out[f] = Uf[f];
-        if (c && !c->calculated(own[f]) && (f >= nei.size() || !c->calculated(nei[f]))) continue;  // carries no flux
+        if (c && !c->carries_flux(own[f], f < nei.size() ? nei[f] : -1)) continue;
         const scalar mag_sf = mesh.face_mag_areas()[f];
         if (!(mag_sf > 0)) continue;
         const Vec3 n = mesh.face_areas()[f] / mag_sf;
@@ -388,7 +388,7 @@ void IncompressibleFlow::mesh_moved(const CellCoupling* previous) {
     const PolyMesh& mesh = fv_.mesh();
     const auto own = mesh.owner();
     const auto nei = mesh.neighbour();
-    auto active = [&](const CellCoupling& k, std::size_t f) { return k.calculated(own[f]) || (f < nei.size() && k.calculated(nei[f])); };
+    auto active = [&](const CellCoupling& k, std::size_t f) { return k.carries_flux(own[f], f < nei.size() ? nei[f] : -1); };
     const auto Ui = Uf_ ? std::vector<Vec3>{} : fvc::interpolate(fv_, U_, "interpolate(U)");
     const auto mesh_phi = fv_.mesh_flux();
     auto phi = phi_.faces();

@@ -40,20 +40,12 @@ OversetMassReport conserve_overset_mass(const FvContext& fv, std::span<scalar> p
         magnitude[z] += std::abs(phi[f]);
         faces.push_back({f, cell, sign});
     }
-    // Grids that need the correction, and whether p is fixed somewhere on their boundary.
+    // Grids that need the correction, and (below) whether p is fixed somewhere on their boundary.
     std::vector<char> correct(static_cast<std::size_t>(nz), 0), fixed(static_cast<std::size_t>(nz), 0);
     for (std::size_t z = 0; z < correct.size(); ++z) correct[z] = area[z] > 0 && std::abs(report.imbalance[z]) > 1e-14 * magnitude[z];
     bool any = false;
     for (const char k : correct) any = any || k;
     if (!any) return report;
-    for (std::size_t b = 0; b < p.n_patches(); ++b) {
-        const Patch& patch = mesh.patches()[b];
-        if (FvContext::is_empty(patch) || !p.boundary(b).fixes_value()) continue;
-        for (label f = patch.start; f < patch.start + patch.size; ++f) {
-            const auto cell = static_cast<std::size_t>(own[static_cast<std::size_t>(f)]);
-            if (c->calculated(static_cast<label>(cell))) fixed[static_cast<std::size_t>(c->zones[cell])] = 1;
-        }
-    }
 
     // The correction potential's matrix: the grids to correct, calculated cells only; every other row psi = 0.
     CsrMatrix A(fv.pattern());
@@ -79,6 +71,7 @@ OversetMassReport conserve_overset_mass(const FvContext& fv, std::span<scalar> p
             const auto f = static_cast<std::size_t>(fl);
             const auto cell = static_cast<std::size_t>(own[f]);
             if (!active(cell)) continue;
+            fixed[static_cast<std::size_t>(c->zones[cell])] = 1;
             const Vec3 n = mesh.face_areas()[f] / magSf[f];
             const scalar a = gamma_faces[f] * magSf[f] / std::max(dot(n, mesh.face_centres()[f] - mesh.cell_centres()[cell]), 1e-300);
             coeff[f] = a;

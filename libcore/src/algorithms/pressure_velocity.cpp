@@ -106,7 +106,7 @@ void mask_overset_faces(const FvContext& fv, std::span<scalar> phi) {
     const auto own = fv.mesh().owner();
     const auto nei = fv.mesh().neighbour();
     for (std::size_t f = 0; f < phi.size(); ++f) {
-        if (!c->calculated(own[f]) && (f >= nei.size() || !c->calculated(nei[f]))) phi[f] = 0;
+        if (!c->carries_flux(own[f], f < nei.size() ? nei[f] : -1)) phi[f] = 0;
     }
 }
 

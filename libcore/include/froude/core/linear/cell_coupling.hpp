@@ -37,6 +37,8 @@ struct CellCoupling {
 
     std::size_t n_receptors() const { return receptors.size(); }
     bool calculated(label cell) const { return types[static_cast<std::size_t>(cell)] == CellType::calculated; }
+    /// Whether a face carries flux: one of its cells is calculated (`neighbour` -1 on a boundary face).
+    bool carries_flux(label owner, label neighbour) const { return calculated(owner) || (neighbour >= 0 && calculated(neighbour)); }
 };
 
 /// Explicit interpolation of the receptors' values from their donors (OpenFOAM's
