@@ -1,6 +1,7 @@
 #include "froude/core/bc/register_bcs.hpp"
 
 #include "froude/core/bc/calculated.hpp"
+#include "froude/core/bc/cyclic.hpp"
 #include "froude/core/bc/empty.hpp"
 #include "froude/core/bc/fixed_flux_pressure.hpp"
 #include "froude/core/bc/flow_rate_inlet_velocity.hpp"
@@ -62,6 +63,7 @@ void register_for(BcRegistry<T>& r) {
     // the overset coupling replaces (liboverset), so its coefficients never reach a solution.
     add<ZeroGradient, T>(r, "overset", with_value(ParamSchema("overset", "outer boundary of an overset component grid: its cells are interpolated from the other grids")));
     add<Processor, T>(r, "processor", with_value(ParamSchema("processor", "faces shared with another process (decomposePar); values exchanged each evaluation")));
+    add<Cyclic, T>(r, "cyclic", with_value(ParamSchema("cyclic", "one half of a periodic pair (boundary file: neighbourPatch); the cells of the other half lie across its faces")));
     add<UniformFixedValue, T>(r, "uniformFixedValue", with_value(ParamSchema("uniformFixedValue", "uniform fixed value, a function of time")
                                                                       .required("uniformValue", ParamKind::function1, "the value at time t")));
 }

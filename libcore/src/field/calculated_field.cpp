@@ -1,6 +1,7 @@
 #include "froude/core/field/calculated_field.hpp"
 
 #include "froude/core/bc/calculated.hpp"
+#include "froude/core/bc/cyclic.hpp"
 #include "froude/core/bc/empty.hpp"
 #include "froude/core/bc/processor.hpp"
 
@@ -22,12 +23,15 @@ VolField<T> calculated_field(std::string name, const PolyMesh& mesh, std::vector
     static const Dict calculated = type_dict("calculated");
     static const Dict empty = type_dict("empty");
     static const Dict processor = type_dict("processor");
+    static const Dict cyclic = type_dict("cyclic");
     typename VolField<T>::Boundary bcs;
     for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
         if (mesh.patches()[p].type == "empty") {
             bcs.push_back(std::make_unique<Empty<T>>(mesh, static_cast<label>(p), empty, cells));
         } else if (mesh.patches()[p].type == "processor") {
             bcs.push_back(std::make_unique<Processor<T>>(mesh, static_cast<label>(p), processor, cells));
+        } else if (mesh.patches()[p].type == "cyclic") {
+            bcs.push_back(std::make_unique<Cyclic<T>>(mesh, static_cast<label>(p), cyclic, cells));
         } else {
             bcs.push_back(std::make_unique<Calculated<T>>(mesh, static_cast<label>(p), calculated, cells));
         }

@@ -21,12 +21,12 @@ std::string vol_field_class() {
 
 const Entry* find_patch_entry(const Dict& bf, const Patch& p) {
     // OpenFOAM's order: the patch's name, then its groups (literal keys only), then patterns; an
-    // empty patch that only a pattern matches takes the empty condition (null here).
+    // empty or cyclic patch that only a pattern matches takes its own condition (null here).
     const Entry* by_name = bf.find(p.name);
     if (by_name && !by_name->is_pattern()) return by_name;
     for (const auto& g : p.in_groups)
         if (const Entry* e = bf.find(g); e && !e->is_pattern()) return e;
-    if (p.type == "empty") return nullptr;
+    if (p.type == "empty" || p.type == "cyclic") return nullptr;
     return by_name;
 }
 
@@ -59,10 +59,11 @@ VolField<T> build_vol_field(const std::string& name, DimensionSet dims, std::vec
         const Entry* e = find_patch_entry(bf, patch);
         matched.push_back(e);
         try {
-            if (!e && patch.type == "empty") {
-                // As OpenFOAM: an empty patch without an entry takes the empty condition.
-                const Dict implied = parse_dictionary("type empty;", "<" + name + " boundaryField " + patch.name + ">");
-                boundary.push_back(registry.create("empty", implied.at("type"), mesh, static_cast<label>(p), implied, cells));
+            const bool constraint = patch.type == "empty" || patch.type == "cyclic";
+            if (!e && constraint) {
+                // As OpenFOAM for empty (and setConstraintTypes for cyclic): the patch's own condition.
+                const Dict implied = parse_dictionary("type " + patch.type + ";", "<" + name + " boundaryField " + patch.name + ">");
+                boundary.push_back(registry.create(patch.type, implied.at("type"), mesh, static_cast<label>(p), implied, cells));
                 continue;
             }
             if (!e) {
@@ -75,9 +76,10 @@ VolField<T> build_vol_field(const std::string& name, DimensionSet dims, std::vec
             }
             const Dict& pd = e->dict();
             const std::string type = pd.get<std::string>("type");
-            if (patch.type == "empty" && type != "empty") {
-                pd.at("type").fail("patch '" + patch.name + "' is of type empty, so its condition must be 'empty', not '" + type + "'",
-                                   "type empty;");
+            if (constraint && type != patch.type) {
+                pd.at("type").fail("patch '" + patch.name + "' is of type " + patch.type + ", so its condition must be '" + patch.type +
+                                       "', not '" + type + "'",
+                                   "type " + patch.type + ";");
             }
             if (opts.keep_unknown_bcs && !registry.contains(type)) {
                 boundary.push_back(std::make_unique<Generic<T>>(mesh, static_cast<label>(p), pd, cells));
@@ -185,7 +187,7 @@ std::string write_surface_field(const SurfaceField<scalar>& f, const std::string
     for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
         const Patch& patch = mesh.patches()[p];
         const bool empty = patch.type == "empty";
-        const char* type = empty ? "empty" : patch.type == "processor" ? "processor" : "calculated";  // as OpenFOAM writes phi
+        const std::string type = empty || patch.type == "processor" || patch.type == "cyclic" ? patch.type : "calculated";  // as OpenFOAM writes phi
         s += "    " + patch.name + "\n    {\n        " + pad_key("type") + type + ";\n";
         const auto v = empty ? std::span<const scalar>() : f.patch(p);
         s += "        " + pad_key("value") + (empty ? std::string("nonuniform List<scalar> 0()") : write_field_values<scalar>(v, precision, binary)) + ";\n    }\n";

@@ -230,7 +230,7 @@ std::vector<SolveReport> FvMatrix<T>::solve(const SolverControls& controls, cons
         CsrMatrix& A;
         ~Detach() { A.set_interfaces(nullptr); }
     } detach{A_};
-    A_.set_interfaces(fv_->comm().parallel() ? &interfaces : nullptr);
+    A_.set_interfaces(interfaces.patches().empty() ? nullptr : &interfaces);
     std::vector<SolveReport> reports;
     auto psi = psi_->cells();
     for (int c = 0; c < n_components_v<T>; ++c) {

@@ -112,12 +112,13 @@ public:
 
     SolveReport solve(const CsrMatrix& A, std::span<scalar> x, std::span<const scalar> b) override {
         const std::size_t n = x.size();
-        if (A.comm().parallel() && A.comm().size() > 1) {
+        if ((A.comm().parallel() && A.comm().size() > 1) || A.interfaces()) {
             InputErrorInfo info;
             if (controls_.where) info.pos = controls_.where->value_pos();
-            info.message = "the direct solver factorises one process's matrix; it does not run in parallel yet";
+            info.message = "the direct solver factorises one process's matrix without coupled patches; it does not run in parallel or "
+                           "on cyclic meshes yet";
             info.key_path = "solvers / " + controls_.field;
-            info.hint = "in a parallel run choose PCG (DIC) or GAMG for " + controls_.field;
+            info.hint = "choose PCG (DIC) or GAMG for " + controls_.field;
             throw InputError(std::move(info));
         }
         std::vector<scalar> Ax(n), r(n);

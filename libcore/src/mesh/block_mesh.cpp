@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "block_mesh_spec.hpp"
+#include "froude/core/mesh/cyclic_pairing.hpp"
 
 namespace froude {
 
@@ -262,6 +263,14 @@ PolyMesh block_mesh(const Dict& dict) {
         p.start = static_cast<label>(owner.size());
         p.in_groups = ps.groups;
         p.extra = ps.extra;
+        if (ps.type == "cyclic") {
+            // OpenFOAM's blockMesh writes a cyclic's defaults ahead of the entries given.
+            for (const auto& [key, value] : {std::pair<std::string, std::string>{"transform", "unknown"}, {"matchTolerance", "0.0001"}}) {
+                if (std::none_of(p.extra.begin(), p.extra.end(), [&](const auto& e) { return e.first == key; })) {
+                    p.extra.insert(p.extra.begin(), {key, value});
+                }
+            }
+        }
         if (ps.type != "patch" && std::find(p.in_groups.begin(), p.in_groups.end(), ps.type) == p.in_groups.end()) {
             p.in_groups.insert(p.in_groups.begin(), ps.type);
         }
@@ -321,8 +330,8 @@ PolyMesh block_mesh(const Dict& dict) {
         patches.push_back(std::move(p));
     }
 
-    PolyMesh mesh(std::move(points), std::move(offsets), std::move(labels), std::move(owner), std::move(neighbour),
-                  std::move(patches));
+    PolyMesh mesh = with_cyclic_faces_in_order(PolyMesh(std::move(points), std::move(offsets), std::move(labels), std::move(owner),
+                                                        std::move(neighbour), std::move(patches)));
     // ---- cell zones from named blocks, in order of first appearance ----
     for (std::size_t b = 0; b < blocks.size(); ++b) {
         if (blocks[b].zone.empty()) continue;

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "froude/core/io/file_io.hpp"
+#include "froude/core/mesh/cyclic_pairing.hpp"
 #include "froude/core/io/parser.hpp"
 #include "froude/core/io/token_cursor.hpp"
 #include "froude/core/io/writer.hpp"
@@ -173,6 +174,17 @@ PolyMesh read_poly_mesh(const fs::path& dir) {
     mesh.cell_zones() = read_zones(dir / "cellZones", "cellLabels");
     mesh.face_zones() = read_zones(dir / "faceZones", "faceLabels");
     mesh.point_zones() = read_zones(dir / "pointZones", "pointLabels");
+    // Cyclic halves that do not match are an error of this mesh's boundary file, found here.
+    for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
+        if (mesh.patches()[p].type != "cyclic") continue;
+        try {
+            (void)cyclic_pairing(mesh, static_cast<label>(p));
+        } catch (const InputError& e) {
+            InputErrorInfo info = e.info();
+            info.pos.file = (dir / "boundary").string();
+            throw InputError(std::move(info));
+        }
+    }
     return mesh;
 }
 

@@ -191,6 +191,12 @@ std::vector<label> decompose(const PolyMesh& mesh, const Dict& dict) {
 std::vector<SubMesh> split_mesh(const PolyMesh& mesh, std::span<const label> cell_processor, label n_processors) {
     const auto n_cells = static_cast<std::size_t>(mesh.n_cells());
     FROUDE_REQUIRE(cell_processor.size() == n_cells, "one processor per cell");
+    for (const Patch& p : mesh.patches()) {
+        if (p.type == "cyclic") {
+            throw_file_error("constant/polyMesh/boundary", "cyclic patch '" + p.name + "': meshes with cyclic patches cannot be decomposed yet",
+                             "run the case on one process");
+        }
+    }
     std::vector<label> local(n_cells);
     std::vector<label> count(static_cast<std::size_t>(n_processors), 0);
     for (std::size_t c = 0; c < n_cells; ++c) {

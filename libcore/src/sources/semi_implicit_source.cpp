@@ -15,10 +15,9 @@ std::vector<std::string> rate_fields(const Dict& dict, const std::string& type) 
 
 }  // namespace
 
-SemiImplicitSource::SemiImplicitSource(const SourceContext& ctx, const std::string& name, const Dict& dict)
-    : FvSource(name, dict, rate_fields(dict, "semiImplicitSource")),
-      cells_(coeffs(dict, "semiImplicitSource"), ctx.fv.mesh(), ctx.fv.comm()) {
-    const Dict& c = coeffs(dict, "semiImplicitSource");
+SemiImplicitSource::SemiImplicitSource(const SourceContext& ctx, const std::string& name, const Dict& dict, std::string type)
+    : FvSource(name, dict, rate_fields(dict, type)), type_(std::move(type)), cells_(coeffs(dict, type_), ctx.fv.mesh(), ctx.fv.comm()) {
+    const Dict& c = coeffs(dict, type_);
     if (c.get_choice("volumeMode", {"absolute", "specific"}) == "absolute") volume_divisor_ = cells_.volume();
     const Dict& rates = c.sub("injectionRateSuSp");
     for (const std::string& field : rates.keys()) {
@@ -81,14 +80,16 @@ std::vector<std::string> SemiImplicitSource::summary() const {
 }
 
 void register_sources(SourceRegistry& r) {
-    r.add("semiImplicitSource",
-          [](const SourceContext& ctx, const std::string& name, const Dict& d) -> std::unique_ptr<FvSource> {
-              return std::make_unique<SemiImplicitSource>(ctx, name, d);
-          },
-          ParamSchema("semiImplicitSource", "explicit and implicit source Su + Sp psi per field in the selected cells")
-              .required("selectionMode", ParamKind::word, "all or cellZone")
-              .required("volumeMode", ParamKind::word, "absolute (totals over the selection) or specific (per unit volume)")
-              .required("injectionRateSuSp", ParamKind::dict, "per field (Su Sp)"));
+    for (const char* type : {"semiImplicitSource", "scalarSemiImplicitSource", "vectorSemiImplicitSource"}) {
+        r.add(type,
+              [type](const SourceContext& ctx, const std::string& name, const Dict& d) -> std::unique_ptr<FvSource> {
+                  return std::make_unique<SemiImplicitSource>(ctx, name, d, type);
+              },
+              ParamSchema(type, "explicit and implicit source Su + Sp psi per field in the selected cells")
+                  .required("selectionMode", ParamKind::word, "all or cellZone")
+                  .required("volumeMode", ParamKind::word, "absolute (totals over the selection) or specific (per unit volume)")
+                  .required("injectionRateSuSp", ParamKind::dict, "per field (Su Sp)"));
+    }
 }
 
 }  // namespace froude

@@ -57,6 +57,8 @@ TEST(BlockMesh, MultiSectionGradingMatchesOpenFoam) { EXPECT_LT(compare_with_ope
 TEST(BlockMesh, TwoBlocksOldPatchesMatchOpenFoam) { EXPECT_LT(compare_with_openfoam("twoBlocks"), 1e-12); }
 TEST(BlockMesh, CurvedEdgesMatchOpenFoam) { EXPECT_LT(compare_with_openfoam("arcs"), 1e-12); }
 TEST(BlockMesh, SplineEdgesMatchOpenFoam) { EXPECT_LT(compare_with_openfoam("splines"), 1e-12); }
+// Cyclic halves whose block faces list their points in different orders: the faces pair up as OpenFOAM orders them.
+TEST(BlockMesh, CyclicMatchesOpenFoam) { EXPECT_LT(compare_with_openfoam("cyclic"), 1e-15); }
 
 TEST(BlockMesh, GradingDivisions) {
     // Single section, expansion 4 over 3 cells: cell sizes 1 : 2 : 4.
@@ -142,4 +144,5 @@ TEST(CheckMesh, CurvedBlockMatchesOpenFoamFigures) { expect_checkmesh_figures("a
 TEST(CheckMesh, DamBreakMatchesOpenFoamFigures) { expect_checkmesh_figures("damBreak"); }
 TEST(CheckMesh, TwoBlocksMatchOpenFoamFigures) { expect_checkmesh_figures("twoBlocks"); }
 TEST(CheckMesh, CavityMatchesOpenFoamFigures) { expect_checkmesh_figures("cavity"); }
+TEST(CheckMesh, CyclicChannelMatchesOpenFoamFigures) { expect_checkmesh_figures("cyclic"); }
 TEST(CheckMesh, Misaligned2dMeshFailsAsInOpenFoam) { expect_checkmesh_figures("arcs2d"); }

@@ -4,6 +4,9 @@
 #   run.sh <froude command> <scratch dir> hex     the tutorial's 10 x 40 hexahedra (label validation)
 #   run.sh <froude command> <scratch dir> prism   80 x 40 squares each split into two triangular
 #                                                 prisms (prism_mesh.py; label validation-full)
+#   run.sh <froude command> <scratch dir> cyclic  5 x 40 hexahedra, periodic in x (cyclic inlet and
+#                                                 outlet, cyclic/ over the tutorial), the pressure
+#                                                 drop as a momentum source (label validation)
 set -euo pipefail
 froude=$1 work=$2 kind=$3
 here=$(cd "$(dirname "$0")" && pwd)
@@ -12,7 +15,10 @@ rm -rf "$work"
 mkdir -p "$work"
 case_dir=$work/$kind
 cp -r "$root/tutorials/channel" "$case_dir"
-if [ "$kind" = hex ]; then
+if [ "$kind" = cyclic ]; then
+    cp -r "$here/cyclic/." "$case_dir/"
+fi
+if [ "$kind" = hex ] || [ "$kind" = cyclic ]; then
     "$froude" blockMesh -case "$case_dir" > "$case_dir/log.blockMesh"
 else
     python3 "$here/prism_mesh.py" "$case_dir" 80 40 same

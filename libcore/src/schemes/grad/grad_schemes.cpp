@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "froude/core/bc/coupled.hpp"
+#include "froude/core/mesh/cyclic_pairing.hpp"
 #include "froude/core/parallel/halo.hpp"
 #include "froude/core/schemes/fv_context.hpp"
 #include "froude/core/schemes/scheme_stream.hpp"
@@ -75,9 +76,19 @@ public:
                 boundary_d_[f - n_int] = across[k][i] - C[static_cast<std::size_t>(own[f])];
             }
         }
+        // Cyclic patches: d to the partner's cell, moved back by the translation between the halves.
+        for (std::size_t k = 0; k < mesh.patches().size(); ++k) {
+            const Patch& p = mesh.patches()[k];
+            if (p.type != "cyclic") continue;
+            const auto centres = cyclic_neighbour_centres(mesh, cyclic_pairing(mesh, static_cast<label>(k)));
+            for (std::size_t i = 0; i < centres.size(); ++i) {
+                const std::size_t f = static_cast<std::size_t>(p.start) + i;
+                boundary_d_[f - n_int] = centres[i] - C[static_cast<std::size_t>(own[f])];
+            }
+        }
         for (const Patch& p : mesh.patches()) {
             if (FvContext::is_empty(p)) continue;
-            const bool coupled = p.type == "processor";
+            const bool coupled = p.type == "processor" || p.type == "cyclic";
             for (auto f = static_cast<std::size_t>(p.start); f < static_cast<std::size_t>(p.start + p.size); ++f) {
                 if (!coupled) {
                     const Vec3 n = mesh.face_areas()[f] / mesh.face_mag_areas()[f];

@@ -28,9 +28,9 @@ std::unique_ptr<InterpolationScheme<T>> make_interpolation(const FvContext& fv, 
     auto scheme = r.create(name, spec.entry(), fv, flux, spec);
     if (!scheme->handles_coupled()) {
         for (const Patch& p : fv.mesh().patches()) {
-            if (p.type != "processor") continue;
-            spec.entry().fail("interpolation scheme '" + name + "' is not available across processor patches yet (" + p.name + ")",
-                              "linear or upwind in a parallel run (the limited and corrected schemes need the gradient across processors)");
+            if (p.type != "processor" && p.type != "cyclic") continue;
+            spec.entry().fail("interpolation scheme '" + name + "' is not available across " + p.type + " patches yet (" + p.name + ")",
+                              "linear, upwind, linearUpwind or limitedLinear on a mesh with coupled patches");
         }
     }
     return scheme;
