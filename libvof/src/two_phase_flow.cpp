@@ -59,7 +59,7 @@ void set_boundary(VolField<scalar>& vf, F&& value_at_face) {
 }  // namespace
 
 TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
-                           const FvSources& sources, const std::string& time_name, Log& log)
+                           FvSources& sources, const std::string& time_name, Log& log)
     : case_(cs),
       fv_(fv),
       control_(control),

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
         const froude::PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
         const bool steady = pimple.mode() == froude::CouplingMode::simple;
         log.line(pimple.banner());
-        const froude::FvSources sources({cs, fv, log}, froude::core_source_registry());
+        froude::FvSources sources({cs, fv, log}, froude::core_source_registry());
         // Overset (constant/dynamicMeshDict: dynamicOversetFvMesh): the cells' coupling before any equation.
         const auto overset = froude::overset::OversetMesh::from_case(cs, mesh, bcs, t0_name, log);
         if (overset) overset->update(fv, log);

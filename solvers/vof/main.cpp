@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
         if (froude::MeshMotion::from_case(cs, mesh)) {
             cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("a moving mesh, which vof does not solve yet", "flow for a moving mesh; vof on a static mesh (staticFvMesh)");
         }
-        const froude::FvSources sources({cs, fv, log}, source_types);
+        froude::FvSources sources({cs, fv, log}, source_types);
         froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FieldSet field_set{{&flow.p_rgh(), &flow.p(), &flow.alpha()}, {&flow.U()}};

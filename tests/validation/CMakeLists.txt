@@ -12,6 +12,9 @@ set_tests_properties(validation_poiseuille_hex PROPERTIES LABELS "validation" TI
 add_test(NAME validation_poiseuille_cyclic
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-cyclic cyclic)
 set_tests_properties(validation_poiseuille_cyclic PROPERTIES LABELS "validation" TIMEOUT 300)
+add_test(NAME validation_poiseuille_meanVelocityForce
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-mvf meanVelocityForce)
+set_tests_properties(validation_poiseuille_meanVelocityForce PROPERTIES LABELS "validation" TIMEOUT 300)
 add_test(NAME validation_poiseuille_prism
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/poiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/poiseuille-prism prism)
 set_tests_properties(validation_poiseuille_prism PROPERTIES LABELS "validation-full" TIMEOUT 1800)

@@ -36,7 +36,7 @@ scalar read_nu(const Dict& tp) {
 }  // namespace
 
 IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
-                                       const FvSources& sources, const std::string& time_name, Log& log)
+                                       FvSources& sources, const std::string& time_name, Log& log)
     : case_(cs),
       fv_(fv),
       control_(control),
@@ -203,12 +203,14 @@ void IncompressibleFlow::predict_momentum(bool final_outer) {
     // icoFoam (PISO) never relaxes; pimpleFoam and simpleFoam do.
     const bool relaxes = control_.mode() != CouplingMode::piso;
     if (const auto alpha = relaxes ? control_.equation_relaxation("U", final) : std::nullopt) UEqn.relax(*alpha);
+    sources_.constrain(UEqn);
     if (control_.momentum_predictor()) {
         // solve(UEqn == -grad(p)), keeping UEqn itself free of the pressure gradient for A and H.
         const std::vector<Vec3> saved = UEqn.source();
         UEqn.add_source(fvc::grad(fv_, p_, "grad(p)"));
         record(UEqn.solve(controls("U", final), bc_context()), "U");
         UEqn.source() = saved;
+        sources_.correct(U_);  // as pimpleFoam and simpleFoam: after the predictor and after the pressure correction
     }
 }
 
@@ -437,6 +439,8 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
     add_bc_states(d, U_);
     add_bc_states(d, p_);
+    for (NamedArray& a : sources_.state()) d.restart.push_back(std::move(a));
+    sources_.write_state(dir);
     if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) add_old_level(d, U_, phi_);
     if (Uf_) {
         // A moving mesh's face velocity and its level at the step's start (the ddt correction's old fluxes).
@@ -463,6 +467,7 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     }
     restore_bc_states(d, U_);
     restore_bc_states(d, p_);
+    sources_.restore_state(d);
     turbulence_->restore(d.fields);
     restore_old_level(d, U_, phi_, file.string());
     if (Uf_) {

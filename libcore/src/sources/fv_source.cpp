@@ -23,8 +23,11 @@ bool FvSource::applies_to(const std::string& field, scalar t) const {
 
 void FvSource::add(FvMatrix<scalar>&, const VolField<scalar>*) const {}
 void FvSource::add(FvMatrix<Vec3>&, const VolField<scalar>*) const {}
-void FvSource::correct(VolField<scalar>&) const {}
-void FvSource::correct(VolField<Vec3>&) const {}
+void FvSource::constrain(const FvMatrix<Vec3>&) {}
+void FvSource::correct(VolField<scalar>&) {}
+void FvSource::correct(VolField<Vec3>&) {}
+void FvSource::restore_state(const TimeData&) {}
+void FvSource::write_state(const std::filesystem::path&) const {}
 
 const Dict& FvSource::coeffs(const Dict& dict, const std::string& type) {
     const Dict* c = dict.sub_or_null(type + "Coeffs");

@@ -44,11 +44,40 @@ void FvSources::add(FvMatrix<T>& eqn, const VolField<scalar>* rho) const {
     }
 }
 
+void FvSources::constrain(const FvMatrix<Vec3>& eqn) {
+    for (const Item& s : sources_) {
+        if (s.source->applies_to(eqn.psi().name(), time_->value())) s.source->constrain(eqn);
+    }
+}
+
 template <class T>
-void FvSources::correct(VolField<T>& field) const {
+void FvSources::correct(VolField<T>& field) {
     for (const Item& s : sources_) {
         if (s.source->applies_to(field.name(), time_->value())) s.source->correct(field);
     }
+}
+
+std::vector<NamedArray> FvSources::state() const {
+    std::vector<NamedArray> out;
+    for (const Item& s : sources_) {
+        for (NamedArray& a : s.source->state()) out.push_back({"source:" + s.source->name() + ":" + a.name, std::move(a.values)});
+    }
+    return out;
+}
+
+void FvSources::restore_state(const TimeData& data) {
+    for (const Item& s : sources_) {
+        TimeData mine;
+        const std::string prefix = "source:" + s.source->name() + ":";
+        for (const NamedArray& a : data.restart) {
+            if (a.name.rfind(prefix, 0) == 0) mine.restart.push_back({a.name.substr(prefix.size()), a.values});
+        }
+        s.source->restore_state(mine);
+    }
+}
+
+void FvSources::write_state(const std::filesystem::path& time_dir) const {
+    for (const Item& s : sources_) s.source->write_state(time_dir);
 }
 
 void FvSources::check_fields(const std::vector<std::string>& solved) const {
@@ -74,7 +103,7 @@ SourceRegistry core_source_registry() {
 
 template void FvSources::add(FvMatrix<scalar>&, const VolField<scalar>*) const;
 template void FvSources::add(FvMatrix<Vec3>&, const VolField<scalar>*) const;
-template void FvSources::correct(VolField<scalar>&) const;
-template void FvSources::correct(VolField<Vec3>&) const;
+template void FvSources::correct(VolField<scalar>&);
+template void FvSources::correct(VolField<Vec3>&);
 
 }  // namespace froude

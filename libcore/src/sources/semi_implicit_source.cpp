@@ -79,17 +79,4 @@ std::vector<std::string> SemiImplicitSource::summary() const {
     return {"    " + cells_.description()};
 }
 
-void register_sources(SourceRegistry& r) {
-    for (const char* type : {"semiImplicitSource", "scalarSemiImplicitSource", "vectorSemiImplicitSource"}) {
-        r.add(type,
-              [type](const SourceContext& ctx, const std::string& name, const Dict& d) -> std::unique_ptr<FvSource> {
-                  return std::make_unique<SemiImplicitSource>(ctx, name, d, type);
-              },
-              ParamSchema(type, "explicit and implicit source Su + Sp psi per field in the selected cells")
-                  .required("selectionMode", ParamKind::word, "all or cellZone")
-                  .required("volumeMode", ParamKind::word, "absolute (totals over the selection) or specific (per unit volume)")
-                  .required("injectionRateSuSp", ParamKind::dict, "per field (Su Sp)"));
-    }
-}
-
 }  // namespace froude

@@ -12,6 +12,7 @@ std::string to_string(ParamKind k) {
         case ParamKind::switch_value: return "switch";
         case ParamKind::vector3: return "vector";
         case ParamKind::vector_list: return "list of vectors";
+        case ParamKind::word_list: return "list of words";
         case ParamKind::field: return "field";
         case ParamKind::function1: return "function of time";
         case ParamKind::dict: return "dictionary";
@@ -54,6 +55,10 @@ void check_kind(const Entry& e, ParamKind kind) {
         case ParamKind::vector_list:
             cur.expect_punct('(');
             while (!cur.accept_punct(')')) cur.read_value<Vec3>();
+            break;
+        case ParamKind::word_list:
+            cur.expect_punct('(');
+            while (!cur.accept_punct(')')) cur.read_word();
             break;
         case ParamKind::field: {
             const std::string w = cur.peek().is_word() ? cur.peek().text : std::string();

@@ -93,7 +93,7 @@ void RelaxationZone::add(FvMatrix<Vec3>& eqn, const VolField<scalar>* rho) const
     add_relaxation<Vec3>(eqn, cells, c, U_target_);
 }
 
-void RelaxationZone::correct(VolField<scalar>& alpha) const {
+void RelaxationZone::correct(VolField<scalar>& alpha) {
     update_target();
     const auto cells = zone_.cells();
     const std::span<scalar> a = alpha.cells();

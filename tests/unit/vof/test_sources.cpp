@@ -121,7 +121,7 @@ TEST(SpongeLayer, ZoneOutsideTheMeshIsAnError) {
 TEST(RelaxationZone, CalmTargetBlendsAlphaWithTheExponentialWeight) {
     // Still water 0.37 m deep: the row of cells 0.35-0.40 is 40 % wet.
     TankCase c("calm { type relaxationZone; origin (1 0 0); direction (1 0 0); length 1; waterDepth 0.37; seaLevel 0.37; }", 0);
-    const FvSources sources = c.sources();
+    FvSources sources = c.sources();
     sources.correct(c.alpha);
     const auto a = c.alpha.cells();
     for (label i = 0; i < c.mesh.n_cells(); ++i) {

@@ -191,7 +191,7 @@ Solution run(const fs::path& dir) {
     const PimpleControl pimple(cs.dict("system/fvSolution"), mesh);
     std::ostringstream quiet;
     Log log(quiet, false);
-    const FvSources no_sources;
+    FvSources no_sources;
     IncompressibleFlow flow(cs, fv, pimple, bcs, no_sources, "0", log);
     const std::size_t walls = static_cast<std::size_t>(mesh.find_patch("walls"));
     const Patch& wp = mesh.patches()[walls];

@@ -32,7 +32,7 @@ class TwoPhaseFlow {
 public:
     /// `sources` (constant/fvOptions) enter the momentum equation with the mixture density and adjust
     /// alpha after its solve and U after the pressure correction.
-    TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs, const FvSources& sources,
+    TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs, FvSources& sources,
                  const std::string& time_name, Log& log);
 
     /// Keeps the old-time levels (U, phi, alpha, rho); call at the start of every time step.
@@ -85,7 +85,7 @@ private:
     const FvContext& fv_;
     const PimpleControl& control_;
     Log& log_;
-    const FvSources& sources_;
+    FvSources& sources_;
     TwoPhaseMixture mixture_;
     VolField<Vec3> U_;
     VolField<scalar> p_rgh_;

@@ -38,7 +38,7 @@ public:
     /// `sources` (constant/fvOptions) enter the momentum equation in kinematic units and adjust U after
     /// each pressure correction.
     IncompressibleFlow(Case& cs, const FvContext& fv, const PimpleControl& control, const BcRegistries& bcs,
-                       const FvSources& sources, const std::string& time_name, Log& log);
+                       FvSources& sources, const std::string& time_name, Log& log);
 
     /// Keeps the old-time levels the ddt scheme needs; call at the start of every time step.
     void start_step();
@@ -96,7 +96,7 @@ private:
     const FvContext& fv_;
     const PimpleControl& control_;
     Log& log_;
-    const FvSources& sources_;
+    FvSources& sources_;
     VolField<Vec3> U_;
     VolField<scalar> p_;
     SurfaceField<scalar> phi_;

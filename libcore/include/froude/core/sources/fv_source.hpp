@@ -2,20 +2,25 @@
 // A source term in the equations a solver builds (OpenFOAM's fvOption / fvModel): a momentum sink of a
 // sponge layer, a body force of a propeller disk, a relaxation towards a target solution. Each source
 // acts on some fields (by name) and some cells (its CellSelection); a solver asks every source for its
-// contribution to an equation before solving it (add) and lets it adjust the field after the solve
+// contribution to an equation before solving it (add), shows it the relaxed equation just before the
+// solve (constrain, OpenFOAM's fvOptions.constrain) and lets it adjust the field after the solve
 // (correct, OpenFOAM's fvOptions.correct). A source that does not touch a field inherits the no-op.
+// A source with a state of its own (meanVelocityForce's pressure gradient) writes it with the
+// solution (state, restored by restore_state) so that a restart continues exactly.
 // The two-phase solver passes the mixture density: a source defined per unit mass (a sponge's
 // rho a (U_ref - U)) multiplies by it; a source given in the equation's own units (semiImplicitSource)
 // ignores it, as in OpenFOAM, where interFoam's fvOptions(rho, U) and pimpleFoam's fvOptions(U) differ
 // only for such sources.
 // Sources are selected by name from a registry (register_sources for libcore's, libvof adds its own);
 // fv_sources.hpp reads the case's list of them.
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "froude/core/fvm/fv_matrix.hpp"
 #include "froude/core/io/case.hpp"
+#include "froude/core/output/field_data.hpp"
 #include "froude/core/output/log.hpp"
 #include "froude/core/sources/cell_selection.hpp"
 #include "froude/core/util/registry.hpp"
@@ -49,9 +54,17 @@ public:
     /// passes (nullptr in a kinematic equation).
     virtual void add(FvMatrix<scalar>& eqn, const VolField<scalar>* rho) const;
     virtual void add(FvMatrix<Vec3>& eqn, const VolField<scalar>* rho) const;
+    /// Sees the momentum equation after its relaxation, before its solve.
+    virtual void constrain(const FvMatrix<Vec3>& eqn);
     /// Adjusts the field after its equation is solved.
-    virtual void correct(VolField<scalar>& field) const;
-    virtual void correct(VolField<Vec3>& field) const;
+    virtual void correct(VolField<scalar>& field);
+    virtual void correct(VolField<Vec3>& field);
+    /// The source's own state at a write time (none by default), as named arrays for the restart file.
+    virtual std::vector<NamedArray> state() const { return {}; }
+    /// Restores the state from a restart file's arrays (which hold what state() wrote).
+    virtual void restore_state(const TimeData& data);
+    /// Files of the state for people and OpenFOAM (e.g. <time>/uniform/<name>Properties), at a write time.
+    virtual void write_state(const std::filesystem::path& time_dir) const;
     /// Lines for the log when the run starts (the selected cells and volume at least).
     virtual std::vector<std::string> summary() const = 0;
 
@@ -75,7 +88,7 @@ private:
 /// Factory arguments: the build context, the entry's name and its dictionary.
 using SourceRegistry = Registry<FvSource, const SourceContext&, const std::string&, const Dict&>;
 
-/// Registers libcore's sources: semiImplicitSource.
+/// Registers libcore's sources: semiImplicitSource (and its typed names), meanVelocityForce.
 void register_sources(SourceRegistry& r);
 
 }  // namespace froude

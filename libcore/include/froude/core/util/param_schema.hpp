@@ -18,6 +18,7 @@ enum class ParamKind {
     switch_value,  ///< true/false, on/off, yes/no
     vector3,       ///< (x y z)
     vector_list,   ///< ((x y z) (x y z) ...)
+    word_list,     ///< (a b c)
     field,         ///< `uniform v` or `nonuniform List<T> N(...)`
     function1,     ///< a function of time (constant, table, sine, ramps, scale)
     dict,          ///< a sub-dictionary

@@ -33,7 +33,7 @@ public:
     RelaxationZone(const SourceContext& ctx, const std::string& name, const Dict& dict);
     std::string type() const override { return "relaxationZone"; }
     void add(FvMatrix<Vec3>& eqn, const VolField<scalar>* rho) const override;
-    void correct(VolField<scalar>& alpha) const override;
+    void correct(VolField<scalar>& alpha) override;
     std::vector<std::string> summary() const override;
 
 private:
