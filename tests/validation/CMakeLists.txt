@@ -54,6 +54,11 @@ add_test(NAME validation_overset_poiseuille
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetPoiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-poiseuille leastSquares 5e-3)
 set_tests_properties(validation_overset_poiseuille PROPERTIES LABELS "validation" TIMEOUT 300)
 
+# The fully developed turbulent channel (tutorials/channel395): log law, Dean's friction and simpleFoam.
+add_test(NAME validation_turbulent_channel
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/turbulentChannel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/turbulent-channel)
+set_tests_properties(validation_turbulent_channel PROPERTIES LABELS "validation" TIMEOUT 300)
+
 # The channel against OpenFOAM's simpleFoam, on hexahedra and on non-orthogonal prisms.
 add_test(NAME validation_channel_simpleFoam
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/channel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/channel)
