@@ -438,6 +438,7 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     add_bc_states(d, U_);
     add_bc_states(d, p_rgh_);
     add_bc_states(d, alpha1_);
+    add_solver_states(d, fv_.solver_states());
     // The interface as the last correction left it: recomputing it from the restored alpha
     // would move the contact-angle walls once more.
     d.restart.push_back({"interface:nHatf", flatten(interface_.nHatf())});
@@ -462,6 +463,7 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
     alpha_eqn_.set_continuing(true);
     for (VolField<scalar>* f : {&p_rgh_, &alpha1_}) restore_bc_states(*restart, *f);
     restore_bc_states(*restart, U_);
+    fv_.restore_solver_states(solver_states(*restart));
     // What the constructor derived from the fields, again from the restored ones; the interface
     // as it was (older restart files without it: recomputed).
     const NamedArray* nHatf = restart->find_restart("interface:nHatf");

@@ -440,6 +440,7 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     add_bc_states(d, U_);
     add_bc_states(d, p_);
     for (NamedArray& a : sources_.state()) d.restart.push_back(std::move(a));
+    add_solver_states(d, fv_.solver_states());
     sources_.write_state(dir);
     if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) add_old_level(d, U_, phi_);
     if (Uf_) {
@@ -468,6 +469,7 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     restore_bc_states(d, U_);
     restore_bc_states(d, p_);
     sources_.restore_state(d);
+    fv_.restore_solver_states(solver_states(d));
     turbulence_->restore(d.fields);
     restore_old_level(d, U_, phi_, file.string());
     if (Uf_) {

@@ -98,15 +98,26 @@ BoomerAmg::~BoomerAmg() = default;
 void BoomerAmg::update(const CsrMatrix& A) {
     ++stats_.updates;
     const auto v = A.values();
-    if (!h_ || pattern_ != A.shared_pattern()) {
+    const bool fresh = !h_ || pattern_ != A.shared_pattern();
+    if (fresh) {
         h_.reset();
         h_ = std::make_unique<Hypre>(A.pattern());
         pattern_ = A.shared_pattern();
-        h_->set_values(v, true);
-        setup(v);
-        return;
     }
-    h_->set_values(v, false);
+    if (restored_values_.size() == v.size()) {
+        // A restart: the hierarchy the uninterrupted run would hold, then this matrix on the finest level.
+        h_->set_values(restored_values_, fresh);
+        setup(restored_values_);
+        restored_values_.clear();
+        h_->set_values(v, false);
+    } else {
+        restored_values_.clear();
+        h_->set_values(v, fresh);
+        if (fresh) {
+            setup(v);
+            return;
+        }
+    }
     // Rebuild when any coefficient has moved by more than the tolerance relative to itself: a
     // global measure misses the faces where a two-phase pressure matrix changes by the density
     // ratio as the interface passes (a few per cent of the sum, yet a stale hierarchy there took

@@ -40,6 +40,11 @@ public:
 
     /// Takes A's current coefficients, rebuilding the hierarchy if the rule above says so.
     void update(const CsrMatrix& A);
+    /// The coefficients the current hierarchy was built from (empty before the first update).
+    const std::vector<scalar>& setup_values() const { return setup_values_; }
+    /// A restart's setup_values(): the first update builds the hierarchy from them (when they fit
+    /// its matrix) and then applies the rebuild rule to the matrix as usual.
+    void restore_setup_values(std::vector<scalar> values) { restored_values_ = std::move(values); }
     void precondition(std::span<const scalar> r, std::span<scalar> w) const override;
     const SetupStats& stats() const { return stats_; }
 
@@ -49,7 +54,7 @@ private:
     BoomerAmgSettings settings_;
     std::unique_ptr<Hypre> h_;
     std::shared_ptr<const CsrPattern> pattern_;
-    std::vector<scalar> setup_values_;
+    std::vector<scalar> setup_values_, restored_values_;
     SetupStats stats_;
 };
 

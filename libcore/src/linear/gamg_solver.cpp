@@ -22,7 +22,10 @@ public:
     SolveReport solve(const CsrMatrix& A, std::span<scalar> x, std::span<const scalar> b) override {
         const bool symmetric = A.is_symmetric();
         const krylov::PreconditionerSource amg = [&]() -> const Preconditioner& {
-            if (!amg_) amg_ = std::make_unique<BoomerAmg>(settings_);
+            if (!amg_) {
+                amg_ = std::make_unique<BoomerAmg>(settings_);
+                if (!restored_.empty()) amg_->restore_setup_values(std::move(restored_));
+            }
             amg_->update(A);
             return *amg_;
         };
@@ -34,8 +37,14 @@ public:
         return rep;
     }
     SetupStats setup_stats() const override { return amg_ ? amg_->stats() : SetupStats{}; }
+    std::vector<scalar> kept_state() const override { return amg_ ? amg_->setup_values() : std::vector<scalar>{}; }
+    void restore_kept_state(std::vector<scalar> state) override {
+        if (amg_) amg_->restore_setup_values(std::move(state));
+        else restored_ = std::move(state);
+    }
 
 private:
+    std::vector<scalar> restored_;  ///< a restart's hierarchy coefficients, until the AMG exists
     BoomerAmgSettings settings_;
     std::unique_ptr<BoomerAmg> amg_;
     bool noted_ = false;

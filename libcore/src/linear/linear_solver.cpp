@@ -28,7 +28,10 @@ public:
     krylov::PreconditionerSource source(const SolverControls& c, const CsrMatrix& A) {
         return [this, &c, &A]() -> const Preconditioner& {
             if (c.preconditioner == "GAMG") {
-                if (!amg_) amg_ = std::make_unique<BoomerAmg>(settings_);
+                if (!amg_) {
+                    amg_ = std::make_unique<BoomerAmg>(settings_);
+                    if (!restored_.empty()) amg_->restore_setup_values(std::move(restored_));
+                }
                 amg_->update(A);
                 return *amg_;
             }
@@ -40,8 +43,14 @@ public:
     /// Frees a per-matrix preconditioner after its solve (the AMG hierarchy stays).
     void release() { built_.reset(); }
     SetupStats stats() const { return amg_ ? amg_->stats() : SetupStats{}; }
+    std::vector<scalar> kept_state() const { return amg_ ? amg_->setup_values() : std::vector<scalar>{}; }
+    void restore_kept_state(std::vector<scalar> state) {
+        if (amg_) amg_->restore_setup_values(std::move(state));
+        else restored_ = std::move(state);
+    }
 
 private:
+    std::vector<scalar> restored_;  ///< a restart's hierarchy coefficients, until the AMG exists
     BoomerAmgSettings settings_;
     std::unique_ptr<BoomerAmg> amg_;
     std::unique_ptr<Preconditioner> built_;
@@ -62,6 +71,8 @@ public:
         return rep;
     }
     SetupStats setup_stats() const override { return M_.stats(); }
+    std::vector<scalar> kept_state() const override { return M_.kept_state(); }
+    void restore_kept_state(std::vector<scalar> state) override { M_.restore_kept_state(std::move(state)); }
 
 private:
     PreconditionerHolder M_;

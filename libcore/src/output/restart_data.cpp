@@ -1,8 +1,30 @@
 #include "froude/core/output/restart_data.hpp"
 
+#include <algorithm>
+
 #include "froude/core/output/xdmf_writer.hpp"
 
 namespace froude {
+
+// The restart file lists its arrays' names separated by spaces, so a solver key's spaces are stored as commas.
+void add_solver_states(TimeData& d, std::vector<std::pair<std::string, std::vector<scalar>>> states) {
+    for (auto& [key, values] : states) {
+        std::string name = "solver:" + key;
+        std::replace(name.begin(), name.end(), ' ', ',');
+        d.restart.push_back({std::move(name), std::move(values)});
+    }
+}
+
+std::vector<std::pair<std::string, std::vector<scalar>>> solver_states(const TimeData& d) {
+    std::vector<std::pair<std::string, std::vector<scalar>>> out;
+    for (const NamedArray& a : d.restart) {
+        if (a.name.rfind("solver:", 0) != 0) continue;
+        std::string key = a.name.substr(7);
+        std::replace(key.begin(), key.end(), ',', ' ');
+        out.emplace_back(std::move(key), a.values);
+    }
+    return out;
+}
 
 void add_restart_state(TimeData& d, const Time& time, scalar cumulative_cont_err, std::span<const scalar> phi) {
     d.restart.push_back({"time", time.state()});

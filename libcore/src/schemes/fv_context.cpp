@@ -165,6 +165,9 @@ const DdtScheme& FvContext::ddt_scheme(const std::string& key) const {
 void FvContext::set_cell_coupling(std::shared_ptr<const CellCoupling> coupling) {
     coupling_ = std::move(coupling);
     pattern_ = std::make_shared<CsrPattern>(mesh_, coupling_.get());
+    // A new pattern makes every kept set-up start afresh, in a continued run as in an uninterrupted one.
+    pending_solver_states_.clear();
+    for (auto& [key, solver] : solver_cache_) solver->restore_kept_state({});
 }
 
 LinearSolver& FvContext::linear_solver(const std::string& psi, const SolverControls& controls) const {
@@ -172,10 +175,32 @@ LinearSolver& FvContext::linear_solver(const std::string& psi, const SolverContr
     auto it = solver_cache_.find(key);
     if (it == solver_cache_.end()) {
         it = solver_cache_.emplace(key, make_linear_solver(linear_solvers_, controls)).first;
+        if (auto pending = pending_solver_states_.find(key); pending != pending_solver_states_.end()) {
+            it->second->restore_kept_state(std::move(pending->second));
+            pending_solver_states_.erase(pending);
+        }
     } else {
         it->second->set_controls(controls);
     }
     return *it->second;
+}
+
+std::vector<std::pair<std::string, std::vector<scalar>>> FvContext::solver_states() const {
+    std::vector<std::pair<std::string, std::vector<scalar>>> out;
+    for (const auto& [key, solver] : solver_cache_) {
+        if (std::vector<scalar> s = solver->kept_state(); !s.empty()) out.emplace_back(key, std::move(s));
+    }
+    return out;
+}
+
+void FvContext::restore_solver_states(std::vector<std::pair<std::string, std::vector<scalar>>> states) const {
+    for (auto& [key, values] : states) {
+        if (auto it = solver_cache_.find(key); it != solver_cache_.end()) {
+            it->second->restore_kept_state(std::move(values));
+        } else {
+            pending_solver_states_[key] = std::move(values);
+        }
+    }
 }
 
 std::vector<std::string> FvContext::solver_setup_summary() const {

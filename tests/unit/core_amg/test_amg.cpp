@@ -75,3 +75,33 @@ TEST(Gamg, KeepsItsHierarchyWhileTheMatrixChangesLittle) {
     EXPECT_EQ(solver->setup_stats().setups, 2);
 }
 
+
+TEST(Gamg, ARestoredHierarchySolvesAsTheKeptOne) {
+    // A continued run hands a new solver the coefficients the old one's hierarchy came from: its
+    // solves then equal the uninterrupted solver's to the last bit (the restart of a GAMG run).
+    const PolyMesh m = box(32, 16);
+    Problem p = assemble(m, 0.0);
+    LinearSolverRegistry reg("linear solver");
+    register_linear_solvers(reg);
+    for (const std::string entry : {"T { solver GAMG; tolerance 1e-10; }", "T { solver PCG; preconditioner GAMG; tolerance 1e-10; }"}) {
+        Problem q = p;
+        const auto kept = make_linear_solver(reg, controls(entry));
+        std::vector<scalar> x(static_cast<std::size_t>(m.n_cells()), 0.0);
+        kept->solve(q.A, x, q.b);
+        for (auto& v : q.A.values()) v *= 1.2;  // kept under the default rule (a coefficient doubled or halved)
+        const std::vector<scalar> state = kept->kept_state();
+        ASSERT_EQ(state.size(), q.A.values().size()) << entry;
+        std::vector<scalar> x_kept(x.size(), 0.0), x_restored(x.size(), 0.0), x_fresh(x.size(), 0.0);
+        const auto r_kept = kept->solve(q.A, x_kept, q.b);
+        EXPECT_EQ(kept->setup_stats().setups, 1) << entry;
+        const auto restored = make_linear_solver(reg, controls(entry));
+        restored->restore_kept_state(state);
+        const auto r_restored = restored->solve(q.A, x_restored, q.b);
+        EXPECT_EQ(r_restored.iterations, r_kept.iterations) << entry;
+        EXPECT_EQ(x_restored, x_kept) << entry;
+        // Without the state, a new solver builds from the new matrix: another (here different) answer.
+        const auto fresh = make_linear_solver(reg, controls(entry));
+        fresh->solve(q.A, x_fresh, q.b);
+        EXPECT_NE(x_fresh, x_kept) << entry;
+    }
+}

@@ -44,6 +44,11 @@ public:
     void set_controls(SolverControls c) { controls_ = std::move(c); }
     /// The set-up work kept between solves; zeros for solvers that keep none.
     virtual SetupStats setup_stats() const { return {}; }
+    /// What the kept set-up was built from (a GAMG's matrix coefficients at its last hierarchy), for
+    /// the restart file; empty for solvers that keep nothing. A restart hands it back before the first
+    /// solve, so that the continued run rebuilds at the same solves as an uninterrupted one.
+    virtual std::vector<scalar> kept_state() const { return {}; }
+    virtual void restore_kept_state(std::vector<scalar> /*state*/) {}
 
 protected:
     SolverControls controls_;

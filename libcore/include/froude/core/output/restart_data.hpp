@@ -21,6 +21,11 @@ void assign_values(VolField<T>& f, std::span<const T> cells, const std::function
     FROUDE_REQUIRE(cells.size() == f.cells().size(), f.name() + ": restart data of another mesh");
     std::copy(cells.begin(), cells.end(), f.cells().begin());
     for (std::size_t p = 0; p < f.n_patches(); ++p) f.boundary(p).restore_values(patch(p));
+    // Coupled patches also hold the cells across (processor, cyclic): from the restored cells, not
+    // the ones the field was read with (collective, as every evaluation of a coupled patch).
+    for (std::size_t p = 0; p < f.n_patches(); ++p) {
+        if (f.boundary(p).coupled()) f.boundary(p).evaluate(f.cells(), {});
+    }
 }
 
 /// The values of stored field data (to_field_data) into f.
@@ -59,6 +64,10 @@ bool restore_old_level(const TimeData& d, VolField<Vec3>& U, SurfaceField<scalar
 /// Adds the arrays every solver's restart carries: the time's state ("time"), the cumulative
 /// continuity error ("state") and the face flux ("phi").
 void add_restart_state(TimeData& d, const Time& time, scalar cumulative_cont_err, std::span<const scalar> phi);
+
+/// The linear solvers' kept set-ups (FvContext::solver_states) as "solver:<key>", and back.
+void add_solver_states(TimeData& d, std::vector<std::pair<std::string, std::vector<scalar>>> states);
+std::vector<std::pair<std::string, std::vector<scalar>>> solver_states(const TimeData& d);
 
 /// froude/<time_name>.h5 below `time_root`, when it holds the arrays add_restart_state wrote: the
 /// time, the cumulative continuity error and phi restored from it, its fields returned for the

@@ -57,6 +57,10 @@ public:
     /// (p and pFinal share theirs when they name the same solver, preconditioner and smoother; the
     /// tolerances are updated, the set-up keys are the first entry's).
     LinearSolver& linear_solver(const std::string& psi, const SolverControls& controls) const;
+    /// The linear solvers' kept set-ups (LinearSolver::kept_state), by solver key, for the restart
+    /// file; and back from it: each is handed to its solver now or when the solver is first built.
+    std::vector<std::pair<std::string, std::vector<scalar>>> solver_states() const;
+    void restore_solver_states(std::vector<std::pair<std::string, std::vector<scalar>>> states) const;
     /// One line per solver that kept set-up work: "GAMG for p: 3 AMG hierarchies for 400 matrices, set-up 0.42 s".
     std::vector<std::string> solver_setup_summary() const;
 
@@ -116,6 +120,7 @@ private:
     mutable std::unique_ptr<GradScheme<Vec3>> least_squares_vector_;
     mutable std::map<std::string, std::unique_ptr<DdtScheme>> ddt_cache_;
     mutable std::map<std::string, std::unique_ptr<LinearSolver>> solver_cache_;
+    mutable std::map<std::string, std::vector<scalar>> pending_solver_states_;  ///< restored, solver not built yet
 };
 
 }  // namespace froude
