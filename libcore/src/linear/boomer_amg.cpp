@@ -105,15 +105,14 @@ void BoomerAmg::update(const CsrMatrix& A) {
         pattern_ = A.shared_pattern();
     }
     if (restored_values_.size() == v.size()) {
-        // A restart: the hierarchy the uninterrupted run would hold, then this matrix on the finest level.
+        // A restart: the hierarchy the uninterrupted run would hold.
         h_->set_values(restored_values_, fresh);
         setup(restored_values_);
         restored_values_.clear();
-        h_->set_values(v, false);
     } else {
         restored_values_.clear();
-        h_->set_values(v, fresh);
         if (fresh) {
+            h_->set_values(v, true);
             setup(v);
             return;
         }
@@ -126,7 +125,10 @@ void BoomerAmg::update(const CsrMatrix& A) {
     for (std::size_t i = 0; i < v.size() && !changed; ++i) {
         changed = std::abs(v[i] - setup_values_[i]) > settings_.rebuild_tolerance * std::abs(setup_values_[i]);
     }
-    if (changed) setup(v);
+    if (changed) {
+        h_->set_values(v, false);
+        setup(v);
+    }
 }
 
 void BoomerAmg::setup(std::span<const scalar> values) {

@@ -4,17 +4,19 @@
 //
 // The hierarchy is the expensive part (coarsening, interpolation, Galerkin products) and is kept
 // between solves while the matrix changes little, as OpenFOAM's GAMG keeps its agglomeration
-// (cacheAgglomeration): each update copies the new coefficients into the finest level, which the
-// V-cycle's smoother uses, and rebuilds the coarse levels only when
+// (cacheAgglomeration): it is rebuilt only when
 //     |a - a_setup| > rebuildTolerance |a_setup|     for some coefficient,
-// or the pattern changed. CG stays correct with a stale hierarchy (the preconditioner is still
-// symmetric positive definite, only less sharp), but a local change matters: a two-phase pressure
-// matrix changes by the density ratio on the faces the interface crosses, a few per cent of the
-// sum, and a hierarchy kept over that cost six times the CG iterations. The default tolerance, 1
-// (a coefficient doubled or halved), catches those (a factor 1000) and lets a turbulent SIMPLE
-// run keep its hierarchy while nut drifts by tens of per cent near the walls: on pitzDaily with
-// kOmegaSST 125 hierarchies for 382 solves instead of 381 with 0.05, 3 % more CG iterations,
-// 35 % less run time; the refined damBreak (GAMG) is unchanged (1430 hierarchies for 1439 steps).
+// or the pattern changed. Between rebuilds the whole hierarchy, its finest level included, stays
+// that of a_setup: a preconditioner for the new matrix built from a nearby one, symmetric positive
+// definite, so CG converges, only in more iterations as the matrices drift apart. (Updating the
+// finest level alone, as Froude first did, left the l1-Gauss-Seidel smoother with the set-up's row
+// norms against the new coefficients: on pitzDaily with kOmegaSST a tolerance of 4 then took 12 117
+// CG iterations in 382 solves, against 1196 now.) The default tolerance, 1 (a coefficient doubled
+// or halved), catches a two-phase pressure matrix whose faces the interface crosses (the density
+// ratio, a factor 1000) and lets a turbulent SIMPLE run keep its hierarchy while nut drifts near
+// the walls (pitzDaily kOmegaSST: 125 hierarchies for 381 solves, 5.6 s). Steady RANS runs gain from
+// more (4: 38 hierarchies, 1196 CG iterations, 5.0 s; kEpsilon unchanged); OpenFOAM's stokesI wave
+// tutorial moved by 2 % of the wave height with 4 (its p_rghFinal is GAMG), so the default stays 1.
 #include <memory>
 #include <vector>
 

@@ -217,7 +217,7 @@ TEST(BoundaryConditions, UnknownTypeListsRegisteredOnes) {
                            mesh, "p");
     });
     EXPECT_NE(m.find("0/p:4:16: unknown boundary condition 'fixedValeu'"), std::string::npos) << m;
-    EXPECT_NE(m.find("valid choices: calculated, empty, fixedFluxPressure, fixedGradient, fixedValue,"), std::string::npos) << m;
+    EXPECT_NE(m.find("valid choices: calculated, cyclic, empty, fixedFluxPressure, fixedGradient, fixedValue,"), std::string::npos) << m;
     EXPECT_NE(m.find("did you mean 'fixedValue'?"), std::string::npos) << m;
 }
 
