@@ -34,6 +34,14 @@ void RigidBodyMotion::initialise(State s) {
     state_ = old_ = std::move(s);
 }
 
+void RigidBodyMotion::resume(State s, std::vector<Wrench> fluid) {
+    if (static_cast<int>(fluid.size()) != tree_.n_bodies()) throw ModelError("rigidBodyMotion", "fluidWrenches", "one wrench per body");
+    used_.body = std::move(fluid);
+    fresh_ = used_;
+    used_old_ = used_;
+    state_ = old_ = std::move(s);
+}
+
 void RigidBodyMotion::advance() {
     state_ = old_;
     const double h = dt_ / controls_.n_sub_steps;

@@ -1,1 +1,1 @@
-froude_add_tool(flow SOURCES main.cpp LIBS froude::core froude::overset)
+froude_add_tool(flow SOURCES main.cpp LIBS froude::core froude::overset froude::ship)

@@ -17,6 +17,7 @@
 #include "froude/core/output/wall_function_objects.hpp"
 #include "froude/core/turbulence/wall_functions.hpp"
 #include "froude/overset/overset_mesh.hpp"
+#include "froude/ship/body_mesh_motion.hpp"
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
@@ -36,8 +37,16 @@ int main(int argc, char** argv) {
         froude::PolyMesh mesh = froude::read_poly_mesh(cs.time_root() / "constant" / "polyMesh");
         froude::Time time(control, t0);
         froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time, comm);
-        // A moving mesh (constant/dynamicMeshDict): its points at the start time, from constant/polyMesh.
-        const auto motion = froude::MeshMotion::from_case(cs, mesh);
+        // A moving mesh (constant/dynamicMeshDict): its points at the start time, from constant/polyMesh;
+        // prescribed (solid-body motion functions) or following rigid bodies (rigidBodyMotion).
+        std::unique_ptr<froude::ship::BodyMeshMotion> bodies;
+        std::unique_ptr<froude::MeshMotion> prescribed;
+        if (froude::ship::BodyMeshMotion::requested(cs)) {
+            bodies = std::make_unique<froude::ship::BodyMeshMotion>(cs, mesh, t0_name, t0, log);
+        } else {
+            prescribed = froude::MeshMotion::from_case(cs, mesh);
+        }
+        const froude::MeshMotion* motion = bodies ? &bodies->mesh_motion() : prescribed.get();
         auto move_mesh = [&] {
             motion->move(mesh, time.value());
             fv.set_mesh_motion(motion->face_motion(mesh, time.value()));
@@ -45,6 +54,8 @@ int main(int argc, char** argv) {
         if (motion) {
             if (comm.parallel()) cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("a moving mesh runs on one process only (for now)", "a serial run");
             for (const auto& line : motion->summary()) log.line(line);
+            if (bodies)
+                for (const auto& line : bodies->summary()) log.line(line);
             move_mesh();
         }
         froude::BcRegistries bcs;
@@ -101,7 +112,9 @@ int main(int argc, char** argv) {
             log.line("Time = " + time.name() + "\n");
             flow.start_step();
             if (motion) {
-                // The mesh moves once per step, before the outer correctors (moveMeshOuterCorrectors no).
+                // The mesh moves once per step, before the outer correctors (moveMeshOuterCorrectors no);
+                // bodies first take the forces of the last step to the step's end.
+                if (bodies) bodies->step(time.delta_t(), flow.turbulence(), flow.p());
                 move_mesh();
                 const std::shared_ptr<const froude::CellCoupling> previous = overset ? overset->shared_coupling() : nullptr;
                 if (overset) overset->update(fv, log);
@@ -127,6 +140,7 @@ int main(int argc, char** argv) {
             functions.execute(time, log);
             if (time.is_write_time()) {
                 flow.write(time, control.write_precision, control.write_binary);
+                if (bodies) bodies->write(cs.time_root() / time.name(), time.name());
                 functions.write_fields(cs.time_root() / time.name(), time.name(), control.write_precision, control.write_binary);
             }
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -54,6 +54,12 @@ add_test(NAME validation_overset_poiseuille
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetPoiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-poiseuille leastSquares 5e-3)
 set_tests_properties(validation_overset_poiseuille PROPERTIES LABELS "validation" TIMEOUT 300)
 
+# A body moved by the flow: tutorials/springCylinder (lib6dof's rigidBodyMotion on an overset grid), the
+# added mass against Stokes's oscillating cylinder.
+add_test(NAME validation_spring_cylinder
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/springCylinder/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/spring-cylinder)
+set_tests_properties(validation_spring_cylinder PROPERTIES LABELS "validation" TIMEOUT 900)
+
 # The fully developed turbulent channel (tutorials/channel395): log law, Dean's friction and simpleFoam.
 add_test(NAME validation_turbulent_channel
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/turbulentChannel/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/turbulent-channel)

@@ -21,46 +21,15 @@ std::vector<label> zone_cells(const PolyMesh& mesh, const std::string& name, con
 }
 
 MeshMotion::MovingZone make_zone(const PolyMesh& mesh, std::string name, std::vector<label> cells, const Dict& motion_dict) {
-    MeshMotion::MovingZone z;
-    z.name = std::move(name);
-    z.function = motion_dict.get<std::string>("solidBodyMotionFunction");
-    z.motion = make_solid_body_motion(motion_dict);
-    z.cells = std::move(cells);
-    std::sort(z.cells.begin(), z.cells.end());
-    const auto cf_off = mesh.cell_face_offsets();
-    const auto cf = mesh.cell_face_labels();
-    for (const label c : z.cells) {
-        for (label i = cf_off[static_cast<std::size_t>(c)]; i < cf_off[static_cast<std::size_t>(c) + 1]; ++i) {
-            z.faces.push_back(cf[static_cast<std::size_t>(i)]);
-        }
-    }
-    std::sort(z.faces.begin(), z.faces.end());
-    z.faces.erase(std::unique(z.faces.begin(), z.faces.end()), z.faces.end());
-    for (const label f : z.faces)
-        for (const label p : mesh.face(f)) z.points.push_back(p);
-    std::sort(z.points.begin(), z.points.end());
-    z.points.erase(std::unique(z.points.begin(), z.points.end()), z.points.end());
-    return z;
+    return MeshMotion::rigid_zone(mesh, std::move(name), std::move(cells), motion_dict.get<std::string>("solidBodyMotionFunction"),
+                                  make_solid_body_motion(motion_dict));
 }
 
 /// A rigid zone must not share points with cells outside it (they would be dragged along and deform).
 void check_separate(const PolyMesh& mesh, const MeshMotion::MovingZone& z, const Entry& where) {
-    if (static_cast<label>(z.cells.size()) == mesh.n_cells()) return;
-    std::vector<char> in_zone(static_cast<std::size_t>(mesh.n_cells()), 0), moving(static_cast<std::size_t>(mesh.n_points()), 0);
-    for (const label c : z.cells) in_zone[static_cast<std::size_t>(c)] = 1;
-    for (const label p : z.points) moving[static_cast<std::size_t>(p)] = 1;
-    const auto own = mesh.owner();
-    const auto nei = mesh.neighbour();
-    for (label f = 0; f < mesh.n_faces(); ++f) {
-        const bool own_in = in_zone[static_cast<std::size_t>(own[static_cast<std::size_t>(f)])] != 0;
-        const bool nei_in = f < mesh.n_internal_faces() && in_zone[static_cast<std::size_t>(nei[static_cast<std::size_t>(f)])] != 0;
-        if (own_in || nei_in) continue;
-        for (const label p : mesh.face(f)) {
-            if (moving[static_cast<std::size_t>(p)]) {
-                where.fail("cellZone '" + z.name + "' shares point " + std::to_string(p) + " with cells outside it: a zone in solid-body motion would drag them along",
-                           "a zone separated from the rest of the mesh (an overset component grid)");
-            }
-        }
+    if (const label p = MeshMotion::shared_point(mesh, z); p >= 0) {
+        where.fail("cellZone '" + z.name + "' shares point " + std::to_string(p) + " with cells outside it: a zone in solid-body motion would drag them along",
+                   "a zone separated from the rest of the mesh (an overset component grid)");
     }
 }
 
@@ -107,9 +76,53 @@ std::unique_ptr<MeshMotion> MeshMotion::from_dict(const Dict& dm, const PolyMesh
             zones.push_back(make_zone(mesh, "", std::move(all), coeffs));
         }
     } else {
-        solver_entry->fail("motion solver '" + solver + "' is not available", "multiSolidBodyMotionSolver, solidBody, displacementLaplacian (static)");
+        solver_entry->fail("motion solver '" + solver + "' is not available here" +
+                               (solver == "rigidBodyMotion" ? std::string(": bodies move meshes in the flow solver (flow)") : std::string()),
+                           "multiSolidBodyMotionSolver, solidBody, displacementLaplacian (static)");
     }
     return std::make_unique<MeshMotion>(mesh, std::move(zones));
+}
+
+MeshMotion::MovingZone MeshMotion::rigid_zone(const PolyMesh& mesh, std::string name, std::vector<label> cells, std::string function,
+                                              std::unique_ptr<SolidBodyMotion> motion) {
+    MovingZone z;
+    z.name = std::move(name);
+    z.function = std::move(function);
+    z.motion = std::move(motion);
+    z.cells = std::move(cells);
+    std::sort(z.cells.begin(), z.cells.end());
+    const auto cf_off = mesh.cell_face_offsets();
+    const auto cf = mesh.cell_face_labels();
+    for (const label c : z.cells) {
+        for (label i = cf_off[static_cast<std::size_t>(c)]; i < cf_off[static_cast<std::size_t>(c) + 1]; ++i) {
+            z.faces.push_back(cf[static_cast<std::size_t>(i)]);
+        }
+    }
+    std::sort(z.faces.begin(), z.faces.end());
+    z.faces.erase(std::unique(z.faces.begin(), z.faces.end()), z.faces.end());
+    for (const label f : z.faces)
+        for (const label p : mesh.face(f)) z.points.push_back(p);
+    std::sort(z.points.begin(), z.points.end());
+    z.points.erase(std::unique(z.points.begin(), z.points.end()), z.points.end());
+    return z;
+}
+
+label MeshMotion::shared_point(const PolyMesh& mesh, const MovingZone& z) {
+    if (static_cast<label>(z.cells.size()) == mesh.n_cells()) return -1;
+    std::vector<char> in_zone(static_cast<std::size_t>(mesh.n_cells()), 0), moving(static_cast<std::size_t>(mesh.n_points()), 0);
+    for (const label c : z.cells) in_zone[static_cast<std::size_t>(c)] = 1;
+    for (const label p : z.points) moving[static_cast<std::size_t>(p)] = 1;
+    const auto own = mesh.owner();
+    const auto nei = mesh.neighbour();
+    for (label f = 0; f < mesh.n_faces(); ++f) {
+        const bool own_in = in_zone[static_cast<std::size_t>(own[static_cast<std::size_t>(f)])] != 0;
+        const bool nei_in = f < mesh.n_internal_faces() && in_zone[static_cast<std::size_t>(nei[static_cast<std::size_t>(f)])] != 0;
+        if (own_in || nei_in) continue;
+        for (const label p : mesh.face(f)) {
+            if (moving[static_cast<std::size_t>(p)]) return p;
+        }
+    }
+    return -1;
 }
 
 MeshMotion::MeshMotion(const PolyMesh& mesh, std::vector<MovingZone> zones)

@@ -49,7 +49,13 @@ std::string motion_state_text(const MotionStateFile& s, const std::string& time_
         for (const auto& [k, v] : c) o << "        " << k << " " << format_scalar(v, digits) << ";\n";
         o << "    }\n";
     }
-    o << "}\n\n" << foam_footer();
+    o << "}\n";
+    if (!s.fluid_wrenches.empty()) {
+        o << "\nfluidWrenches\n{\n";
+        for (const auto& [body, w] : s.fluid_wrenches) o << "    " << body << " " << list(w) << ";\n";
+        o << "}\n";
+    }
+    o << "\n" << foam_footer();
     return o.str();
 }
 
@@ -86,6 +92,13 @@ MotionStateFile read_motion_state(Case& cs, const std::string& time_name) {
             sixdof::ControllerState st;
             for (const auto& k : cd.keys()) st.emplace_back(k, cd.get<scalar>(k));
             f.controllers.emplace_back(name, std::move(st));
+        }
+    }
+    if (const Dict* w = d.sub_or_null("fluidWrenches")) {
+        for (const auto& body : w->keys()) {
+            std::vector<double> v = w->get<std::vector<scalar>>(body);
+            if (v.size() != 6) w->at(body).fail("a fluid wrench has 6 components", "(Fx Fy Fz Mx My Mz)");
+            f.fluid_wrenches.emplace_back(body, std::move(v));
         }
     }
     return f;

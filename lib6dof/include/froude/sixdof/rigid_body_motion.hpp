@@ -34,6 +34,9 @@ public:
 
     /// Start from s, with the fluid wrench last given (unrelaxed) and accelerations consistent with it.
     void initialise(State s);
+    /// Continue exactly from a written state (a restart): s as it was, accelerations included, and the
+    /// relaxed fluid wrench per body that was in use (fluid_wrench() of each body when it was written).
+    void resume(State s, std::vector<Wrench> fluid);
     /// Begin a time step of length dt from the current state, with the fluid wrench of the last step.
     void predict(double dt);
     /// The flow's wrench on body b (world frame, moment about its centre of mass) at the current pose; after

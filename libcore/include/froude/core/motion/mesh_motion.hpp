@@ -41,6 +41,11 @@ public:
     /// The same from the dictionary's contents.
     static std::unique_ptr<MeshMotion> from_dict(const Dict& dynamic_mesh_dict, const PolyMesh& mesh);
     MeshMotion(const PolyMesh& mesh, std::vector<MovingZone> zones);
+    /// A zone of `cells` in the motion `motion` (named `function` in the log), with its faces and points.
+    static MovingZone rigid_zone(const PolyMesh& mesh, std::string name, std::vector<label> cells, std::string function,
+                                 std::unique_ptr<SolidBodyMotion> motion);
+    /// The first point of the zone that a cell outside it shares (a rigid zone would drag it along), or -1.
+    static label shared_point(const PolyMesh& mesh, const MovingZone& zone);
 
     /// Moves the zones' points to their positions at time t; the geometry is recomputed.
     void move(PolyMesh& mesh, scalar t) const;

@@ -44,6 +44,17 @@ public:
     virtual RigidPose pose(scalar t) const = 0;
 };
 
+/// A pose set from outside, the same for every t: the motion of a zone that follows a rigid body
+/// (the ship coupling sets it from lib6dof's state before the mesh moves).
+class SetPoseMotion final : public SolidBodyMotion {
+public:
+    void set(const RigidPose& p) { pose_ = p; }
+    RigidPose pose(scalar /*t*/) const override { return pose_; }
+
+private:
+    RigidPose pose_;
+};
+
 /// The motion `solidBodyMotionFunction <type>;` of `dict` selects; an unknown type is an error
 /// listing the available ones.
 std::unique_ptr<SolidBodyMotion> make_solid_body_motion(const Dict& dict);

@@ -1,7 +1,8 @@
 #pragma once
 // The rigid-body and controller state written with every time, <time>/uniform/rigidBodyMotionState (the
 // file OpenFOAM's rigidBodyMotion writes, in Froude's layout): t, one entry per joint (body, type, DOF names,
-// q, v, a) and one per controller (its named values), at 17 significant digits so a restart continues
+// q, v, a), one per controller (its named values) and, from a flow coupling, the fluid wrench on each body,
+// at 17 significant digits so a restart continues
 // exactly. A restart from a time without the file is an error, never a silent reset to the initial pose.
 #include <filesystem>
 #include <string>
@@ -17,6 +18,9 @@ namespace froude::ship {
 struct MotionStateFile {
     sixdof::StateRecord bodies;
     std::vector<std::pair<std::string, sixdof::ControllerState>> controllers;
+    /// The relaxed fluid wrench in use per body, (Fx Fy Fz Mx My Mz) about its centre of mass (a flow
+    /// coupling writes it; empty otherwise).
+    std::vector<std::pair<std::string, std::vector<double>>> fluid_wrenches;
 
     /// The saved state of controller `name`; InputError naming the file if it is not there.
     const sixdof::ControllerState& controller(const std::string& name) const;
