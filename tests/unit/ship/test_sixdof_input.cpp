@@ -193,6 +193,7 @@ TEST(MotionStateIo, RoundTripIsExactAndAMissingFileIsAnError) {
     ship::MotionStateFile f;
     f.bodies = sixdof::to_record(tree, s);
     f.controllers = {{"speed", {{"integral", 0.123456789012345678}, {"rate", 5.5}}}};
+    f.fluid_wrenches = {{"hull", {0.1, -2.0 / 3.0, 1e-300, 4.0, 5e17, -6.25}}};
     ship::write_motion_state(dir / "0.3", "0.3", f);
     Case cs(dir);
     const ship::MotionStateFile r = ship::read_motion_state(cs, "0.3");
@@ -201,6 +202,9 @@ TEST(MotionStateIo, RoundTripIsExactAndAMissingFileIsAnError) {
     EXPECT_EQ(back.q, s.q);
     EXPECT_EQ(back.v, s.v);
     EXPECT_EQ(r.controller("speed")[0].second, 0.123456789012345678);
+    ASSERT_EQ(r.fluid_wrenches.size(), 1U);
+    EXPECT_EQ(r.fluid_wrenches[0].first, "hull");
+    EXPECT_EQ(r.fluid_wrenches[0].second, f.fluid_wrenches[0].second);
     try {
         (void)r.controller("rudder");
         FAIL();

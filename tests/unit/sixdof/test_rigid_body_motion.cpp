@@ -90,3 +90,35 @@ TEST(RigidBodyMotion, TowedHullReportsTheTowForce) {
     EXPECT_NEAR(m.state().v[0], 1.5, 1e-14);
     EXPECT_NEAR(m.state().q[0], 0.075, 1e-14);
 }
+
+TEST(RigidBodyMotion, ResumeContinuesExactlyFromAWrittenStateAndWrench) {
+    // The loosely coupled step of a flow solver: the wrench of the last step's flow, relaxed, then the step.
+    auto run = [](RigidBodyMotion& m, int steps) {
+        for (int n = 0; n < steps; ++n) {
+            const Wrench w = flow_force(m.motion(0));
+            m.predict(0.01);
+            m.set_fluid_wrench(0, w);
+            m.correct();
+        }
+    };
+    RigidBodyMotion whole(heave_body(), std::make_unique<Newmark>(), {0.6, 1});
+    State s0 = whole.tree().reference_state();
+    s0.q[0] = 0.1;
+    whole.initialise(s0);
+    run(whole, 40);
+    // Written at step 40: the state and the relaxed wrench in use.
+    const State written = whole.state();
+    const std::vector<Wrench> wrench{whole.fluid_wrench(0)};
+    run(whole, 40);
+    RigidBodyMotion resumed(heave_body(), std::make_unique<Newmark>(), {0.6, 1});
+    resumed.resume(written, wrench);
+    run(resumed, 40);
+    EXPECT_EQ(resumed.state().q, whole.state().q);
+    EXPECT_EQ(resumed.state().v, whole.state().v);
+    EXPECT_EQ(resumed.state().a, whole.state().a);
+    // initialise() instead recomputes the accelerations and takes the wrench unrelaxed: not the same run.
+    RigidBodyMotion restarted(heave_body(), std::make_unique<Newmark>(), {0.6, 1});
+    restarted.initialise(written);
+    run(restarted, 40);
+    EXPECT_NE(restarted.state().q, whole.state().q);
+}
