@@ -54,6 +54,11 @@ add_test(NAME validation_overset_poiseuille
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetPoiseuille/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-poiseuille leastSquares 5e-3)
 set_tests_properties(validation_overset_poiseuille PROPERTIES LABELS "validation" TIMEOUT 300)
 
+# Turbulence on a moving mesh: the transient pitzDaily translating, against the mesh at rest (kEpsilon, kOmegaSST).
+add_test(NAME validation_moving_pitzDaily_galilean
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/movingPitzDaily/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/moving-pitzDaily)
+set_tests_properties(validation_moving_pitzDaily_galilean PROPERTIES LABELS "validation" TIMEOUT 600)
+
 # A body moved by the flow: tutorials/springCylinder (lib6dof's rigidBodyMotion on an overset grid), the
 # added mass against Stokes's oscillating cylinder.
 add_test(NAME validation_spring_cylinder

@@ -73,9 +73,6 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
     }
     auto relaxation = [&control](const std::string& field, bool final) { return control.equation_relaxation(field, final); };
     turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, relaxation, bcs, U_, phi_, nu_, time_name, log});
-    if (fv.moving() && turbulence_->nut()) {
-        cs.dict("constant/turbulenceProperties").at("simulationType").fail("a turbulence model on a moving mesh is not available yet (its wall distance does not follow the walls)", "laminar");
-    }
     p_fixed_level_ = fv.comm().any(p_.has_fixed_level());
     if (fv.cell_coupling()) {
         // OpenFOAM's key for fringe mass conservation; Froude's correction (algorithms/overset_mass.hpp), on by default.
@@ -373,6 +370,7 @@ void IncompressibleFlow::correct_Uf(std::span<const scalar> phi_absolute) {
 void IncompressibleFlow::mesh_moved(const CellCoupling* previous) {
     U_.geometry_changed();
     p_.geometry_changed();
+    turbulence_->mesh_moved();
     const CellCoupling* c = fv_.cell_coupling();
     if (c && !c->uncovered.empty()) {
         fill_uncovered<Vec3>(*c, U_.cells());

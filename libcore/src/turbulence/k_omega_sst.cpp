@@ -75,6 +75,11 @@ void KOmegaSST::correct_nut(std::span<const scalar> S2, std::span<const scalar> 
     finish_nut(k_, omega_, [&](scalar kb, scalar wb, std::size_t c) { return a1 * kb / std::max(a1 * wb, b1 * F23[c] * std::sqrt(S2[c])); });
 }
 
+void KOmegaSST::mesh_moved() {
+    y_ = wall_distance(ctx_.fv.mesh(), ctx_.fv.comm());
+    EddyViscosityModel::mesh_moved();
+}
+
 void KOmegaSST::correct(const SolveRecorder& record, bool final) {
     final_ = final;
     const FvContext& fv = ctx_.fv;

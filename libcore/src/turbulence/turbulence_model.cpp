@@ -5,6 +5,7 @@
 #include "froude/core/field/field_io.hpp"
 #include "froude/core/fvc/fvc.hpp"
 #include "froude/core/fvm/fvm.hpp"
+#include "froude/core/linear/cell_coupling.hpp"
 #include "froude/core/output/restart_data.hpp"
 #include "froude/core/turbulence/k_epsilon.hpp"
 #include "froude/core/turbulence/k_omega_sst.hpp"
@@ -82,6 +83,21 @@ std::unique_ptr<TurbulenceModel> make_turbulence_model(const TurbulenceContext& 
 }
 
 TurbulenceModel::TurbulenceModel(const TurbulenceContext& ctx) : ctx_(ctx), y_wall_all_(near_wall_distance(ctx.fv.mesh())) {}
+
+void TurbulenceModel::mesh_moved() {
+    y_wall_all_ = near_wall_distance(ctx_.fv.mesh());
+    const CellCoupling* c = ctx_.fv.cell_coupling();
+    for (VolField<scalar>* f : fields()) {
+        f->geometry_changed();
+        if (!c || c->uncovered.empty()) continue;
+        fill_uncovered<scalar>(*c, f->cells());
+        for (int level = 1; level <= f->n_old_times(); ++level) {
+            auto old = f->old_level(level);
+            fill_uncovered<scalar>(*c, old.cells);
+            f->set_old_level(level, std::move(old));
+        }
+    }
+}
 
 std::span<const scalar> TurbulenceModel::patch_y(std::size_t p) const {
     const PolyMesh& mesh = ctx_.fv.mesh();

@@ -20,6 +20,8 @@ public:
     KOmegaSST(const TurbulenceContext& ctx, const Dict& ras);
     std::string type() const override { return "kOmegaSST"; }
     void start_step() override { store_old_times({&k_, &omega_}); }
+    /// Also the cells' wall distance (F1, F2, F3 use it), exact again for the walls' new places.
+    void mesh_moved() override;
     void correct(const SolveRecorder& record, bool final) override;
     std::vector<VolField<scalar>*> fields() override { return {&k_, &omega_, &nut_}; }
     /// Wall distance of the cell centres.

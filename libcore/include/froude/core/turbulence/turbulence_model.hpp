@@ -57,6 +57,9 @@ public:
     virtual FvMatrix<Vec3> div_dev_sigma(VolField<Vec3>& U) const = 0;
     /// Keeps the old-time levels the ddt schemes of the model's fields need (start of a time step).
     virtual void start_step() {}
+    /// After the mesh moved: the wall distances again, the fields' boundary geometry, and on an overset
+    /// mesh the cells a grid uncovered (and their old levels) from their donors.
+    virtual void mesh_moved();
     /// Solves the model's equations with the current U and phi, then updates nut; `final`: PIMPLE's
     /// final outer iteration (the Final solver controls and relaxation factors).
     virtual void correct(const SolveRecorder& record, bool final) {
