@@ -6,6 +6,10 @@
 #   run.sh <froude command> <scratch dir> coarse   background cells of 0.2 D, O-grid 48 x 20 out to 2.5 D (thick
 #                                                 enough for that background to be cut under it), 90 s (CI, 5%)
 #   run.sh <froude command> <scratch dir> full     the tutorial's mesh (0.1 D, 96 x 30), 100 s (2%)
+#   run.sh <froude command> <scratch dir> conforming   the same domain as one conforming mesh of the same
+#                                                 resolution (conforming_mesh.py: 0.1 D, an O-grid of 120 x 30
+#                                                 to the square |x|, |y| <= 1.5; 43 844 cells), 100 s (2%): the
+#                                                 overset-against-conforming comparison of issue 8
 set -euo pipefail
 froude=$1 work=$2 kind=$3
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,7 +22,18 @@ cd "$case_dir"
 rm -rf constant/polyMesh froude postProcessing log.* ./*.png ./*.xdmf 0.[0-9]* [1-9]*  # a user's earlier run
 cp 0/U.orig 0/U
 cp 0/zoneID.orig 0/zoneID
-if [ "$kind" = coarse ]; then
+if [ "$kind" = conforming ]; then
+    # One piece of mesh: no overset (dynamicMeshDict, zoneID, the interpolation scheme) and the same run.
+    rm -f constant/dynamicMeshDict 0/zoneID
+    python3 -c '
+import re
+p = "system/fvSchemes"
+s = open(p).read()
+open(p, "w").write(re.sub(r"oversetInterpolation\s*\{[^}]*\}\s*", "", s))'
+    python3 "$here/conforming_mesh.py" .
+    sed -i "s/^endTime .*/endTime         100;/; s/^writeInterval .*/writeInterval   100;/" system/controlDict
+    tol=0.02 from=50
+elif [ "$kind" = coarse ]; then
     python3 makeBlockMeshDict.py 0.2 48 20 2.5
     sed -i "s/^endTime .*/endTime         90;/; s/^writeInterval .*/writeInterval   90;/" system/controlDict
     tol=0.05 from=45
@@ -28,12 +43,14 @@ else
     tol=0.02 from=50
 fi
 "$froude" blockMesh -case . > log.blockMesh
-"$froude" setFields -case . > log.setFields
+[ "$kind" = conforming ] || "$froude" setFields -case . > log.setFields
 "$froude" flow -case . -strict > log.flow
-grep -m1 "^Overset:.*orphans" log.flow
-grep -q "^Overset:.* 0 orphans" log.flow || { echo "FAIL: orphans"; exit 1; }
+if [ "$kind" != conforming ]; then
+    grep -m1 "^Overset:.*orphans" log.flow
+    grep -q "^Overset:.* 0 orphans" log.flow || { echo "FAIL: orphans"; exit 1; }
+fi
 grep "continuity errors" log.flow | tail -1
-grep "interface flux imbalance" log.flow | tail -1
+grep "interface flux imbalance" log.flow | tail -1 || true  # none on a conforming mesh
 py=python3
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
 "$py" "$here/check.py" postProcessing/forceCoeffs/0/coefficient.dat "$from" "$tol"
