@@ -27,9 +27,6 @@ set_tests_properties(validation_overset_cylinder_coarse PROPERTIES LABELS "valid
 add_test(NAME validation_overset_cylinder_full
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetCylinder/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-cylinder-full full)
 set_tests_properties(validation_overset_cylinder_full PROPERTIES LABELS "validation-full" TIMEOUT 7200)
-add_test(NAME validation_overset_cylinder_conforming
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetCylinder/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-cylinder-conforming conforming)
-set_tests_properties(validation_overset_cylinder_conforming PROPERTIES LABELS "validation-full" TIMEOUT 7200)
 
 # Moving overset grids: a cylinder translating through fluid at rest against the fixed cylinder in a stream (Galilean check).
 add_test(NAME validation_overset_galilean

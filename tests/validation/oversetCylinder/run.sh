@@ -9,7 +9,10 @@
 #   run.sh <froude command> <scratch dir> conforming   the same domain as one conforming mesh of the same
 #                                                 resolution (conforming_mesh.py: 0.1 D, an O-grid of 120 x 30
 #                                                 to the square |x|, |y| <= 1.5; 43 844 cells), 100 s (2%): the
-#                                                 overset-against-conforming comparison of issue 8
+#                                                 overset-against-conforming comparison of issue 8 (not yet a
+#                                                 ctest: the symmetric conforming mesh has not begun to shed by
+#                                                 90 s on its coarse variant, 0.2 D; the start needs a
+#                                                 perturbation, and (1 0.1 0) inside diverged at 9 s)
 set -euo pipefail
 froude=$1 work=$2 kind=$3
 here=$(cd "$(dirname "$0")" && pwd)
