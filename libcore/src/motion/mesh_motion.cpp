@@ -172,7 +172,8 @@ MeshFaceMotion MeshMotion::face_motion(const PolyMesh& mesh, scalar t) const {
 std::vector<std::string> MeshMotion::summary() const {
     std::vector<std::string> lines;
     for (const MovingZone& z : zones_) {
-        lines.push_back("Mesh motion: " + (z.name.empty() ? std::string("the whole mesh") : "cellZone " + z.name) + " (" +
+        const std::string what = !z.description.empty() ? z.description : z.name.empty() ? std::string("the whole mesh") : "cellZone " + z.name;
+        lines.push_back("Mesh motion: " + what + " (" +
                         std::to_string(z.cells.size()) + " cells, " + std::to_string(z.points.size()) + " points) " + z.function);
     }
     return lines;

@@ -126,12 +126,15 @@ BodyMeshMotion::BodyMeshMotion(Case& cs, const PolyMesh& mesh, const std::string
             if (piece[c] == my_piece) cells.push_back(static_cast<label>(c));
         auto pose = std::make_unique<SetPoseMotion>();
         mb.zone_pose = pose.get();
+        const bool whole = cells.size() == piece.size();
         zones.push_back(MeshMotion::rigid_zone(mesh, body.name, std::move(cells), "rigidBodyMotion", std::move(pose)));
+        zones.back().description = (whole ? "the whole mesh, body " : "the piece of mesh of body ") + body.name;
         if (const label shared = MeshMotion::shared_point(mesh, zones.back()); shared >= 0) {
             where.fail("body '" + body.name + "': its piece of mesh shares point " + std::to_string(shared) + " with the rest",
                        "a component grid separated from the background (an overset mesh)");
         }
         mb.reference = motion_->motion(b);  // the constructor's state: the reference state
+        const std::size_t n_patches = mb.patches.size();
         const auto dir = cs.root() / "postProcessing" / "rigidBodyMotion" / start_time;
         std::filesystem::create_directories(dir);
         mb.history = std::make_unique<std::ofstream>(dir / (body.name + ".dat"));
@@ -141,7 +144,7 @@ BodyMeshMotion::BodyMeshMotion(Case& cs, const PolyMesh& mesh, const std::string
         summary_.push_back("Rigid-body motion: body " + body.name + " moves " +
                            (zones.back().cells.size() == static_cast<std::size_t>(mesh.n_cells()) ? std::string("the whole mesh")
                                                                                                   : std::to_string(zones.back().cells.size()) + " cells") +
-                           " (patches " + std::to_string(mb.patches.size()) + ")");
+                           " (" + std::to_string(n_patches) + " patch" + (n_patches == 1 ? "" : "es") + ")");
     }
     if (bodies_.empty()) coeffs.at("bodies").fail("no body has patches in this mesh: nothing would move", "patches (<wall patch>); in a body");
     for (const std::string& r : restraint_names) summary_.push_back("    restraint " + r);

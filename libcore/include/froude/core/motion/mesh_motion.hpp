@@ -30,6 +30,7 @@ class MeshMotion {
 public:
     struct MovingZone {
         std::string name;                 ///< the cellZone ("" for the whole mesh)
+        std::string description;          ///< what the log calls it, when not "cellZone <name>" (a body's piece)
         std::string function;             ///< the solidBodyMotionFunction's name
         std::vector<label> cells, points, faces;
         std::unique_ptr<SolidBodyMotion> motion;
