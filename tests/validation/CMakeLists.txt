@@ -27,6 +27,13 @@ set_tests_properties(validation_overset_cylinder_coarse PROPERTIES LABELS "valid
 add_test(NAME validation_overset_cylinder_full
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetCylinder/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-cylinder-full full)
 set_tests_properties(validation_overset_cylinder_full PROPERTIES LABELS "validation-full" TIMEOUT 7200)
+# Overset against one conforming mesh of the same resolution (conforming_mesh.py): St and Cd within 2 % of each other.
+add_test(NAME validation_overset_vs_conforming_coarse
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetCylinder/compare_conforming.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-vs-conforming-coarse coarse)
+set_tests_properties(validation_overset_vs_conforming_coarse PROPERTIES LABELS "validation-full" TIMEOUT 3600)
+add_test(NAME validation_overset_vs_conforming_full
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetCylinder/compare_conforming.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-vs-conforming-full full)
+set_tests_properties(validation_overset_vs_conforming_full PROPERTIES LABELS "validation-full" TIMEOUT 14400)
 
 # Moving overset grids: a cylinder translating through fluid at rest against the fixed cylinder in a stream (Galilean check).
 add_test(NAME validation_overset_galilean

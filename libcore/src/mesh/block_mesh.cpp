@@ -265,9 +265,10 @@ PolyMesh block_mesh(const Dict& dict) {
         p.extra = ps.extra;
         if (ps.type == "cyclic") {
             // OpenFOAM's blockMesh writes a cyclic's defaults ahead of the entries given.
-            for (const auto& [key, value] : {std::pair<std::string, std::string>{"transform", "unknown"}, {"matchTolerance", "0.0001"}}) {
-                if (std::none_of(p.extra.begin(), p.extra.end(), [&](const auto& e) { return e.first == key; })) {
-                    p.extra.insert(p.extra.begin(), {key, value});
+            for (const auto& entry : {std::pair<std::string, std::string>{"transform", "unknown"}, {"matchTolerance", "0.0001"}}) {
+                // (no structured binding: clang 14 cannot capture one)
+                if (std::none_of(p.extra.begin(), p.extra.end(), [&](const auto& e) { return e.first == entry.first; })) {
+                    p.extra.insert(p.extra.begin(), entry);
                 }
             }
         }

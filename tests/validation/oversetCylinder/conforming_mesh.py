@@ -3,8 +3,9 @@
 overset-against-conforming comparison (issue 8): the same domain [-15, 40] x [-15, 15] (D = 1, one cell deep),
 an O-grid from the wall r = 0.5 to the square |x|, |y| <= 1.5 (4 blocks, `n_q` cells per quarter, graded
 radially from a wall cell of h / 8), and 8 Cartesian blocks around it, uniform h in [-3, 12] x [-3, 3] and
-graded to the far field as the overset background is (makeBlockMeshDict.py). One piece of mesh: no zones,
-no overset patch.
+graded to the far field as the overset background is (makeBlockMeshDict.py). One piece of mesh, no overset
+patch; the block behind the cylinder, [1.5, 40] x [-1.5, 1.5], is cellZone `wake` (a symmetric mesh and start
+shed late: run.sh pushes the wake sideways there for the first seconds).
 
     conforming_mesh.py <case dir> [h [n_q [n_r]]]     defaults 0.1, 30, 30
 """
@@ -58,7 +59,8 @@ def main():
             ny, gy = row[j] if row[j] else (n_q, "1")
             b = [vert(xs[i], ys[j], 0), vert(xs[i + 1], ys[j], 0), vert(xs[i + 1], ys[j + 1], 0), vert(xs[i], ys[j + 1], 0),
                  vert(xs[i], ys[j], 1), vert(xs[i + 1], ys[j], 1), vert(xs[i + 1], ys[j + 1], 1), vert(xs[i], ys[j + 1], 1)]
-            blocks.append(f"    hex ({' '.join(map(str, b))}) ({nx} {ny} 1) simpleGrading ({gx} {gy} 1)")
+            zone = " wake" if (i, j) == (2, 1) else ""  # the block behind the cylinder: a cellZone for a start-up kick
+            blocks.append(f"    hex ({' '.join(map(str, b))}){zone} ({nx} {ny} 1) simpleGrading ({gx} {gy} 1)")
     # O-grid: inner arc k from 45 + 90 k degrees, outer the square's side between its corners.
     corner = [(s, s), (-s, s), (-s, -s), (s, -s)]
     q = math.pi / 4
