@@ -31,6 +31,18 @@ def graded_cells(length, first, last):
     return n, last / first
 
 
+def sections(secs):
+    """(cells, blockMesh multi-section grading entries "(fraction cells expansion) ...") of consecutive
+    (length, first size, last size) sections."""
+    cells, spec = 0, []
+    total = sum(s[0] for s in secs)
+    for length, a, b in secs:
+        n, ratio = graded_cells(length, a, b)
+        cells += n
+        spec.append(f"({length / total:.6g} {n} {ratio:.6g})")
+    return cells, " ".join(spec)
+
+
 def main():
     h = float(sys.argv[1]) if len(sys.argv) > 1 else 0.1
     n_theta = int(sys.argv[2]) if len(sys.argv) > 2 else 96
@@ -40,16 +52,6 @@ def main():
     # Background sections in x and y: graded far field, uniform h near the cylinder and wake.
     sx = [(12.0, far, h), (15.0, h, h), (28.0, h, 8 * h)]
     sy = [(12.0, far, h), (6.0, h, h), (12.0, h, far)]
-
-    def sections(secs):
-        cells, spec = 0, []
-        total = sum(s[0] for s in secs)
-        for length, a, b in secs:
-            n, ratio = graded_cells(length, a, b)
-            cells += n
-            spec.append((length / total, n, ratio))
-        return cells, " ".join(f"({l:.6g} {n} {r:.6g})" for l, n, r in [(l, n, r) for l, n, r in spec])
-
     nx, gx = sections(sx)
     ny, gy = sections(sy)
     # O-grid: wall r0, outer r1; radial grading from the wall cell h/8 (expansion = last/first).

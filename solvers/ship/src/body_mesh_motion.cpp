@@ -142,8 +142,7 @@ BodyMeshMotion::BodyMeshMotion(Case& cs, const PolyMesh& mesh, const std::string
                     << "# Time\tcentre of mass (x y z)\tvelocity (x y z)\tangular velocity (x y z)\tfluid force (x y z)\tfluid moment (x y z)\n";
         bodies_.push_back(std::move(mb));
         summary_.push_back("Rigid-body motion: body " + body.name + " moves " +
-                           (zones.back().cells.size() == static_cast<std::size_t>(mesh.n_cells()) ? std::string("the whole mesh")
-                                                                                                  : std::to_string(zones.back().cells.size()) + " cells") +
+                           (whole ? std::string("the whole mesh") : std::to_string(zones.back().cells.size()) + " cells") +
                            " (" + std::to_string(n_patches) + " patch" + (n_patches == 1 ? "" : "es") + ")");
     }
     if (bodies_.empty()) coeffs.at("bodies").fail("no body has patches in this mesh: nothing would move", "patches (<wall patch>); in a body");

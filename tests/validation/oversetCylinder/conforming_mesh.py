@@ -15,18 +15,13 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tutorials", "oversetCylinder"))
 sys.dont_write_bytecode = True
-from makeBlockMeshDict import graded_cells  # noqa: E402  (the background's sectioning)
+import makeBlockMeshDict  # noqa: E402  (the background's sectioning)
 
 
 def sections(secs):
-    """(cells, blockMesh multi-section grading) of consecutive (length, first, last) sections."""
-    total = sum(s[0] for s in secs)
-    cells, spec = 0, []
-    for length, a, b in secs:
-        n, ratio = graded_cells(length, a, b)
-        cells += n
-        spec.append(f"({length / total:.6g} {n} {ratio:.6g})")
-    return cells, "(" + " ".join(spec) + ")"
+    """The background's sections, as one grading entry of a block direction."""
+    cells, spec = makeBlockMeshDict.sections(secs)
+    return cells, "(" + spec + ")"
 
 
 def main():
