@@ -7,6 +7,7 @@
 #include "froude/core/fvc/fvc.hpp"
 #include "froude/core/fvm/fvm.hpp"
 #include "froude/core/io/writer.hpp"
+#include "froude/core/linear/cell_coupling.hpp"
 
 namespace froude {
 
@@ -60,6 +61,20 @@ VolField<scalar> linear_in_alpha(const std::string& name, const VolField<scalar>
 }
 
 }  // namespace
+
+void AlphaEquation::interpolate_receptors(VolField<scalar>& alpha1, const BcContext& ctx) const {
+    // Overset: the receptors' fractions from their donors (the fluxes into them were masked or
+    // balanced in their donors' grid), kept in [0, 1] where least-squares weights overshoot.
+    const CellCoupling* c = fv_.cell_coupling();
+    if (!c) return;
+    auto a = alpha1.cells();
+    froude::interpolate_receptors<scalar>(*c, a);
+    for (const label r : c->receptors) {
+        scalar& v = a[static_cast<std::size_t>(r)];
+        v = std::clamp(v, scalar{0}, scalar{1});
+    }
+    alpha1.correct_boundary(ctx);
+}
 
 AlphaEquation::AlphaEquation(const FvContext& fv, const Dict& solvers, const TwoPhaseMixture& mixture, Log& log)
     : fv_(fv), solvers_(solvers), mixture_(mixture), log_(log),
@@ -139,6 +154,7 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
         const scalar dt = fv_.time().delta_t();
         for (std::size_t i = 0; i < div.size(); ++i) alpha1.cells()[i] = alpha0[i] - dt * div[i];
         alpha1.correct_boundary(ctx);
+        interpolate_receptors(alpha1, ctx);
         log_.line(summary(alpha1));
         interface.correct(alpha1);
     }
@@ -161,6 +177,7 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
             const std::vector<scalar> alpha10(alpha1.cells().begin(), alpha1.cells().end());
             log_.line("MULES: Correcting " + alpha1.name());
             mules::correct(fv_, alpha1, high, corr_flux, {}, bounds, controls_.limiter, ctx);
+            interpolate_receptors(alpha1, ctx);
             // The second and later corrections are under-relaxed by one half.
             const scalar w = corr == 0 ? 1.0 : 0.5;
             if (corr > 0) {
@@ -173,6 +190,7 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
             alpha_phi_ = std::move(high);
             log_.line("MULES: Solving for " + alpha1.name());
             mules::explicit_solve(fv_, alpha1, alpha0, phiCN, alpha_phi_, {}, bounds, controls_.limiter, ctx);
+            interpolate_receptors(alpha1, ctx);
         }
         interface.correct(alpha1);
     }

@@ -10,6 +10,7 @@
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/token_cursor.hpp"
 #include "froude/core/io/writer.hpp"
+#include "froude/core/linear/cell_coupling.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/restart_data.hpp"
 #include "froude/core/output/xdmf_writer.hpp"
@@ -32,9 +33,13 @@ VolField<scalar> read_alpha(Case& cs, const TwoPhaseMixture& mixture, const std:
     return vol_field_from_file<scalar>(name, cs.dict(rel), mesh, bcs);
 }
 
-/// `value` of a uniformDimensioned field file (constant/g, constant/hRef).
+/// `value` of a uniformDimensioned field file (constant/g, constant/hRef); its dimensions are read (checked for syntax).
 template <class T>
 T uniform_value(const Dict& d) {
+    if (const Entry* dims = d.find("dimensions")) {
+        TokenCursor c(dims->tokens(), *dims);
+        c.read_dimensions();
+    }
     const Entry& e = d.at("value");
     TokenCursor c(e.tokens(), e);
     const T v = c.read_value<T>();
@@ -87,8 +92,10 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
     } else {
         log_.line("Reading/calculating face flux field phi");
         auto flux = fvc::flux(fv_, U_, "flux(U)");
+        mask_overset_faces(fv_, flux);
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
     }
+    overset_flux_.emplace(fv, control, cs.dict("system/fvSolution").sub("solvers"), "p_rgh", log);
     keep_viscosity_alpha();
     auto relaxation = [&control](const std::string& field, bool final) { return control.equation_relaxation(field, final); };
     turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, relaxation, bcs, U_, phi_, mixture_.nu(1.0), time_name, log, &nu_});
@@ -100,10 +107,6 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
 
     // Gravity potential: gh = g . x - ghRef with ghRef = -|g| hRef.
     g_ = uniform_value<Vec3>(cs.dict("constant/g"));
-    if (const Entry* dims = cs.dict("constant/g").find("dimensions")) {
-        TokenCursor c(dims->tokens(), *dims);
-        c.read_dimensions();
-    }
     const scalar h_ref = cs.has_file("constant/hRef") ? uniform_value<scalar>(cs.dict("constant/hRef")) : 0.0;
     const scalar gh_ref = -mag(g_) * h_ref;
     const auto C = mesh.cell_centres();
@@ -148,6 +151,7 @@ void TwoPhaseFlow::declare_inputs() {
         fvc::sn_grad(fv_, p_rgh_, "snGrad(p_rgh)");
     }
     if (case_.dict("system/fvSolution").sub("solvers").find("pcorr")) controls("pcorr", false);
+    overset_flux_->declare_inputs(true);
     if (control_.n_outer() > 1 || control_.n_correctors() > 1 || control_.n_non_orth() > 0) controls("p_rgh", false);
     controls("p_rgh", true);
     for (const bool final : {false, true}) {
@@ -335,11 +339,19 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
     const auto n_faces = static_cast<std::size_t>(mesh.n_faces());
     std::vector<scalar> rAU_cells = UEqn.A();
     for (auto& a : rAU_cells) a = 1.0 / a;
+    if (fv_.cell_coupling()) {
+        // Receptors: rho/A (about dt in either phase) from the donors, over the receptor's own density;
+        // 1/A itself jumps by the density ratio across the interface and would mix the phases' values.
+        for (std::size_t i = 0; i < n; ++i) rAU_cells[i] *= rho_.cells()[i];
+        interpolate_overset<scalar>(fv_, rAU_cells);
+        for (std::size_t i = 0; i < n; ++i) rAU_cells[i] /= rho_.cells()[i];
+    }
     const auto rAU = calculated_field<scalar>("rAU", mesh, rAU_cells);
     const auto rAUf = fvc::interpolate(fv_, rAU, "interpolate(rAU)");
 
     std::vector<Vec3> HbyA_cells = UEqn.H();
     for (std::size_t i = 0; i < n; ++i) HbyA_cells[i] *= rAU_cells[i];
+    interpolate_overset<Vec3>(fv_, HbyA_cells);
     VolField<Vec3> HbyA = calculated_field<Vec3>("HbyA", mesh, std::move(HbyA_cells));
     constrain_hbya(HbyA, U_);
 
@@ -351,6 +363,7 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
     const auto rho_rAUf = fvc::interpolate(fv_, rho_rAU_field, "interpolate((rho*rAU))");
     const auto ddtCorr = fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
     for (std::size_t f = 0; f < n_faces; ++f) phiHbyA[f] += rho_rAUf[f] * ddtCorr[f];
+    mask_overset_faces(fv_, phiHbyA);
     if (!p_fixed_level_) adjust_phi(phiHbyA, U_, fv_.comm());
 
     // Gravity and surface tension as face fluxes.
@@ -360,6 +373,7 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
     for (const Patch& p : mesh.patches()) {
         if (FvContext::is_empty(p)) std::fill(phig.begin() + p.start, phig.begin() + p.start + p.size, 0.0);
     }
+    mask_overset_faces(fv_, phig);
     for (std::size_t f = 0; f < n_faces; ++f) phiHbyA[f] += phig[f];
     constrain_pressure(p_rgh_, U_, phiHbyA, rAUf);
 
@@ -372,8 +386,15 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
         else pEqn.set_reference(-1, 0);
         for (const auto& r : pEqn.solve(controls("p_rgh", final_corrector && last), bc_context())) log_.solve(r);
         if (last) {
-            const auto pf = pEqn.flux();
+            auto pf = pEqn.flux();
             for (std::size_t f = 0; f < n_faces; ++f) phi_.faces()[f] = phiHbyA[f] - pf[f];
+            mask_overset_faces(fv_, phi_.faces());
+            if (overset_flux_->mass_correction()) {
+                // The fringe's mass correction moves the velocity too: its flux change is a pressure flux.
+                const std::vector<scalar> before(phi_.faces().begin(), phi_.faces().end());
+                overset_flux_->correct(phi_.faces(), rAUf, p_rgh_, p_ref_cell_, final_corrector);
+                for (std::size_t f = 0; f < n_faces; ++f) pf[f] -= phi_.faces()[f] - before[f];
+            }
             std::vector<scalar> accel(n_faces, 0.0);
             for (std::size_t f = 0; f < n_faces; ++f) {
                 if (rAUf[f] != 0) accel[f] = (phig[f] - pf[f]) / rAUf[f];
@@ -383,7 +404,11 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
             }
             const auto rec = fvc::reconstruct(fv_, accel);
             auto U = U_.cells();
-            for (std::size_t i = 0; i < n; ++i) U[i] = HbyA.cells()[i] + rAU_cells[i] * rec[i];
+            const CellCoupling* coupling = fv_.cell_coupling();
+            for (std::size_t i = 0; i < n; ++i) {
+                if (!coupling || coupling->types[i] != CellType::hole) U[i] = HbyA.cells()[i] + rAU_cells[i] * rec[i];
+            }
+            interpolate_overset<Vec3>(fv_, U);
             U_.correct_boundary(bc_context());
             sources_.correct(U_);
         }
@@ -394,6 +419,7 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
     const int digits = log_.precision();
     log_.line("time step continuity errors : sum local = " + format_scalar(ce.sum_local, digits) + ", global = " +
               format_scalar(ce.global, digits) + ", cumulative = " + format_scalar(cumulative_cont_err_, digits));
+    overset_flux_->report_interface_flux(phi_.faces());
     update_p();
 }
 
@@ -403,8 +429,11 @@ CourantNumber TwoPhaseFlow::interface_courant() const {
 
 scalar TwoPhaseFlow::phase_volume() const {
     const auto V = fv_.mesh().cell_volumes();
+    const CellCoupling* c = fv_.cell_coupling();
     scalar v = 0;
-    for (std::size_t i = 0; i < V.size(); ++i) v += alpha1_.cells()[i] * V[i];
+    for (std::size_t i = 0; i < V.size(); ++i) {
+        if (!c || c->calculated(static_cast<label>(i))) v += alpha1_.cells()[i] * V[i];
+    }
     return fv_.comm().sum(v);
 }
 
@@ -432,8 +461,10 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     write_file_atomic(dir / alpha1_.name(), write_vol_field(alpha1_, name, precision, binary));
     write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
     for (const VolField<scalar>* f : turbulence_->fields()) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
+    for (const VolField<scalar>* f : outputs_) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_rgh_, 17), to_field_data(p_, 17), to_field_data(alpha1_, 17)}, {}};
     for (const VolField<scalar>* f : turbulence_->fields()) d.fields.push_back(to_field_data(*f, 17));
+    for (const VolField<scalar>* f : outputs_) d.fields.push_back(to_field_data(*f, 17));
     add_restart_state(d, time, cumulative_cont_err_, phi_.faces());
     add_bc_states(d, U_);
     add_bc_states(d, p_rgh_);

@@ -46,15 +46,18 @@ int main(int argc, char** argv) {
         log.line(pimple.banner());
         froude::SourceRegistry source_types = froude::core_source_registry();
         froude::vof::register_vof_sources(source_types);
-        if (froude::overset::OversetMesh::requested(cs)) {
-            // Not silently a plain mesh: the component grids would be solved apart, uncoupled.
-            cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("an overset mesh, which vof does not solve yet", "flow for an overset case; vof on a static mesh (no dynamicOversetFvMesh)");
-        }
         if (froude::MeshMotion::from_case(cs, mesh)) {
             cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("a moving mesh, which vof does not solve yet", "flow for a moving mesh; vof on a static mesh (staticFvMesh)");
         }
         froude::FvSources sources({cs, fv, log}, source_types);
+        // Overset (constant/dynamicMeshDict: dynamicOversetFvMesh): the cells' coupling before any equation.
+        const auto overset = froude::overset::OversetMesh::from_case(cs, mesh, bcs, t0_name, log);
+        if (overset) overset->update(fv, log);
         froude::TwoPhaseFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);
+        if (overset) {
+            flow.add_output(overset->cell_types());
+            flow.add_output(*overset->zone_id());
+        }
         if (flow.restore(t0_name, time)) log.line("Continuing exactly from froude/" + t0_name + ".h5 (full-precision state)");
         froude::FieldSet field_set{{&flow.p_rgh(), &flow.p(), &flow.alpha()}, {&flow.U()}};
         for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);

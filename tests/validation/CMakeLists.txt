@@ -259,3 +259,15 @@ foreach(tutorial stokesI stokesII stokesV)
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openfoamWaves/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/${tutorial} ${tutorial})
     set_tests_properties(validation_${tutorial}_interFoam PROPERTIES LABELS "${label}" TIMEOUT 2400)
 endforeach()
+
+# Still water with an overset component grid (vof on overset meshes): at rest to the hydrostatic tank's
+# criteria with coincident grids and with the free surface above a rotated grid; with the free surface
+# across the rotated grid's fringes the water volume is the figure (validation-full; see VALIDATION.md).
+foreach(kind coincident submerged)
+    add_test(NAME validation_overset_tank_${kind}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-${kind} ${kind})
+    set_tests_properties(validation_overset_tank_${kind} PROPERTIES LABELS "validation" TIMEOUT 600)
+endforeach()
+add_test(NAME validation_overset_tank_crossing
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-crossing crossing)
+set_tests_properties(validation_overset_tank_crossing PROPERTIES LABELS "validation-full" TIMEOUT 1200)

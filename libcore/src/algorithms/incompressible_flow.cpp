@@ -4,7 +4,7 @@
 #include <functional>
 #include <optional>
 
-#include "froude/core/algorithms/overset_mass.hpp"
+#include "froude/core/algorithms/overset_flux_control.hpp"
 #include "froude/core/bc/fixed_flux_pressure.hpp"
 #include "froude/core/bc/inlet_outlet.hpp"
 #include "froude/core/field/calculated_field.hpp"
@@ -74,12 +74,7 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
     auto relaxation = [&control](const std::string& field, bool final) { return control.equation_relaxation(field, final); };
     turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, relaxation, bcs, U_, phi_, nu_, time_name, log});
     p_fixed_level_ = fv.comm().any(p_.has_fixed_level());
-    if (fv.cell_coupling()) {
-        // OpenFOAM's key for fringe mass conservation; Froude's correction (algorithms/overset_mass.hpp), on by default.
-        overset_mass_ = control.dict().get_or<bool>("oversetAdjustPhi", true);
-        log_.line(overset_mass_ ? "Overset: fringe mass correction on (oversetAdjustPhi: Froude's conservative potential correction, not OpenFOAM's flux scaling)"
-                                : "Overset: fringe mass correction off (oversetAdjustPhi no)");
-    }
+    overset_flux_.emplace(fv, control, cs.dict("system/fvSolution").sub("solvers"), "p", log);
     // pRefCell numbers the whole mesh's cells: a processor mesh maps its own through cellProcAddressing.
     std::vector<label> global_cells;
     if (fv.comm().parallel()) global_cells = read_label_list_file(cs.time_root() / "constant" / "polyMesh" / "cellProcAddressing");
@@ -105,10 +100,7 @@ void IncompressibleFlow::declare_inputs() {
         controls("p", false);
     }
     if (control_.mode() != CouplingMode::simple) controls("p", true);
-    if (overset_mass_) {
-        overset_mass_controls(false);
-        if (control_.mode() != CouplingMode::simple) overset_mass_controls(true);
-    }
+    overset_flux_->declare_inputs(control_.mode() != CouplingMode::simple);
     for (const bool final : {false, true}) {
         if (control_.mode() == CouplingMode::piso) break;  // icoFoam reads no relaxation factors
         control_.equation_relaxation("U", final);
@@ -135,21 +127,6 @@ std::map<std::string, scalar> IncompressibleFlow::initial_residuals() const {
 
 SolverControls IncompressibleFlow::controls(const std::string& field, bool final) const {
     return SolverControls::from_dict(case_.dict("system/fvSolution").sub("solvers"), field, final);
-}
-
-SolverControls IncompressibleFlow::overset_mass_controls(bool final) const {
-    // fvSolution's pcorr if it has one (OpenFOAM's flux-correction potential), else GAMG to p's
-    // final tolerance or a hundredth of the start: the fringe's net flux is exact whatever the
-    // potential's accuracy, which sets only how well each cell keeps its balance.
-    const Dict& solvers = case_.dict("system/fvSolution").sub("solvers");
-    if (solvers.find("pcorr")) return SolverControls::from_dict(solvers, "pcorr", final);
-    SolverControls c;
-    c.field = "pcorr";
-    c.solver = "GAMG";
-    c.smoother = "GaussSeidel";
-    c.tolerance = controls("p", final).tolerance;
-    c.rel_tol = 0.01;
-    return c;
 }
 
 BcContext IncompressibleFlow::bc_context() const {
@@ -287,16 +264,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
             mask_overset_faces(fv_, phi_.faces());
         }
     }
-    if (overset_mass_) {
-        const auto mass = conserve_overset_mass(fv_, phi_.faces(), rAtUf, p_, p_ref_cell_, overset_mass_controls(final), [this](const SolveReport& r) { log_.solve(r); });
-        if (mass.corrected) {
-            std::string line = "overset fringe mass correction :";
-            for (std::size_t z = 0; z < mass.imbalance.size(); ++z) {
-                if (mass.imbalance[z] != 0) line += " zone " + std::to_string(z) + " imbalance " + format_scalar(mass.imbalance[z], log_.precision());
-            }
-            log_.line(line);
-        }
-    }
+    overset_flux_->correct(phi_.faces(), rAtUf, p_, p_ref_cell_, final);
 
     const ContinuityErrors ce = continuity_errors(fv_, phi_.faces());
     const scalar sum_local = ce.sum_local, global = ce.global;
@@ -304,14 +272,7 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     const int digits = log_.precision();
     log_.line("time step continuity errors : sum local = " + format_scalar(sum_local, digits) + ", global = " +
               format_scalar(global, digits) + ", cumulative = " + format_scalar(cumulative_cont_err_, digits));
-    if (const auto fluxes = overset_interface_flux(fv_, phi_.faces()); !fluxes.empty()) {
-        std::string line = "overset interface flux imbalance :";
-        for (std::size_t z = 0; z < fluxes.size(); ++z) {
-            line += (z ? ", zone " : " zone ") + std::to_string(z) + " = " + format_scalar(fluxes[z].net, digits) + " (" +
-                    format_scalar(fluxes[z].magnitude > 0 ? fluxes[z].net / fluxes[z].magnitude : 0.0, 3) + " of its |phi|)";
-        }
-        log_.line(line);
-    }
+    overset_flux_->report_interface_flux(phi_.faces());
 
     if (const auto alpha = control_.mode() != CouplingMode::piso ? control_.field_relaxation("p", final_outer_) : std::nullopt) {
         // p = p_prev + alpha (p - p_prev), p_prev from the start of the outer iteration.

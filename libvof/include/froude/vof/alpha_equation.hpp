@@ -58,6 +58,8 @@ public:
     std::string summary(const VolField<scalar>& alpha1) const;
 
 private:
+    /// Overset meshes: the receptors' fractions from their donors, in [0, 1]; boundary re-evaluated.
+    void interpolate_receptors(VolField<scalar>& alpha1, const BcContext& ctx) const;
     const FvContext& fv_;
     const Dict& solvers_;
     const TwoPhaseMixture& mixture_;

@@ -13,9 +13,11 @@
 // then phi = phiHbyA - pEqn.flux(), U = H/A + (1/A) reconstruct((phig - pEqn.flux())/rAUf).
 // Reads alpha.<phase1>, U, p_rgh (and phi if present) from the start time, constant/g,
 // constant/hRef (optional) and constant/transportProperties; writes U, p_rgh, p, alpha, phi.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "froude/core/algorithms/overset_flux_control.hpp"
 #include "froude/core/algorithms/pimple_control.hpp"
 #include "froude/core/algorithms/pressure_velocity.hpp"
 #include "froude/core/bc/register_bcs.hpp"
@@ -52,12 +54,17 @@ public:
     /// The Courant number in cells near the interface (0.01 <= alpha <= 0.99).
     CourantNumber interface_courant() const;
     void check_finite() const;
-    /// The phase-1 volume over the whole mesh (all processes), m^3.
+    /// The phase-1 volume over the whole mesh (all processes), m^3; on an overset mesh over the
+    /// calculated cells only (where grids overlap, both grids' calculated cells count).
     scalar phase_volume() const;
 
     void write(const Time& time, int precision, bool binary) const;
     /// Continues exactly from froude/<time>.h5 if it holds restart data; false if there is none.
     bool restore(const std::string& time_name, Time& time);
+
+    /// A field written with the solution at every write time (e.g. overset's cellTypes); kept by
+    /// reference, it must outlive this object.
+    void add_output(const VolField<scalar>& field) { outputs_.push_back(&field); }
 
     VolField<Vec3>& U() { return U_; }
     VolField<scalar>& p_rgh() { return p_rgh_; }
@@ -108,6 +115,8 @@ private:
     scalar cumulative_cont_err_ = 0;
     std::vector<FvMatrix<Vec3>> UEqn_;  ///< the current momentum matrix (0 or 1 element)
     std::unique_ptr<TurbulenceModel> turbulence_;
+    std::optional<OversetFluxControl> overset_flux_;  ///< overset meshes: the fringe mass correction and its log lines
+    std::vector<const VolField<scalar>*> outputs_;
 };
 
 }  // namespace froude

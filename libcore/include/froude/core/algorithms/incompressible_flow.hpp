@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/core/algorithms/overset_flux_control.hpp"
 #include "froude/core/algorithms/pimple_control.hpp"
 #include "froude/core/algorithms/pressure_velocity.hpp"
 #include "froude/core/bc/register_bcs.hpp"
@@ -82,8 +83,6 @@ public:
 
 private:
     SolverControls controls(const std::string& field, bool final) const;
-    /// The fringe mass correction's solver: fvSolution's pcorr, else GAMG to p's final tolerance, relTol 0.01.
-    SolverControls overset_mass_controls(bool final) const;
     void declare_inputs();
     void record(const std::vector<SolveReport>& reports, const std::string& field);
     /// Time, face flux and velocity for the boundary conditions.
@@ -103,7 +102,7 @@ private:
     std::optional<SurfaceField<Vec3>> Uf_;  ///< moving mesh only: the face velocity with its old levels
     scalar nu_ = 0;
     bool p_fixed_level_ = false;  ///< some condition on some process fixes p's level
-    bool overset_mass_ = false;   ///< the fringe mass correction (overset meshes, oversetAdjustPhi)
+    std::optional<OversetFluxControl> overset_flux_;  ///< overset meshes: the fringe mass correction and its log lines
     label p_ref_cell_ = -1;       ///< this process's cell holding pRefValue, or -1
     scalar p_ref_value_ = 0;
     scalar cumulative_cont_err_ = 0;
