@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "froude/core/algorithms/face_velocity.hpp"
 #include "froude/core/field/calculated_field.hpp"
 #include "froude/core/field/field_io.hpp"
 #include "froude/core/fvc/fvc.hpp"
@@ -87,13 +88,19 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
       interface_(fv, mixture_.sigma(), alpha_eqn_.controls().c_alpha) {
     const PolyMesh& mesh = fv.mesh();
     sources_.check_fields({"U", alpha1_.name()});
-    if (cs.has_file(time_name + "/phi")) {
+    const bool phi_from_file = cs.has_file(time_name + "/phi");
+    if (phi_from_file) {
         phi_ = read_surface_field("phi", cs.dict(time_name + "/phi"), mesh);
     } else {
         log_.line("Reading/calculating face flux field phi");
         auto flux = fvc::flux(fv_, U_, "flux(U)");
         mask_overset_faces(fv_, flux);
         std::copy(flux.begin(), flux.end(), phi_.faces().begin());
+    }
+    if (fv.moving()) {
+        // The flux written is relative to the mesh; computed from U it is absolute.
+        Uf_.emplace(fv, U_, phi_.faces(), phi_from_file);
+        if (!phi_from_file) make_flux_relative(fv_, phi_.faces());
     }
     overset_flux_.emplace(fv, control, cs.dict("system/fvSolution").sub("solvers"), "p_rgh", log);
     keep_viscosity_alpha();
@@ -108,13 +115,8 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
     // Gravity potential: gh = g . x - ghRef with ghRef = -|g| hRef.
     g_ = uniform_value<Vec3>(cs.dict("constant/g"));
     const scalar h_ref = cs.has_file("constant/hRef") ? uniform_value<scalar>(cs.dict("constant/hRef")) : 0.0;
-    const scalar gh_ref = -mag(g_) * h_ref;
-    const auto C = mesh.cell_centres();
-    for (std::size_t i = 0; i < C.size(); ++i) gh_.cells()[i] = dot(g_, C[i]) - gh_ref;
-    const auto Cf = mesh.face_centres();
-    ghf_.resize(Cf.size());
-    for (std::size_t f = 0; f < Cf.size(); ++f) ghf_[f] = dot(g_, Cf[f]) - gh_ref;
-    set_boundary(gh_, [&](std::size_t, std::size_t, std::size_t f) { return ghf_[f]; });
+    gh_ref_ = -mag(g_) * h_ref;
+    update_gravity_potential();
     update_face_forces();
 
     p_fixed_level_ = fv.comm().any(p_rgh_.has_fixed_level());
@@ -124,6 +126,56 @@ TwoPhaseFlow::TwoPhaseFlow(Case& cs, const FvContext& fv, const PimpleControl& c
     p_rgh_.correct_boundary(bc_context());
     update_p();
     declare_inputs();
+}
+
+void TwoPhaseFlow::update_gravity_potential() {
+    const PolyMesh& mesh = fv_.mesh();
+    const auto C = mesh.cell_centres();
+    for (std::size_t i = 0; i < C.size(); ++i) gh_.cells()[i] = dot(g_, C[i]) - gh_ref_;
+    const auto Cf = mesh.face_centres();
+    ghf_.resize(Cf.size());
+    for (std::size_t f = 0; f < Cf.size(); ++f) ghf_[f] = dot(g_, Cf[f]) - gh_ref_;
+    set_boundary(gh_, [&](std::size_t, std::size_t, std::size_t f) { return ghf_[f]; });
+}
+
+void TwoPhaseFlow::mesh_moved(const CellCoupling* previous) {
+    for (VolField<scalar>* f : {&p_rgh_, &alpha1_, &rho_, &gh_, &p_, &nu_}) f->geometry_changed();
+    U_.geometry_changed();
+    update_gravity_potential();
+    turbulence_->mesh_moved();
+    const CellCoupling* c = fv_.cell_coupling();
+    if (c && !c->uncovered.empty()) {
+        // Cells a grid uncovered: their values and old levels from the donors' (rho follows alpha).
+        fill_uncovered<Vec3>(*c, U_.cells());
+        fill_uncovered<scalar>(*c, p_rgh_.cells());
+        fill_uncovered<scalar>(*c, alpha1_.cells());
+        for (int level = 1; level <= U_.n_old_times(); ++level) {
+            auto old = U_.old_level(level);
+            fill_uncovered<Vec3>(*c, old.cells);
+            U_.set_old_level(level, std::move(old));
+        }
+        for (VolField<scalar>* f : {&alpha1_, &rho_}) {
+            for (int level = 1; level <= f->n_old_times(); ++level) {
+                auto old = f->old_level(level);
+                fill_uncovered<scalar>(*c, old.cells);
+                f->set_old_level(level, std::move(old));
+            }
+        }
+    }
+    const BcContext ctx = bc_context();
+    U_.correct_boundary(ctx);
+    alpha1_.correct_boundary(ctx);
+    p_rgh_.correct_boundary(ctx);
+    // The interface normals turn with the faces; the density and face forces follow.
+    keep_viscosity_alpha();
+    interface_.correct(alpha1_);
+    update_rho();
+    update_face_forces();
+    update_p();
+    if (!c) return;
+    // Faces that carry flux again (a bounding cell became calculated) start from the face velocity.
+    const auto Ui = Uf_ ? std::vector<Vec3>{} : fvc::interpolate(fv_, U_, "interpolate(U)");
+    restart_reactivated_faces(fv_, previous, Uf_ ? Uf_->field().faces() : std::span<const Vec3>(Ui), phi_.faces());
 }
 
 void TwoPhaseFlow::declare_inputs() {
@@ -174,6 +226,8 @@ BcContext TwoPhaseFlow::bc_context() const {
     ctx.U = &U_;
     ctx.rho = &rho_;
     ctx.comm = &fv_.comm();
+    ctx.mesh_flux = fv_.mesh_flux();
+    ctx.mesh_velocity = fv_.mesh_velocity();
     ctx.ghf = ghf_;
     ctx.scalar_field = [this](const std::string& name) -> const VolField<scalar>* {
         for (const VolField<scalar>* f : {&alpha1_, &rho_, &p_rgh_, &p_}) {
@@ -195,7 +249,7 @@ void TwoPhaseFlow::update_rho() {
     set_boundary(rho_, [&](std::size_t p, std::size_t i, std::size_t) { return mixture_.rho(alpha1_.boundary(p).values()[i]); });
 }
 
-void TwoPhaseFlow::update_p() {
+void TwoPhaseFlow::update_p(bool hold_reference) {
     // p = p_rgh + rho gh, cells and faces; with a free level, p takes pRefValue in the reference
     // cell and p_rgh follows.
     auto set_p = [&] {
@@ -208,7 +262,7 @@ void TwoPhaseFlow::update_p() {
         }
     };
     set_p();
-    if (p_fixed_level_) return;
+    if (p_fixed_level_ || !hold_reference) return;
     const scalar in_ref = fv_.comm().sum(p_ref_cell_ >= 0 ? p_.cells()[static_cast<std::size_t>(p_ref_cell_)] : 0.0);
     for (auto& v : p_.cells()) v += p_ref_value_ - in_ref;
     for (std::size_t i = 0; i < p_rgh_.cells().size(); ++i) p_rgh_.cells()[i] = p_.cells()[i] - rho_.cells()[i] * gh_.cells()[i];
@@ -226,6 +280,7 @@ void TwoPhaseFlow::start_step() {
     phi_.store_old_time(levels);
     alpha1_.store_old_time(1);
     rho_.store_old_time(levels);
+    if (Uf_) Uf_->field().store_old_time(levels);
     turbulence_->start_step();
 }
 
@@ -282,6 +337,10 @@ void TwoPhaseFlow::keep_viscosity_alpha() {
         const auto b = alpha1_.boundary(p).values();
         viscosity_alpha_b_[p].assign(b.begin(), b.end());
     }
+    update_viscosity();
+}
+
+void TwoPhaseFlow::update_viscosity() {
     for (std::size_t i = 0; i < nu_.cells().size(); ++i) nu_.cells()[i] = mixture_.nu(alpha1_.cells()[i]);
     set_boundary(nu_, [&](std::size_t p, std::size_t i, std::size_t) { return mixture_.nu(viscosity_alpha_b_[p][i]); });
 }
@@ -361,10 +420,15 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
     auto rho_rAU_field = calculated_field<scalar>("(rho*rAU)", mesh, std::move(rho_rAU));
     set_boundary(rho_rAU_field, [&](std::size_t p, std::size_t i, std::size_t) { return rho_.boundary(p).values()[i] * rAU.boundary(p).values()[i]; });
     const auto rho_rAUf = fvc::interpolate(fv_, rho_rAU_field, "interpolate((rho*rAU))");
-    const auto ddtCorr = fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
+    const auto ddtCorr = Uf_ ? fvc::ddt_corr(fv_, U_, Uf_->field(), "ddt(U)") : fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
     for (std::size_t f = 0; f < n_faces; ++f) phiHbyA[f] += rho_rAUf[f] * ddtCorr[f];
     mask_overset_faces(fv_, phiHbyA);
-    if (!p_fixed_level_) adjust_phi(phiHbyA, U_, fv_.comm());
+    if (!p_fixed_level_) {
+        // The boundary fluxes balance relative to the moving walls (OpenFOAM: makeRelative, adjustPhi, makeAbsolute).
+        make_flux_relative(fv_, phiHbyA);
+        adjust_phi(phiHbyA, U_, fv_.comm());
+        make_flux_relative(fv_, phiHbyA, -1.0);
+    }
 
     // Gravity and surface tension as face fluxes.
     const auto magSf = mesh.face_mag_areas();
@@ -420,6 +484,10 @@ void TwoPhaseFlow::correct_pressure(bool final_corrector) {
     log_.line("time step continuity errors : sum local = " + format_scalar(ce.sum_local, digits) + ", global = " +
               format_scalar(ce.global, digits) + ", cumulative = " + format_scalar(cumulative_cont_err_, digits));
     overset_flux_->report_interface_flux(phi_.faces());
+    if (Uf_) {
+        Uf_->correct(U_, phi_.faces());
+        make_flux_relative(fv_, phi_.faces());
+    }
     update_p();
 }
 
@@ -462,6 +530,11 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     write_file_atomic(dir / "phi", write_surface_field(phi_, name, precision, binary));
     for (const VolField<scalar>* f : turbulence_->fields()) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
     for (const VolField<scalar>* f : outputs_) write_file_atomic(dir / f->name(), write_vol_field(*f, name, precision, binary));
+    if (fv_.moving()) {
+        // The moved points, where OpenFOAM's readers look for them.
+        std::filesystem::create_directories(dir / "polyMesh");
+        write_points_file(fv_.mesh(), dir / "polyMesh" / "points", MeshWriteOptions{binary, std::max(precision, 10), false});
+    }
     TimeData d{time.value(), name, {to_field_data(U_, 17), to_field_data(p_rgh_, 17), to_field_data(p_, 17), to_field_data(alpha1_, 17)}, {}};
     for (const VolField<scalar>* f : turbulence_->fields()) d.fields.push_back(to_field_data(*f, 17));
     for (const VolField<scalar>* f : outputs_) d.fields.push_back(to_field_data(*f, 17));
@@ -470,10 +543,16 @@ void TwoPhaseFlow::write(const Time& time, int precision, bool binary) const {
     add_bc_states(d, p_rgh_);
     add_bc_states(d, alpha1_);
     add_solver_states(d, fv_.solver_states());
+    if (Uf_) Uf_->add_state(d);
     // The interface as the last correction left it: recomputing it from the restored alpha
     // would move the contact-angle walls once more.
     d.restart.push_back({"interface:nHatf", flatten(interface_.nHatf())});
     d.restart.push_back({"interface:K", flatten(interface_.K())});
+    // The viscosity's alpha on the patches (before the interface moved the contact-angle walls).
+    std::vector<scalar> alpha_b;
+    for (const auto& b : viscosity_alpha_b_) alpha_b.insert(alpha_b.end(), b.begin(), b.end());
+    if (alpha_b.empty()) alpha_b.push_back(0);  // HDF5 keeps no empty datasets
+    d.restart.push_back({"viscosity:alpha_b", std::move(alpha_b)});
     // backward's level two steps back after the restart: the start of this step.
     if (momentum_time_levels() > 1 && U_.n_old_times() >= 1) {
         add_old_level(d, U_, phi_);
@@ -495,6 +574,7 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
     for (VolField<scalar>* f : {&p_rgh_, &alpha1_}) restore_bc_states(*restart, *f);
     restore_bc_states(*restart, U_);
     fv_.restore_solver_states(solver_states(*restart));
+    if (Uf_) Uf_->restore(*restart, (output_dir(case_.time_root()) / (time_name + ".h5")).string());
     // What the constructor derived from the fields, again from the restored ones; the interface
     // as it was (older restart files without it: recomputed).
     const NamedArray* nHatf = restart->find_restart("interface:nHatf");
@@ -503,6 +583,18 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
         interface_.restore(nHatf->values, K->values);
     } else {
         interface_.correct(alpha1_);
+    }
+    // The viscosity as the last alpha solve left it, from the full-precision fractions.
+    keep_viscosity_alpha();
+    if (const NamedArray* alpha_b = restart->find_restart("viscosity:alpha_b")) {
+        std::size_t k = 0;
+        for (auto& b : viscosity_alpha_b_) {
+            for (auto& v : b) {
+                FROUDE_REQUIRE(k < alpha_b->values.size(), "restart data of " + time_name + ": viscosity:alpha_b of another mesh");
+                v = alpha_b->values[k++];
+            }
+        }
+        update_viscosity();
     }
     if (restore_old_level(*restart, U_, phi_, "restart data of " + time_name)) {
         // rho one step back too (the current rho follows from alpha below).
@@ -515,7 +607,7 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
     update_face_forces();
     const auto rho_f = fvc::interpolate(fv_, rho_, "interpolate(rho)");
     for (std::size_t f = 0; f < rho_f.size(); ++f) rho_phi_.faces()[f] = rho_f[f] * phi_.faces()[f];
-    update_p();
+    update_p(false);  // p_rgh as written: its reference level was held when it was (shifting again moves its last bits)
     return true;
 }
 

@@ -1,1 +1,1 @@
-froude_add_tool(vof SOURCES main.cpp LIBS froude::vof froude::overset)
+froude_add_tool(vof SOURCES main.cpp LIBS froude::vof froude::overset froude::ship)

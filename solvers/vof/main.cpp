@@ -10,6 +10,7 @@
 #include "froude/core/output/wall_function_objects.hpp"
 #include "froude/core/turbulence/wall_functions.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/output/force_function_objects.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
 #include "froude/vof/bc/register_vof_bcs.hpp"
@@ -18,6 +19,7 @@
 #include "froude/vof/two_phase_flow.hpp"
 #include "froude/core/motion/mesh_motion.hpp"
 #include "froude/overset/overset_mesh.hpp"
+#include "froude/ship/body_mesh_motion.hpp"
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
@@ -32,9 +34,30 @@ int main(int argc, char** argv) {
         const double max_alpha_co = control_dict.get<double>("maxAlphaCo");
         log.set_precision(control.write_precision);
         const auto [t0, t0_name] = cs.start_time(control);
-        const froude::PolyMesh mesh = froude::read_poly_mesh(cs.time_root() / "constant" / "polyMesh");
+        froude::PolyMesh mesh = froude::read_poly_mesh(cs.time_root() / "constant" / "polyMesh");
         froude::Time time(control, t0);
         froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time, comm);
+        // A moving mesh (constant/dynamicMeshDict), as in flow: prescribed solid-body motion of zones,
+        // or zones following rigid bodies (rigidBodyMotion, forces with the mixture's density).
+        std::unique_ptr<froude::ship::BodyMeshMotion> bodies;
+        std::unique_ptr<froude::MeshMotion> prescribed;
+        if (froude::ship::BodyMeshMotion::requested(cs)) {
+            bodies = std::make_unique<froude::ship::BodyMeshMotion>(cs, mesh, t0_name, t0, log, froude::ship::BodyMeshMotion::Density::field);
+        } else {
+            prescribed = froude::MeshMotion::from_case(cs, mesh);
+        }
+        const froude::MeshMotion* motion = bodies ? &bodies->mesh_motion() : prescribed.get();
+        auto move_mesh = [&] {
+            motion->move(mesh, time.value());
+            fv.set_mesh_motion(motion->face_motion(mesh, time.value()));
+        };
+        if (motion) {
+            if (comm.parallel()) cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("a moving mesh runs on one process only (for now)", "a serial run");
+            for (const auto& line : motion->summary()) log.line(line);
+            if (bodies)
+                for (const auto& line : bodies->summary()) log.line(line);
+            move_mesh();
+        }
         froude::BcRegistries bcs;
         froude::register_bcs(bcs);
         froude::register_vof_bcs(bcs);
@@ -46,9 +69,6 @@ int main(int argc, char** argv) {
         log.line(pimple.banner());
         froude::SourceRegistry source_types = froude::core_source_registry();
         froude::vof::register_vof_sources(source_types);
-        if (froude::MeshMotion::from_case(cs, mesh)) {
-            cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("a moving mesh, which vof does not solve yet", "flow for a moving mesh; vof on a static mesh (staticFvMesh)");
-        }
         froude::FvSources sources({cs, fv, log}, source_types);
         // Overset (constant/dynamicMeshDict: dynamicOversetFvMesh): the cells' coupling before any equation.
         const auto overset = froude::overset::OversetMesh::from_case(cs, mesh, bcs, t0_name, log);
@@ -63,6 +83,7 @@ int main(int argc, char** argv) {
         for (const froude::VolField<froude::scalar>* f : flow.turbulence().fields()) field_set.scalars.push_back(f);
         froude::FunctionObjects functions(control_dict, mesh, cs.root(), t0_name, field_set, comm);
         froude::add_wall_function_objects(functions, control_dict, flow.turbulence(), cs.root(), t0_name);
+        froude::add_force_function_objects(functions, control_dict, flow.turbulence(), flow.p(), cs.root(), t0_name, &flow.rho());
         froude::vof::add_vof_function_objects(functions, control_dict, flow.alpha(), flow.gravity(), cs.root(), t0_name, comm);
         if (const std::string w = control.function_objects_warning(); !w.empty()) log.line(w);
         run.check_inputs();
@@ -95,6 +116,15 @@ int main(int argc, char** argv) {
             if (!time.advance()) break;
             log.line("Time = " + time.name() + "\n");
             flow.start_step();
+            if (motion) {
+                // The mesh moves once per step, before the outer correctors (moveMeshOuterCorrectors no);
+                // bodies first take the forces of the last step to the step's end.
+                if (bodies) bodies->step(time.delta_t(), flow.turbulence(), flow.p(), &flow.rho());
+                move_mesh();
+                const std::shared_ptr<const froude::CellCoupling> previous = overset ? overset->shared_coupling() : nullptr;
+                if (overset) overset->update(fv, log);
+                flow.mesh_moved(previous.get());
+            }
             froude::PimpleLoop outer(pimple);
             while (outer.next({}, [&](const std::string& s) { log.line(s); })) {
                 flow.solve_alpha(time, outer.final());
@@ -113,6 +143,7 @@ int main(int argc, char** argv) {
             functions.execute(time, log);
             if (time.is_write_time()) {
                 flow.write(time, control.write_precision, control.write_binary);
+                if (bodies) bodies->write(cs.time_root() / time.name(), time.name());
                 functions.write_fields(cs.time_root() / time.name(), time.name(), control.write_precision, control.write_binary);
             }
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -57,6 +57,10 @@ set_tests_properties(flow_divergence_stops PROPERTIES LABELS "regression" TIMEOU
 add_test(NAME flow_restart_moving_overset
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_moving.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart-moving)
 set_tests_properties(flow_restart_moving_overset PROPERTIES LABELS "regression" TIMEOUT 600)
+# vof with a body moving its overset grid: a restart equals the uninterrupted run to the last bit.
+add_test(NAME vof_restart_moving_overset
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_moving_vof.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart-moving-vof)
+set_tests_properties(vof_restart_moving_overset PROPERTIES LABELS "regression" TIMEOUT 600)
 
 # Exact restart and SIGTERM handling of the two-phase solver (adjustable steps and write times).
 add_test(NAME vof_restart_and_signals

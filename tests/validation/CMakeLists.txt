@@ -263,7 +263,7 @@ endforeach()
 # Still water with an overset component grid (vof on overset meshes): at rest to the hydrostatic tank's
 # criteria with coincident grids and with the free surface above a rotated grid; with the free surface
 # across the rotated grid's fringes the water volume is the figure (validation-full; see VALIDATION.md).
-foreach(kind coincident submerged)
+foreach(kind coincident submerged moving)
     add_test(NAME validation_overset_tank_${kind}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-${kind} ${kind})
     set_tests_properties(validation_overset_tank_${kind} PROPERTIES LABELS "validation" TIMEOUT 600)
@@ -271,3 +271,8 @@ endforeach()
 add_test(NAME validation_overset_tank_crossing
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-crossing crossing)
 set_tests_properties(validation_overset_tank_crossing PROPERTIES LABELS "validation-full" TIMEOUT 1200)
+
+# A body moving its overset grid in vof: the spring-mounted cylinder in water under gravity (buoyancy and added mass).
+add_test(NAME validation_spring_cylinder_vof
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/springCylinderVof/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/spring-cylinder-vof)
+set_tests_properties(validation_spring_cylinder_vof PROPERTIES LABELS "validation" TIMEOUT 900)

@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 
+#include "froude/core/algorithms/face_velocity.hpp"
 #include "froude/core/algorithms/overset_flux_control.hpp"
 #include "froude/core/bc/fixed_flux_pressure.hpp"
 #include "froude/core/bc/inlet_outlet.hpp"
@@ -65,11 +66,8 @@ IncompressibleFlow::IncompressibleFlow(Case& cs, const FvContext& fv, const Pimp
     }
     if (fv.moving()) {
         // The flux written is relative to the mesh; computed from U it is absolute.
-        Uf_.emplace("Uf", fv.mesh(), DimensionSet{{0, 1, -1, 0, 0, 0, 0}}, fvc::interpolate(fv_, U_, "interpolate(U)"));
-        std::vector<scalar> absolute(phi_.faces().begin(), phi_.faces().end());
-        if (phi_from_file) make_relative(absolute, -1.0);
-        correct_Uf(absolute);
-        if (!phi_from_file) make_relative(phi_.faces());
+        Uf_.emplace(fv, U_, phi_.faces(), phi_from_file);
+        if (!phi_from_file) make_flux_relative(fv_, phi_.faces());
     }
     auto relaxation = [&control](const std::string& field, bool final) { return control.equation_relaxation(field, final); };
     turbulence_ = make_turbulence_model(TurbulenceContext{cs, fv, relaxation, bcs, U_, phi_, nu_, time_name, log});
@@ -147,7 +145,7 @@ void IncompressibleFlow::start_step() {
     const int levels = std::max(1, fv_.ddt_scheme("ddt(U)").n_old_times());
     U_.store_old_time(levels);
     phi_.store_old_time(levels);
-    if (Uf_) Uf_->store_old_time(levels);
+    if (Uf_) Uf_->field().store_old_time(levels);
     turbulence_->start_step();
 }
 
@@ -210,14 +208,14 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     // Rhie-Chow face flux with the ddt correction.
     std::vector<scalar> phiHbyA = fvc::flux(fv_, HbyA, "flux(HbyA)");
     const auto rAUf = fvc::interpolate(fv_, rAU, "interpolate((1|A(U)))");
-    const auto ddtCorr = Uf_ ? fvc::ddt_corr(fv_, U_, *Uf_, "ddt(U)") : fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
+    const auto ddtCorr = Uf_ ? fvc::ddt_corr(fv_, U_, Uf_->field(), "ddt(U)") : fvc::ddt_corr(fv_, U_, phi_, "ddt(U)");
     for (std::size_t f = 0; f < phiHbyA.size(); ++f) phiHbyA[f] += rAUf[f] * ddtCorr[f];
     mask_overset_faces(fv_, phiHbyA);
     if (!p_fixed_level_) {
         // The boundary fluxes balance relative to the moving walls (OpenFOAM: makeRelative, adjustPhi, makeAbsolute).
-        make_relative(phiHbyA);
+        make_flux_relative(fv_, phiHbyA);
         adjust_phi(phiHbyA, U_, fv_.comm());
-        make_relative(phiHbyA, -1.0);
+        make_flux_relative(fv_, phiHbyA, -1.0);
     }
 
     // SIMPLEC (consistent yes): rAtU = 1/(1/rAU - H1) replaces rAU in the pressure equation, with
@@ -299,32 +297,8 @@ void IncompressibleFlow::correct_pressure(bool final_corrector) {
     U_.correct_boundary(bc_context());
     sources_.correct(U_);
     if (Uf_) {
-        correct_Uf(phi_.faces());
-        make_relative(phi_.faces());
-    }
-}
-
-void IncompressibleFlow::make_relative(std::span<scalar> phi, scalar sign) const {
-    const auto mesh_phi = fv_.mesh_flux();
-    if (mesh_phi.empty()) return;
-    for (std::size_t f = 0; f < phi.size(); ++f) phi[f] -= sign * mesh_phi[f];
-    mask_overset_faces(fv_, phi);
-}
-
-void IncompressibleFlow::correct_Uf(std::span<const scalar> phi_absolute) {
-    const PolyMesh& mesh = fv_.mesh();
-    const auto Uf = fvc::interpolate(fv_, U_, "interpolate(U)");
-    const CellCoupling* c = fv_.cell_coupling();
-    const auto own = mesh.owner();
-    const auto nei = mesh.neighbour();
-    auto out = Uf_->faces();
-    for (std::size_t f = 0; f < out.size(); ++f) {
-        out[f] = Uf[f];
-        if (c && !c->carries_flux(own[f], f < nei.size() ? nei[f] : -1)) continue;
-        const scalar mag_sf = mesh.face_mag_areas()[f];
-        if (!(mag_sf > 0)) continue;
-        const Vec3 n = mesh.face_areas()[f] / mag_sf;
-        out[f] += (phi_absolute[f] / mag_sf - dot(n, Uf[f])) * n;
+        Uf_->correct(U_, phi_.faces());
+        make_flux_relative(fv_, phi_.faces());
     }
 }
 
@@ -346,19 +320,8 @@ void IncompressibleFlow::mesh_moved(const CellCoupling* previous) {
     p_.correct_boundary(bc_context());
     if (!c) return;
     // Faces that carry flux again (a bounding cell became calculated) start from the face velocity.
-    const PolyMesh& mesh = fv_.mesh();
-    const auto own = mesh.owner();
-    const auto nei = mesh.neighbour();
-    auto active = [&](const CellCoupling& k, std::size_t f) { return k.carries_flux(own[f], f < nei.size() ? nei[f] : -1); };
     const auto Ui = Uf_ ? std::vector<Vec3>{} : fvc::interpolate(fv_, U_, "interpolate(U)");
-    const auto mesh_phi = fv_.mesh_flux();
-    auto phi = phi_.faces();
-    for (std::size_t f = 0; f < phi.size(); ++f) {
-        if (!active(*c, f) || (previous && active(*previous, f))) continue;
-        const Vec3& u = Uf_ ? Uf_->faces()[f] : Ui[f];
-        phi[f] = dot(mesh.face_areas()[f], u) - (mesh_phi.empty() ? 0.0 : mesh_phi[f]);
-    }
-    mask_overset_faces(fv_, phi);
+    restart_reactivated_faces(fv_, previous, Uf_ ? Uf_->field().faces() : std::span<const Vec3>(Ui), phi_.faces());
 }
 
 CourantNumber IncompressibleFlow::courant() const { return courant_number(fv_, phi_.faces()); }
@@ -402,11 +365,7 @@ void IncompressibleFlow::write(const Time& time, int precision, bool binary) con
     add_solver_states(d, fv_.solver_states());
     sources_.write_state(dir);
     if (U_.n_old_times() >= 1 && phi_.n_old_times() >= 1) add_old_level(d, U_, phi_);
-    if (Uf_) {
-        // A moving mesh's face velocity and its level at the step's start (the ddt correction's old fluxes).
-        d.restart.push_back({"Uf", flatten<Vec3>(Uf_->faces())});
-        if (Uf_->n_old_times() >= 1) d.restart.push_back({"Uf_0", flatten<Vec3>(Uf_->old_time(1))});
-    }
+    if (Uf_) Uf_->add_state(d);  // a moving mesh's face velocity and its level at the step's start
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (auto& [quantity, values] : cn->state()) d.restart.push_back({"ddt0:" + quantity, values});
     }
@@ -431,22 +390,7 @@ bool IncompressibleFlow::restore(const std::string& time_name, Time& time) {
     fv_.restore_solver_states(solver_states(d));
     turbulence_->restore(d.fields);
     restore_old_level(d, U_, phi_, file.string());
-    if (Uf_) {
-        const NamedArray* Uf = d.find_restart("Uf");
-        const NamedArray* Uf0 = d.find_restart("Uf_0");
-        auto faces = Uf_->faces();
-        auto take = [&](const NamedArray& a) {
-            const auto v = unflatten<Vec3>(a.values);
-            FROUDE_REQUIRE(v.size() == faces.size(), file.string() + ": Uf of another mesh");
-            std::copy(v.begin(), v.end(), faces.begin());
-        };
-        FROUDE_REQUIRE(Uf != nullptr, file.string() + ": no face velocity Uf (the file was not written by a moving-mesh run)");
-        if (Uf0) {
-            take(*Uf0);
-            Uf_->store_old_time(1);
-        }
-        take(*Uf);
-    }
+    if (Uf_) Uf_->restore(d, file.string());
     // CrankNicolson's old derivatives (of U and phi), as OpenFOAM reads its ddt0 fields.
     if (const auto* cn = dynamic_cast<const CrankNicolson*>(&fv_.ddt_scheme("ddt(U)"))) {
         for (const NamedArray& a : d.restart) {

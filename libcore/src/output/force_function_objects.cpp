@@ -9,8 +9,12 @@
 
 namespace froude {
 
-PatchForces patch_forces(const TurbulenceModel& model, const VolField<scalar>& p, std::span<const std::size_t> patches, scalar rho,
-                         scalar p_ref, const Vec3& centre) {
+namespace {
+
+/// The forces with the stresses of a kinematic solver times `rho_p` (pressure) and `rho_v(patch, i)` (viscous).
+template <class ViscousDensity>
+PatchForces integrate_forces(const TurbulenceModel& model, const VolField<scalar>& p, std::span<const std::size_t> patches, scalar rho_p,
+                             ViscousDensity&& rho_v, scalar p_ref, const Vec3& centre) {
     const FvContext& fv = model.context().fv;
     const PolyMesh& mesh = fv.mesh();
     const auto gradU = fvc::grad(fv, model.context().U, "grad(U)");
@@ -22,8 +26,8 @@ PatchForces patch_forces(const TurbulenceModel& model, const VolField<scalar>& p
         for (std::size_t i = 0; i < tau.size(); ++i) {
             const auto f = static_cast<std::size_t>(patch.start) + i;
             const Vec3 r = mesh.face_centres()[f] - centre;
-            const Vec3 fp = rho * (pb[i] - p_ref) * mesh.face_areas()[f];
-            const Vec3 fvis = -rho * mesh.face_mag_areas()[f] * tau[i];
+            const Vec3 fp = rho_p * (pb[i] - p_ref) * mesh.face_areas()[f];
+            const Vec3 fvis = -rho_v(k, i) * mesh.face_mag_areas()[f] * tau[i];
             F.pressure += fp;
             F.viscous += fvis;
             F.moment_pressure += cross(r, fp);
@@ -35,6 +39,18 @@ PatchForces patch_forces(const TurbulenceModel& model, const VolField<scalar>& p
         for (int c = 0; c < 3; ++c) (*v)[c] = comm.sum((*v)[c]);
     }
     return F;
+}
+
+}  // namespace
+
+PatchForces patch_forces(const TurbulenceModel& model, const VolField<scalar>& p, std::span<const std::size_t> patches, scalar rho,
+                         scalar p_ref, const Vec3& centre) {
+    return integrate_forces(model, p, patches, rho, [rho](std::size_t, std::size_t) { return rho; }, p_ref, centre);
+}
+
+PatchForces patch_forces(const TurbulenceModel& model, const VolField<scalar>& p, std::span<const std::size_t> patches,
+                         const VolField<scalar>& rho, scalar p_ref, const Vec3& centre) {
+    return integrate_forces(model, p, patches, 1.0, [&rho](std::size_t k, std::size_t i) { return rho.boundary(k).values()[i]; }, p_ref, centre);
 }
 
 namespace {
@@ -67,17 +83,28 @@ std::vector<std::size_t> named_patches(const Dict& d, const PolyMesh& mesh) {
 /// What forces and forceCoeffs share: the patches, density, reference pressure and centre.
 class ForceObject : public FunctionObject {
 protected:
-    ForceObject(const std::string& name, const Dict& d, const TurbulenceModel& model, const VolField<scalar>& p)
-        : name_(name), model_(model), p_(p), every_(d), patches_(named_patches(d, model.context().fv.mesh())),
+    ForceObject(const std::string& name, const Dict& d, const TurbulenceModel& model, const VolField<scalar>& p,
+                const VolField<scalar>* rho_field, bool needs_rho_inf)
+        : name_(name), model_(model), p_(p), rho_field_(rho_field), every_(d), patches_(named_patches(d, model.context().fv.mesh())),
           log_(d.get_or<bool>("log", true)) {
-        const Entry& rho = d.at("rho");
-        if (rho.get<std::string>() != "rhoInf") rho.fail("a density field with an incompressible solver", "rho rhoInf; rhoInf <density>;");
-        rho_ = d.get<scalar>("rhoInf");
+        if (rho_field) {
+            // A solver with a density field (p in Pa): `rho rho;` (OpenFOAM's default), rhoInf only for coefficients.
+            if (const Entry* rho = d.find("rho"); rho && rho->get<std::string>() != rho_field->name()) {
+                rho->fail("this solver's density field is '" + rho_field->name() + "'", "rho " + rho_field->name() + ";");
+            }
+            rho_ = needs_rho_inf ? d.get<scalar>("rhoInf") : d.get_or<scalar>("rhoInf", 1.0);
+        } else {
+            const Entry& rho = d.at("rho");
+            if (rho.get<std::string>() != "rhoInf") rho.fail("a density field with an incompressible solver", "rho rhoInf; rhoInf <density>;");
+            rho_ = d.get<scalar>("rhoInf");
+        }
         p_ref_ = d.get_or<scalar>("pRef", 0.0);
         centre_ = d.contains("CofR") ? d.get<Vec3>("CofR") : d.get_or<Vec3>("CentreOfRotation", Vec3{});
         (void)d.find("porosity");
     }
-    PatchForces forces() const { return patch_forces(model_, p_, patches_, rho_, p_ref_, centre_); }
+    PatchForces forces() const {
+        return rho_field_ ? patch_forces(model_, p_, patches_, *rho_field_, p_ref_, centre_) : patch_forces(model_, p_, patches_, rho_, p_ref_, centre_);
+    }
     static std::ofstream open(const std::filesystem::path& dir, const char* file, bool master) {
         std::ofstream out;
         if (!master) return out;
@@ -88,17 +115,19 @@ protected:
     std::string name_;
     const TurbulenceModel& model_;
     const VolField<scalar>& p_;
+    const VolField<scalar>* rho_field_;  ///< null: a kinematic solver, stresses times rhoInf
     WriteEvery every_;
     std::vector<std::size_t> patches_;
     bool log_;
-    scalar rho_ = 1, p_ref_ = 0;
+    scalar rho_ = 1, p_ref_ = 0;  ///< rhoInf (the stresses' factor, or with a density field the coefficients' only)
     Vec3 centre_{};
 };
 
 class Forces final : public ForceObject {
 public:
-    Forces(const std::string& name, const Dict& d, const TurbulenceModel& model, const VolField<scalar>& p, const std::filesystem::path& dir)
-        : ForceObject(name, d, model, p) {
+    Forces(const std::string& name, const Dict& d, const TurbulenceModel& model, const VolField<scalar>& p, const VolField<scalar>* rho,
+           const std::filesystem::path& dir)
+        : ForceObject(name, d, model, p, rho, false) {
         const bool master = model.context().fv.comm().master();
         force_ = open(dir, "force.dat", master);
         moment_ = open(dir, "moment.dat", master);
@@ -133,8 +162,9 @@ private:
 
 class ForceCoeffs final : public ForceObject {
 public:
-    ForceCoeffs(const std::string& name, const Dict& d, const TurbulenceModel& model, const VolField<scalar>& p, const std::filesystem::path& dir)
-        : ForceObject(name, d, model, p) {
+    ForceCoeffs(const std::string& name, const Dict& d, const TurbulenceModel& model, const VolField<scalar>& p, const VolField<scalar>* rho,
+                const std::filesystem::path& dir)
+        : ForceObject(name, d, model, p, rho, true) {
         lift_ = unit(d, "liftDir");
         drag_ = unit(d, "dragDir");
         side_ = cross(lift_, drag_);
@@ -202,11 +232,12 @@ private:
 }  // namespace
 
 void add_force_function_objects(FunctionObjects& objects, const Dict& control_dict, const TurbulenceModel& model,
-                                const VolField<scalar>& p, const std::filesystem::path& case_root, const std::string& start_time) {
+                                const VolField<scalar>& p, const std::filesystem::path& case_root, const std::string& start_time,
+                                const VolField<scalar>* rho) {
     for_each_function(control_dict, {"forces", "forceCoeffs"}, case_root, start_time,
                       [&](const std::string& type, const std::string& name, const Dict& d, const std::filesystem::path& dir) {
-                          if (type == "forces") objects.add(std::make_unique<Forces>(name, d, model, p, dir));
-                          if (type == "forceCoeffs") objects.add(std::make_unique<ForceCoeffs>(name, d, model, p, dir));
+                          if (type == "forces") objects.add(std::make_unique<Forces>(name, d, model, p, rho, dir));
+                          if (type == "forceCoeffs") objects.add(std::make_unique<ForceCoeffs>(name, d, model, p, rho, dir));
                       });
 }
 

@@ -63,7 +63,7 @@ bool BodyMeshMotion::requested(Case& cs) {
     return false;
 }
 
-BodyMeshMotion::BodyMeshMotion(Case& cs, const PolyMesh& mesh, const std::string& start_time, scalar t0, Log& log) : log_(log) {
+BodyMeshMotion::BodyMeshMotion(Case& cs, const PolyMesh& mesh, const std::string& start_time, scalar t0, Log& log, Density density) : log_(log) {
     const Dict& dm = cs.dict("constant/dynamicMeshDict");
     (void)dm.get_choice("dynamicFvMesh", {"dynamicMotionSolverFvMesh", "dynamicOversetFvMesh"});
     if (const Entry* s = dm.find("solver"); s && !s->is_dict()) s->mark_read();  // `solver rigidBodyMotion;`, the overset spelling
@@ -77,12 +77,19 @@ BodyMeshMotion::BodyMeshMotion(Case& cs, const PolyMesh& mesh, const std::string
     RigidBodyMotionInput in = read_rigid_body_motion(dm, g);
     const Dict& coeffs = coefficients(dm);
     report_ = coeffs.get_or<bool>("report", false);
-    // The flow solver is kinematic (p/rho, nu): OpenFOAM's incompressible key for the density.
-    if (const Entry* r = coeffs.find("rho"); r && r->get<std::string>() != "rhoInf") {
-        r->fail("a kinematic flow solver needs the density as a value", "rho rhoInf; rhoInf <density>;");
+    if (density == Density::kinematic) {
+        // A kinematic flow solver (p/rho, nu): OpenFOAM's incompressible key for the density.
+        if (const Entry* r = coeffs.find("rho"); r && r->get<std::string>() != "rhoInf") {
+            r->fail("a kinematic flow solver needs the density as a value", "rho rhoInf; rhoInf <density>;");
+        }
+        rho_ = coeffs.get<scalar>("rhoInf");
+        if (!(rho_ > 0)) coeffs.at("rhoInf").fail("rhoInf must be positive", "the fluid's density, e.g. 1000");
+    } else if (const Entry* r = coeffs.find("rho"); r && r->get<std::string>() != "rho") {
+        // A solver with a density field takes it (OpenFOAM's `rho rho;`), never a constant.
+        r->fail("a two-phase solver integrates its forces with its density field", "rho rho; (or no rho entry)");
+    } else if (const Entry* ri = coeffs.find("rhoInf")) {
+        ri->mark_read();  // OpenFOAM's dictionaries carry it for other solvers; unused with the field
     }
-    rho_ = coeffs.get<scalar>("rhoInf");
-    if (!(rho_ > 0)) coeffs.at("rhoInf").fail("rhoInf must be positive", "the fluid's density, e.g. 1000");
     const std::vector<std::string> restraint_names = in.restraint_names;
     motion_ = std::make_unique<sixdof::RigidBodyMotion>(std::move(in.tree), std::move(in.integrator),
                                                         sixdof::MotionControls{in.acceleration_relaxation, 1});
@@ -187,12 +194,12 @@ void BodyMeshMotion::pose_zones() {
     }
 }
 
-void BodyMeshMotion::step(scalar dt, const TurbulenceModel& turbulence, const VolField<scalar>& p) {
+void BodyMeshMotion::step(scalar dt, const TurbulenceModel& turbulence, const VolField<scalar>& p, const VolField<scalar>* rho) {
     // The flow of the last step on the mesh as it stands: the bodies at the step's start.
     std::vector<sixdof::Wrench> fluid;
     for (const MovingBody& mb : bodies_) {
         const Vec3 centre = to_froude(motion_->motion(mb.body).centre_of_mass);
-        const PatchForces f = patch_forces(turbulence, p, mb.patches, rho_, 0.0, centre);
+        const PatchForces f = rho ? patch_forces(turbulence, p, mb.patches, *rho, 0.0, centre) : patch_forces(turbulence, p, mb.patches, rho_, 0.0, centre);
         const Vec3 F = f.total(), M = f.moment();
         fluid.push_back({sixdof::Vec3(F.x(), F.y(), F.z()), sixdof::Vec3(M.x(), M.y(), M.z())});
     }

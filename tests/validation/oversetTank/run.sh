@@ -8,10 +8,13 @@
 #               water volume keeps its 8 logged digits;
 #   submerged   the component rotated 20 degrees and 1.5 times finer, the free surface (0.8 m) above
 #               it: the same criteria (interpolation in one phase is exact for still water);
+#   moving      the submerged case with the component oscillating, x = 0.05 sin(2 pi t), y = 0.03 sin(2 pi t)
+#               (solidBody motion, connectivity every step): the same criteria (the exact solution is
+#               still the water at rest);
 #   crossing    the rotated component with the free surface (0.4125 m) across it: the water volume
 #               over the calculated cells within 1 % after 2 s (interpolating a fraction across
 #               non-matching grids creates or destroys water: measured, see docs/VALIDATION.md).
-#   run.sh <froude command> <scratch dir> coincident|submerged|crossing
+#   run.sh <froude command> <scratch dir> coincident|submerged|moving|crossing
 set -euo pipefail
 froude=$1 work=$2 kind=$3
 here=$(cd "$(dirname "$0")" && pwd)
@@ -21,13 +24,26 @@ mkdir -p "$(dirname "$work")"
 level=0.4125
 case $kind in
     coincident) python3 "$here/make_case.py" "$root/tutorials/hydrostaticTank" "$work" 40 40 20 16 0 0.425 ;;
-    submerged) python3 "$here/make_case.py" "$root/tutorials/hydrostaticTank" "$work"; level=0.8 ;;
+    submerged|moving) python3 "$here/make_case.py" "$root/tutorials/hydrostaticTank" "$work"; level=0.8 ;;
     crossing) python3 "$here/make_case.py" "$root/tutorials/hydrostaticTank" "$work" ;;
-    *) echo "usage: run.sh <froude> <dir> coincident|submerged|crossing" >&2; exit 2 ;;
+    *) echo "usage: run.sh <froude> <dir> coincident|submerged|moving|crossing" >&2; exit 2 ;;
 esac
 cd "$work"
 sed -i "s/0.4125/$level/" system/setFieldsDict constant/hRef
 sed -i 's/^endTime .*/endTime 2;/; s/^writeInterval .*/writeInterval 1;/' system/controlDict
+if [ "$kind" = moving ]; then
+    cat >> constant/dynamicMeshDict <<'DICT'
+solver          multiSolidBodyMotionSolver;
+multiSolidBodyMotionSolverCoeffs
+{
+    component
+    {
+        solidBodyMotionFunction oscillatingLinearMotion;
+        oscillatingLinearMotionCoeffs { amplitude (0.05 0.03 0); omega 6.283185307179586; }
+    }
+}
+DICT
+fi
 "$froude" blockMesh > log.blockMesh
 cp 0/alpha.water.orig 0/alpha.water
 "$froude" setFields -strict > log.setFields

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/core/algorithms/face_velocity.hpp"
 #include "froude/core/algorithms/overset_flux_control.hpp"
 #include "froude/core/algorithms/pimple_control.hpp"
 #include "froude/core/algorithms/pressure_velocity.hpp"
@@ -46,6 +47,12 @@ public:
     void predict_momentum(bool final_outer);
     /// One pressure corrector on p_rgh (pFinal on the last of the final outer iteration).
     void correct_pressure(bool final_corrector);
+    /// The mesh has moved (MeshMotion::move, FvContext::set_mesh_motion) and, on an overset mesh, the
+    /// cells' coupling was updated from `previous` (null: none before): gh and ghf from the new
+    /// centres, cells a grid uncovered take their values and old levels from donors, the interface,
+    /// density and face forces are recomputed, and faces that carry flux again get S_f . Uf - phi_mesh.
+    /// Call after start_step(). Rigid motion only (the phase fraction's update assumes fixed volumes).
+    void mesh_moved(const CellCoupling* previous);
     /// Solves the turbulence model after the pressure correctors (the final outer iteration only
     /// unless turbOnFinalIterOnly is off, as interFoam's pimple.turbCorr()).
     void correct_turbulence(bool final_outer);
@@ -70,6 +77,8 @@ public:
     VolField<scalar>& p_rgh() { return p_rgh_; }
     VolField<scalar>& p() { return p_; }
     VolField<scalar>& alpha() { return alpha1_; }
+    /// The mixture's density (cells and boundary faces).
+    const VolField<scalar>& rho() const { return rho_; }
     /// Gravity from constant/g.
     const Vec3& gravity() const { return g_; }
     const TwoPhaseMixture& mixture() const { return mixture_; }
@@ -82,9 +91,14 @@ private:
     void update_rho();
     /// viscosity_alpha_b_ from alpha's current face values, and the mixture's nu from alpha.
     void keep_viscosity_alpha();
+    /// The mixture's nu from alpha's cells and viscosity_alpha_b_.
+    void update_viscosity();
     /// face_forces_ from the current alpha and rho.
     void update_face_forces();
-    void update_p();
+    /// p = p_rgh + rho gh; with `hold_reference` and no fixed level, both shifted so that p takes pRefValue in the reference cell.
+    void update_p(bool hold_reference = true);
+    /// gh and ghf from the cell and face centres.
+    void update_gravity_potential();
     void declare_inputs();
     /// Old-time levels the momentum equation's ddt schemes use (2 for backward).
     int momentum_time_levels() const;
@@ -109,6 +123,8 @@ private:
     AlphaEquation alpha_eqn_;
     InterfaceProperties interface_;
     Vec3 g_{};
+    scalar gh_ref_ = 0;  ///< -|g| hRef
+    std::optional<FaceVelocity> Uf_;  ///< moving mesh only: the face velocity with its old levels
     bool p_fixed_level_ = false;
     label p_ref_cell_ = -1;
     scalar p_ref_value_ = 0;

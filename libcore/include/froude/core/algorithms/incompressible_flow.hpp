@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "froude/core/algorithms/face_velocity.hpp"
 #include "froude/core/algorithms/overset_flux_control.hpp"
 #include "froude/core/algorithms/pimple_control.hpp"
 #include "froude/core/algorithms/pressure_velocity.hpp"
@@ -87,10 +88,6 @@ private:
     void record(const std::vector<SolveReport>& reports, const std::string& field);
     /// Time, face flux and velocity for the boundary conditions.
     BcContext bc_context() const;
-    /// Moving mesh: Uf = U_f + n (phi_abs/|S_f| - n . U_f) on faces that carry flux, U_f elsewhere.
-    void correct_Uf(std::span<const scalar> phi_absolute);
-    /// Moving mesh: phi -= phi_mesh (sign +1) or phi += phi_mesh (sign -1), masked faces kept at zero.
-    void make_relative(std::span<scalar> phi, scalar sign = 1.0) const;
     Case& case_;
     const FvContext& fv_;
     const PimpleControl& control_;
@@ -99,7 +96,7 @@ private:
     VolField<Vec3> U_;
     VolField<scalar> p_;
     SurfaceField<scalar> phi_;
-    std::optional<SurfaceField<Vec3>> Uf_;  ///< moving mesh only: the face velocity with its old levels
+    std::optional<FaceVelocity> Uf_;  ///< moving mesh only: the face velocity with its old levels
     scalar nu_ = 0;
     bool p_fixed_level_ = false;  ///< some condition on some process fixes p's level
     std::optional<OversetFluxControl> overset_flux_;  ///< overset meshes: the fringe mass correction and its log lines

@@ -1,5 +1,5 @@
 #pragma once
-// OpenFOAM's forces and forceCoeffs function objects (incompressible: `rho rhoInf; rhoInf <value>;`),
+// OpenFOAM's forces and forceCoeffs function objects (incompressible: `rho rhoInf; rhoInf <value>;`; two-phase: `rho rho;`),
 // with their keys, log lines and files:
 //   forces       patches (...); CofR (x y z);  [pRef 0]  ->  postProcessing/<name>/<startTime>/force.dat
 //                and moment.dat: Time (total) (pressure) (viscous), the pressure part
@@ -26,9 +26,15 @@ struct PatchForces {
 };
 PatchForces patch_forces(const TurbulenceModel& model, const VolField<scalar>& p, std::span<const std::size_t> patches, scalar rho,
                          scalar p_ref, const Vec3& centre);
+/// The same for a solver with a density field (two-phase: p in Pa, the viscous stress times the face's density).
+PatchForces patch_forces(const TurbulenceModel& model, const VolField<scalar>& p, std::span<const std::size_t> patches,
+                         const VolField<scalar>& rho, scalar p_ref, const Vec3& centre);
 
-/// Adds the forces and forceCoeffs entries of `control_dict`'s functions to `objects`.
+/// Adds the forces and forceCoeffs entries of `control_dict`'s functions to `objects`. `rho` is the
+/// density field of a solver that has one (two-phase: `rho rho;`, p in Pa; rhoInf then only scales the
+/// coefficients), null for a kinematic solver (`rho rhoInf; rhoInf <density>;`).
 void add_force_function_objects(FunctionObjects& objects, const Dict& control_dict, const TurbulenceModel& model,
-                                const VolField<scalar>& p, const std::filesystem::path& case_root, const std::string& start_time);
+                                const VolField<scalar>& p, const std::filesystem::path& case_root, const std::string& start_time,
+                                const VolField<scalar>* rho = nullptr);
 
 }  // namespace froude

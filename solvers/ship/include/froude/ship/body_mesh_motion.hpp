@@ -3,6 +3,7 @@
 //     dynamicFvMesh dynamicOversetFvMesh;            (or dynamicMotionSolverFvMesh)
 //     motionSolver  rigidBodyMotion;                 (or solver rigidBodyMotion;)
 //     rigidBodyMotionCoeffs { rho rhoInf; rhoInf 1000; accelerationRelaxation 0.7; solver { type Newmark; }
+//                             (rho rho; in a two-phase solver: its density field)
 //                             bodies { cylinder { type rigidBody; mass ...; patches (cylinder); ... } }
 //                             restraints { ... } }
 // read by read_rigid_body_motion (lib6dof's body tree, integrator, restraints). Each body with patches
@@ -43,13 +44,17 @@ public:
     static bool requested(Case& cs);
     /// The bodies of the case, at the state of `start_time` (its rigidBodyMotionState; none at the
     /// first time of a run: the reference state). InputErrors at the dictionary's entries.
-    BodyMeshMotion(Case& cs, const PolyMesh& mesh, const std::string& start_time, scalar t0, Log& log);
+    /// How the flow solver's stresses become forces: kinematic (p/rho and nu, times rhoInf: `rho rhoInf;
+    /// rhoInf 1000;`) or with the solver's density field (p in Pa; `rho rho;` or no entry).
+    enum class Density { kinematic, field };
+    BodyMeshMotion(Case& cs, const PolyMesh& mesh, const std::string& start_time, scalar t0, Log& log, Density density = Density::kinematic);
 
     /// The zones the bodies move, posed as the bodies stand now.
     const MeshMotion& mesh_motion() const { return *mesh_motion_; }
     /// A time step of length dt: the fluid wrench from the flow as it stands, the bodies at the step's end,
     /// the zones posed there (then move the mesh with mesh_motion()).
-    void step(scalar dt, const TurbulenceModel& turbulence, const VolField<scalar>& p);
+    /// `rho` the density field of a solver that has one (Density::field), null for a kinematic one.
+    void step(scalar dt, const TurbulenceModel& turbulence, const VolField<scalar>& p, const VolField<scalar>* rho = nullptr);
     /// The state file of a write time (<time_dir>/uniform/rigidBodyMotionState).
     void write(const std::filesystem::path& time_dir, const std::string& time_name) const;
     /// One line per body and zone, for the log at the start.
