@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "froude/core/field/calculated_field.hpp"
+#include "froude/core/algorithms/pressure_velocity.hpp"
 #include "froude/core/fvc/fvc.hpp"
 #include "froude/core/fvm/fvm.hpp"
 #include "froude/core/io/writer.hpp"
@@ -199,6 +200,13 @@ void AlphaEquation::solve(VolField<scalar>& alpha1, std::span<const scalar> phi,
     rho_phi_.resize(n_faces);
     for (std::size_t f = 0; f < n_faces; ++f) rho_phi_[f] = alpha_phi_[f] * (rho1 - rho2) + phiCN[f] * rho2;
     log_.line(summary(alpha1));
+    if (const auto fluxes = overset_interface_flux(fv_, alpha_phi_); !fluxes.empty()) {
+        // Phase 1 leaving each grid's calculated cells for its interpolated ones: what the interpolation
+        // then holds (not a conserved quantity: the overset phase fraction's conservation error enters here).
+        std::string line = "overset " + alpha1.name() + " flux into the fringes :";
+        for (std::size_t z = 0; z < fluxes.size(); ++z) line += (z ? ", zone " : " zone ") + std::to_string(z) + " = " + format_scalar(fluxes[z].net, log_.precision());
+        log_.line(line + " m^3/s");
+    }
 }
 
 }  // namespace froude

@@ -8,6 +8,7 @@ namespace froude {
 template <class T>
 ZeroGradient<T>::ZeroGradient(const PolyMesh& mesh, label patch, const Dict& params, std::span<const T> cells)
     : BoundaryCondition<T>(mesh, patch, params) {
+    (void)params.find("value");  // accepted (OpenFOAM writes it, setFields needs it on overset patches); recomputed from the cells
     this->values_ = this->patch_internal(cells);
 }
 
