@@ -10,14 +10,13 @@
 #include "froude/core/io/time.hpp"
 #include "froude/core/io/writer.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
-#include "froude/core/motion/mesh_motion.hpp"
 #include "froude/core/output/force_function_objects.hpp"
 #include "froude/core/output/function_objects.hpp"
 #include "froude/core/parallel/parallel_run.hpp"
 #include "froude/core/output/wall_function_objects.hpp"
 #include "froude/core/turbulence/wall_functions.hpp"
 #include "froude/overset/overset_mesh.hpp"
-#include "froude/ship/body_mesh_motion.hpp"
+#include "froude/ship/case_mesh_motion.hpp"
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
@@ -37,27 +36,10 @@ int main(int argc, char** argv) {
         froude::PolyMesh mesh = froude::read_poly_mesh(cs.time_root() / "constant" / "polyMesh");
         froude::Time time(control, t0);
         froude::FvContext fv(mesh, cs.dict("system/fvSchemes"), time, comm);
-        // A moving mesh (constant/dynamicMeshDict): its points at the start time, from constant/polyMesh;
-        // prescribed (solid-body motion functions) or following rigid bodies (rigidBodyMotion).
-        std::unique_ptr<froude::ship::BodyMeshMotion> bodies;
-        std::unique_ptr<froude::MeshMotion> prescribed;
-        if (froude::ship::BodyMeshMotion::requested(cs)) {
-            bodies = std::make_unique<froude::ship::BodyMeshMotion>(cs, mesh, t0_name, t0, log);
-        } else {
-            prescribed = froude::MeshMotion::from_case(cs, mesh);
-        }
-        const froude::MeshMotion* motion = bodies ? &bodies->mesh_motion() : prescribed.get();
-        auto move_mesh = [&] {
-            motion->move(mesh, time.value());
-            fv.set_mesh_motion(motion->face_motion(mesh, time.value()));
-        };
-        if (motion) {
-            if (comm.parallel()) cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("a moving mesh runs on one process only (for now)", "a serial run");
-            for (const auto& line : motion->summary()) log.line(line);
-            if (bodies)
-                for (const auto& line : bodies->summary()) log.line(line);
-            move_mesh();
-        }
+        // A moving mesh (constant/dynamicMeshDict): prescribed solid-body motion of zones, or zones following
+        // rigid bodies (rigidBodyMotion); moved to the start time now.
+        froude::ship::CaseMeshMotion motion(cs, mesh, fv, t0_name, t0, log, froude::ship::BodyMeshMotion::Density::kinematic);
+        froude::ship::BodyMeshMotion* bodies = motion.bodies();
         froude::BcRegistries bcs;
         froude::register_bcs(bcs);
         froude::register_turbulence_bcs(bcs);
@@ -111,11 +93,11 @@ int main(int argc, char** argv) {
             if (!time.advance()) break;
             log.line("Time = " + time.name() + "\n");
             flow.start_step();
-            if (motion) {
+            if (motion.moving()) {
                 // The mesh moves once per step, before the outer correctors (moveMeshOuterCorrectors no);
                 // bodies first take the forces of the last step to the step's end.
                 if (bodies) bodies->step(time.delta_t(), flow.turbulence(), flow.p());
-                move_mesh();
+                motion.move(time.value());
                 const std::shared_ptr<const froude::CellCoupling> previous = overset ? overset->shared_coupling() : nullptr;
                 if (overset) overset->update(fv, log);
                 flow.mesh_moved(previous.get());
