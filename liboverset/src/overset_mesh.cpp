@@ -19,6 +19,7 @@ ConnectivitySettings read_settings(const Dict& fv_schemes, Log& log) {
     s.hole_margin = d->get_or<scalar>("holeMargin", 0.0);
     if (s.hole_margin < 0) d->at("holeMargin").fail("a distance >= 0");
     s.max_orphans = d->get_or<label>("maxOrphans", 0);
+    s.priority_holes = d->get_or<bool>("priorityHoles", true);
     // inverseDistance's search boxes of OpenFOAM: Froude's donor search needs none.
     for (const char* k : {"searchBox", "searchBoxDivisions", "holeLayers", "useLayer"}) (void)d->find(k);
     return s;

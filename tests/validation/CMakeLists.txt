@@ -268,9 +268,11 @@ foreach(kind coincident submerged moving)
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-${kind} ${kind})
     set_tests_properties(validation_overset_tank_${kind} PROPERTIES LABELS "validation" TIMEOUT 600)
 endforeach()
-add_test(NAME validation_overset_tank_crossing
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-crossing crossing)
-set_tests_properties(validation_overset_tank_crossing PROPERTIES LABELS "validation-full" TIMEOUT 1200)
+foreach(kind crossing overlap)
+    add_test(NAME validation_overset_tank_${kind}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-${kind} ${kind})
+    set_tests_properties(validation_overset_tank_${kind} PROPERTIES LABELS "validation-full" TIMEOUT 1200)
+endforeach()
 
 # A body moving its overset grid in vof: the spring-mounted cylinder in water under gravity (buoyancy and added mass).
 add_test(NAME validation_spring_cylinder_vof

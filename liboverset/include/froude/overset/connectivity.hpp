@@ -33,6 +33,10 @@ struct ConnectivitySettings {
     label n_layers = 2;        ///< fringe layers (2 for a second-order stencil)
     scalar hole_margin = 0;    ///< fluid-side distance from a wall within which cells are holes too
     label max_orphans = 0;     ///< more orphans than this stop the run
+    /// Cut lower-priority cells deep under a higher-priority grid (Froude's default); off, only walls cut
+    /// holes and both grids stay calculated where they overlap (OpenFOAM's inverseDistance stencil):
+    /// a wall-less component (a refinement box) then leaves the background whole and conserving.
+    bool priority_holes = true;
 };
 
 struct ConnectivityReport {
