@@ -55,7 +55,7 @@ fi
 cp 0/alpha.water.orig 0/alpha.water
 "$froude" setFields -strict > log.setFields
 "$froude" vof -strict > log.vof
-grep "^Overset:" log.vof | head -2
+grep -m2 "^Overset:" log.vof
 python3 - log.vof "$kind" <<'PY'
 import re, sys
 volumes = [float(m.group(1)) for m in re.finditer(r"^Phase-1 volume = (\S+) m\^3", open(sys.argv[1]).read(), re.M)]
