@@ -109,6 +109,23 @@ TEST(OversetConnectivity, FringesSurroundHolesAndDonorsLieInTheOtherGrid) {
         }
 }
 
+TEST(OversetConnectivity, WithoutPriorityHolesOnlyTheComponentsFringeIsInterpolated) {
+    // priorityHoles no (OpenFOAM's inverseDistance stencil): a wall-less component cuts nothing, the
+    // background stays whole and calculated, and the component's outer layers take its values.
+    ConnectivitySettings s;
+    s.priority_holes = false;
+    const Overset o(channel_dict(80, 20, 31, 15, 0.3), s);
+    EXPECT_EQ(o.report.holes, 0);
+    EXPECT_EQ(o.report.orphans, 0);
+    for (const label c : o.grids.cells(0)) ASSERT_EQ(o.coupling->types[static_cast<std::size_t>(c)], CellType::calculated) << "background cell " << c;
+    for (const label c : o.grids.cells(1)) {
+        const CellType expected = o.grids.layer(c) <= 2 ? CellType::interpolated : CellType::calculated;
+        ASSERT_EQ(o.coupling->types[static_cast<std::size_t>(c)], expected) << "component cell " << c;
+    }
+    const Overset cut(channel_dict(80, 20, 31, 15, 0.3), {});
+    EXPECT_GT(cut.report.holes, 0);  // the default cuts the background under the component
+}
+
 TEST(OversetConnectivity, LeastSquaresIsExactForLinearFields) {
     ConnectivitySettings s;
     s.method = WeightMethod::least_squares;
