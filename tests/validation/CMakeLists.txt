@@ -268,7 +268,7 @@ foreach(kind coincident submerged moving)
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-${kind} ${kind})
     set_tests_properties(validation_overset_tank_${kind} PROPERTIES LABELS "validation" TIMEOUT 600)
 endforeach()
-foreach(kind crossing overlap)
+foreach(kind crossing overlap box)
     add_test(NAME validation_overset_tank_${kind}
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oversetTank/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/overset-tank-${kind} ${kind})
     set_tests_properties(validation_overset_tank_${kind} PROPERTIES LABELS "validation-full" TIMEOUT 1200)

@@ -14,10 +14,12 @@
 #   crossing    the rotated component with the free surface (0.4125 m) across it: the water volume
 #               over the calculated cells within 1 % after 2 s (interpolating a fraction across
 #               non-matching grids creates or destroys water: measured, see docs/VALIDATION.md);
+#   box         the component a ring round a fixed box that pierces the free surface (make_case.py box: a
+#               hull's grid in miniature; the box's wall cuts the hole): the water volume within 1 %;
 #   overlap     the crossing case with `priorityHoles no` (only walls cut holes, OpenFOAM's way): the
 #               background stays whole and conserves, the component's fringe takes the background's
 #               interface: the water volume (over calculated cells: both grids' in the overlap) within 1 %.
-#   run.sh <froude command> <scratch dir> coincident|submerged|moving|crossing|overlap
+#   run.sh <froude command> <scratch dir> coincident|submerged|moving|crossing|overlap|box
 set -euo pipefail
 froude=$1 work=$2 kind=$3
 here=$(cd "$(dirname "$0")" && pwd)
@@ -29,7 +31,8 @@ case $kind in
     coincident) python3 "$here/make_case.py" "$root/tutorials/hydrostaticTank" "$work" 40 40 20 16 0 0.425 ;;
     submerged|moving) python3 "$here/make_case.py" "$root/tutorials/hydrostaticTank" "$work"; level=0.8 ;;
     crossing|overlap) python3 "$here/make_case.py" "$root/tutorials/hydrostaticTank" "$work" ;;
-    *) echo "usage: run.sh <froude> <dir> coincident|submerged|moving|crossing|overlap" >&2; exit 2 ;;
+    box) python3 "$here/make_case.py" "$root/tutorials/hydrostaticTank" "$work" box ;;
+    *) echo "usage: run.sh <froude> <dir> coincident|submerged|moving|crossing|overlap|box" >&2; exit 2 ;;
 esac
 cd "$work"
 sed -i "s/0.4125/$level/" system/setFieldsDict constant/hRef
@@ -60,11 +63,11 @@ python3 - log.vof "$kind" <<'PY'
 import re, sys
 volumes = [float(m.group(1)) for m in re.finditer(r"^Phase-1 volume = (\S+) m\^3", open(sys.argv[1]).read(), re.M)]
 change = volumes[-1] / volumes[0] - 1
-tol = 0.01 if sys.argv[2] in ("crossing", "overlap") else 1e-8
+tol = 0.01 if sys.argv[2] in ("crossing", "overlap", "box") else 1e-8
 print(f"water volume over the calculated cells: {volumes[0]:.8g} -> {volumes[-1]:.8g} m^3 after 2 s, change {change:.3g} (tolerance {tol:g})")
 sys.exit(0 if abs(change) <= tol else "FAIL")
 PY
-if [ "$kind" = crossing ] || [ "$kind" = overlap ]; then
+if [ "$kind" = crossing ] || [ "$kind" = overlap ] || [ "$kind" = box ]; then
     python3 check.py 2
 else
     python3 check.py 2 1e-6 1e-4
