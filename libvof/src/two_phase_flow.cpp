@@ -144,23 +144,12 @@ void TwoPhaseFlow::mesh_moved(const CellCoupling* previous) {
     update_gravity_potential();
     turbulence_->mesh_moved();
     const CellCoupling* c = fv_.cell_coupling();
-    if (c && !c->uncovered.empty()) {
-        // Cells a grid uncovered: their values and old levels from the donors' (rho follows alpha).
-        fill_uncovered<Vec3>(*c, U_.cells());
-        fill_uncovered<scalar>(*c, p_rgh_.cells());
-        fill_uncovered<scalar>(*c, alpha1_.cells());
-        for (int level = 1; level <= U_.n_old_times(); ++level) {
-            auto old = U_.old_level(level);
-            fill_uncovered<Vec3>(*c, old.cells);
-            U_.set_old_level(level, std::move(old));
-        }
-        for (VolField<scalar>* f : {&alpha1_, &rho_}) {
-            for (int level = 1; level <= f->n_old_times(); ++level) {
-                auto old = f->old_level(level);
-                fill_uncovered<scalar>(*c, old.cells);
-                f->set_old_level(level, std::move(old));
-            }
-        }
+    if (c) {
+        // Cells a grid uncovered: their values and old levels from the donors' (rho's current values follow alpha).
+        fill_uncovered_levels(*c, U_);
+        fill_uncovered_levels(*c, p_rgh_);
+        fill_uncovered_levels(*c, alpha1_);
+        fill_uncovered_levels(*c, rho_);
     }
     const BcContext ctx = bc_context();
     U_.correct_boundary(ctx);

@@ -307,14 +307,9 @@ void IncompressibleFlow::mesh_moved(const CellCoupling* previous) {
     p_.geometry_changed();
     turbulence_->mesh_moved();
     const CellCoupling* c = fv_.cell_coupling();
-    if (c && !c->uncovered.empty()) {
-        fill_uncovered<Vec3>(*c, U_.cells());
-        fill_uncovered<scalar>(*c, p_.cells());
-        for (int level = 1; level <= U_.n_old_times(); ++level) {
-            auto old = U_.old_level(level);
-            fill_uncovered<Vec3>(*c, old.cells);
-            U_.set_old_level(level, std::move(old));
-        }
+    if (c) {
+        fill_uncovered_levels(*c, U_);
+        fill_uncovered_levels(*c, p_);
     }
     U_.correct_boundary(bc_context());
     p_.correct_boundary(bc_context());

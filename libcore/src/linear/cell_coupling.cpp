@@ -43,6 +43,19 @@ void fill_uncovered(const CellCoupling& c, std::span<T> values) {
     }
 }
 
+template <class T>
+void fill_uncovered_levels(const CellCoupling& c, VolField<T>& field) {
+    if (c.uncovered.empty()) return;
+    fill_uncovered<T>(c, field.cells());
+    for (int level = 1; level <= field.n_old_times(); ++level) {
+        auto old = field.old_level(level);
+        fill_uncovered<T>(c, old.cells);
+        field.set_old_level(level, std::move(old));
+    }
+}
+
+template void fill_uncovered_levels<scalar>(const CellCoupling&, VolField<scalar>&);
+template void fill_uncovered_levels<Vec3>(const CellCoupling&, VolField<Vec3>&);
 template void fill_uncovered<scalar>(const CellCoupling&, std::span<scalar>);
 template void fill_uncovered<Vec3>(const CellCoupling&, std::span<Vec3>);
 template void interpolate_receptors<scalar>(const CellCoupling&, std::span<scalar>);

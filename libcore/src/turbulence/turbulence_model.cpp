@@ -89,13 +89,7 @@ void TurbulenceModel::mesh_moved() {
     const CellCoupling* c = ctx_.fv.cell_coupling();
     for (VolField<scalar>* f : fields()) {
         f->geometry_changed();
-        if (!c || c->uncovered.empty()) continue;
-        fill_uncovered<scalar>(*c, f->cells());
-        for (int level = 1; level <= f->n_old_times(); ++level) {
-            auto old = f->old_level(level);
-            fill_uncovered<scalar>(*c, old.cells);
-            f->set_old_level(level, std::move(old));
-        }
+        if (c) fill_uncovered_levels(*c, *f);
     }
 }
 

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "froude/core/field/vol_field.hpp"
 #include "froude/core/mesh/poly_mesh.hpp"
 
 namespace froude {
@@ -50,5 +51,8 @@ void interpolate_receptors(const CellCoupling& coupling, std::span<T> values);
 /// The uncovered cells' values from their stencils (one pass: their donors are not uncovered cells).
 template <class T>
 void fill_uncovered(const CellCoupling& coupling, std::span<T> values);
+/// The same for a field: its current values and every old-time level (nothing when none is uncovered).
+template <class T>
+void fill_uncovered_levels(const CellCoupling& coupling, VolField<T>& field);
 
 }  // namespace froude
