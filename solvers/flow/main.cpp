@@ -49,6 +49,10 @@ int main(int argc, char** argv) {
         froude::FvSources sources({cs, fv, log}, froude::core_source_registry());
         // Overset (constant/dynamicMeshDict: dynamicOversetFvMesh): the cells' coupling before any equation.
         const auto overset = froude::overset::OversetMesh::from_case(cs, mesh, bcs, t0_name, log);
+        if (overset && comm.parallel()) {
+            // Donors are searched on this process's cells only: a decomposed overset case would be wrong.
+            cs.dict("constant/dynamicMeshDict").at("dynamicFvMesh").fail("an overset mesh runs on one process only (for now)", "a serial run");
+        }
         if (overset) overset->update(fv, log);
         froude::IncompressibleFlow flow(cs, fv, pimple, bcs, sources, t0_name, log);
         if (overset) {

@@ -18,7 +18,7 @@
 #     the serial run's t = 0.2 (phi too) decomposed and continued on 3 ranks gives its t = 0.5;
 #     SIGUSR1 to mpirun and SIGTERM to the ranks stop every rank after the same step, written.
 #  3. Bad input: rank count not matching numberOfSubdomains; a processor directory missing; a
-#     scheme that does not cross processors yet (skewCorrected).
+#     scheme that does not cross processors yet (skewCorrected); an overset case run in parallel.
 #   run.sh <froude command> <scratch dir>
 set -euo pipefail
 froude=$1 work=$2
@@ -257,4 +257,14 @@ elif ! grep -q "processor1: processor directory missing" "$work/log.missing"; th
     echo "FAIL: the missing-directory error does not name it:"; cat "$work/log.missing"; status=1
 fi
 mv "$c/moved" "$c/processor1"
+# An overset case decomposed (its donors would be searched on each rank's cells only): a clear error.
+o=$work/overset
+python3 "$root/tests/validation/oversetTank/make_case.py" "$root/tutorials/hydrostaticTank" "$o" > /dev/null
+printf 'FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n' > "$o/system/decomposeParDict"
+(cd "$o" && "$froude" blockMesh > log.blockMesh && cp 0/alpha.water.orig 0/alpha.water && "$froude" setFields > log.setFields && "$froude" decomposePar > log.decomposePar)
+if "${mpirun[@]}" -np 2 "$froude" vof -case "$o" -parallel > "$work/log.overset" 2>&1; then
+    echo "FAIL: an overset case ran in parallel"; status=1
+elif ! grep -q "dynamicMeshDict.*an overset mesh runs on one process only" "$work/log.overset"; then
+    echo "FAIL: the overset-in-parallel error does not say why:"; cat "$work/log.overset"; status=1
+fi
 exit $status
