@@ -138,7 +138,7 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     // them (two bodies nearly touching: each grid's cells beside its own wall serve the other's fringe).
     const label near_limit = 2 * settings_.n_layers + 1;
     const std::vector<label> near_body = layers_from_holes(grids_, body_cut, near_limit);
-    for (std::size_t c = 0; c < nc && settings_.priority_holes; ++c) {
+    for (std::size_t c = 0; settings_.priority_holes && c < nc; ++c) {  // priorityHoles no: walls alone cut
         if (type[c] == CellType::hole) continue;
         const label m = grids_.zone(static_cast<label>(c));
         const scalar h = grids_.cell_size(static_cast<label>(c));

@@ -573,17 +573,17 @@ bool TwoPhaseFlow::restore(const std::string& time_name, Time& time) {
     } else {
         interface_.correct(alpha1_);
     }
-    // The viscosity as the last alpha solve left it, from the full-precision fractions.
-    keep_viscosity_alpha();
+    // The viscosity as the last alpha solve left it, from the full-precision fractions (older files: alpha's patches).
     if (const NamedArray* alpha_b = restart->find_restart("viscosity:alpha_b")) {
         std::size_t k = 0;
         for (auto& b : viscosity_alpha_b_) {
-            for (auto& v : b) {
-                FROUDE_REQUIRE(k < alpha_b->values.size(), "restart data of " + time_name + ": viscosity:alpha_b of another mesh");
-                v = alpha_b->values[k++];
-            }
+            FROUDE_REQUIRE(k + b.size() <= alpha_b->values.size(), "restart data of " + time_name + ": viscosity:alpha_b of another mesh");
+            std::copy_n(alpha_b->values.begin() + static_cast<std::ptrdiff_t>(k), b.size(), b.begin());
+            k += b.size();
         }
         update_viscosity();
+    } else {
+        keep_viscosity_alpha();
     }
     if (restore_old_level(*restart, U_, phi_, "restart data of " + time_name)) {
         // rho one step back too (the current rho follows from alpha below).
