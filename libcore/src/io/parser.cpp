@@ -413,6 +413,25 @@ std::vector<NamedDict> read_named_dicts(const Entry& e, const std::string& what)
     return out;
 }
 
+std::vector<Dict> read_dict_list(const Entry& e, const std::string& what) {
+    const Tokens& toks = e.tokens();
+    if (toks.empty() || !toks[0].is_punct('(')) e.fail("expected a list of dictionaries '( { ... } { ... } )'", what);
+    std::vector<Dict> out;
+    std::size_t i = 1;
+    while (i < toks.size() && !toks[i].is_punct(')')) {
+        const Token& open = toks[i++];
+        if (!open.is_punct('{')) {
+            fail_at(open, "expected '{ ... }' in the list '" + e.key() + "', found '" + open.spelling() + "'", what, e.key_path());
+        }
+        Dict d(e.key() + "[" + std::to_string(out.size()) + "]", pos_of(open));
+        parse_dictionary_tokens(toks, i, d);
+        out.push_back(std::move(d));
+    }
+    if (i >= toks.size()) e.fail("the list is never closed", "a closing ')'");
+    if (i + 1 != toks.size()) fail_at(toks[i + 1], "unexpected '" + toks[i + 1].spelling() + "' after the list '" + e.key() + "'", "nothing", e.key_path());
+    return out;
+}
+
 void parse_dictionary_tokens(const Tokens& tokens, std::size_t& i, Dict& d) {
     auto fail_tok = [&](const Token& t, const std::string& m) { fail_at(t, m, "key value; or key { ... }", d.path()); };
     while (i < tokens.size()) {

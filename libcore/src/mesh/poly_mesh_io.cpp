@@ -1,5 +1,6 @@
 #include "froude/core/mesh/poly_mesh_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -264,8 +265,18 @@ void write_poly_mesh(const PolyMesh& mesh, const fs::path& dir, const MeshWriteO
         s += ")\n";
         write_file_atomic(dir / "boundary", s + foam_footer(), false);
     }
+    write_zone_files(mesh, dir, opts);
+}
+
+void write_zone_files(const PolyMesh& mesh, const fs::path& dir, const MeshWriteOptions& opts) {
     auto write_zones = [&](const std::vector<Zone>& zones, const char* file, const char* type, const char* key) {
-        if (zones.empty()) return;
+        if (zones.empty()) {
+            // No zones left (topoSet removed them): no stale file either.
+            std::error_code ec;
+            fs::remove(dir / file, ec);
+            fs::remove(dir / (std::string(file) + ".gz"), ec);
+            return;
+        }
         std::string s = foam_header({"regIOobject", file, "constant/polyMesh", false, ""});
         s += std::to_string(zones.size()) + "\n(\n";
         // As OpenFOAM writes them: an empty list as 0(), a face zone always with its flipMap.
@@ -289,15 +300,24 @@ void write_poly_mesh(const PolyMesh& mesh, const fs::path& dir, const MeshWriteO
     write_zones(mesh.point_zones(), "pointZones", "pointZone", "pointLabels");
 }
 
-}  // namespace froude
-
-namespace froude {
-
 std::vector<label> read_label_list_file(const std::filesystem::path& file) { return read_label_file(file); }
 
 void write_label_list_file(const std::filesystem::path& file, std::span<const label> values) {
     const std::string object = file.filename().string();
     write_file_atomic(file, write_header("labelList", object.c_str(), false) + label_list_body(values, false) + foam_footer());
+}
+
+std::vector<label> read_set_file(const std::filesystem::path& file) {
+    std::vector<label> v = read_label_file(file);
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return v;
+}
+
+void write_set_file(const std::filesystem::path& file, const std::string& class_name, std::span<const label> items) {
+    const std::string object = file.filename().string();
+    write_file_atomic(file, foam_header({class_name, object, "constant/polyMesh/sets", false, ""}) + label_list_body(items, false) +
+                                foam_footer());
 }
 
 }  // namespace froude

@@ -41,6 +41,10 @@ struct NamedDict {
 /// for the error ("name { type patch; faces (...); }").
 std::vector<NamedDict> read_named_dicts(const Entry& e, const std::string& what);
 
+/// The elements of entry `e` holding a list of anonymous dictionaries `( { ... } { ... } )`
+/// (topoSetDict's actions); each is named "<key>[i]" for messages.
+std::vector<Dict> read_dict_list(const Entry& e, const std::string& what);
+
 /// Parse only the FoamFile header at the start of a lexer's text (if any) and set the lexer's
 /// binary format from it; the header dictionary is returned (empty if there is none).
 Dict read_foam_header(Lexer& lexer);
