@@ -1,0 +1,1 @@
+froude_add_tool(refineMesh SOURCES main.cpp LIBS froude::core)
