@@ -278,3 +278,9 @@ endforeach()
 add_test(NAME validation_spring_cylinder_vof
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/springCylinderVof/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/spring-cylinder-vof)
 set_tests_properties(validation_spring_cylinder_vof PROPERTIES LABELS "validation" TIMEOUT 900)
+
+# Hull meshing (issue 10): the DTCHull tutorial's blockMesh + six topoSet/refineMesh passes, unmodified,
+# against OpenFOAM v1912's counts and quality after every pass (968,112 cells at the end).
+add_test(NAME validation_dtcHull_refineMesh
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dtcHullMesh/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/dtcHull-refineMesh)
+set_tests_properties(validation_dtcHull_refineMesh PROPERTIES LABELS "validation" TIMEOUT 600)
