@@ -30,7 +30,7 @@ pipeline() {
 }
 read -r of_wall of_rss < <(pipeline "$work/openfoam" bash -c 'set +u; source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1; exec "$@"' openfoam)
 read -r fr_wall fr_rss < <(pipeline "$work/froude" "$froude")
-echo "cells: OpenFOAM $(grep -m1 -o 'nCells:[0-9]*' "$work/openfoam/constant/polyMesh/owner" || echo '?'), Froude $(grep -m1 -o 'nCells:[0-9]*' "$work/froude/constant/polyMesh/owner")"
+echo "cells: OpenFOAM $(grep -a -m1 -o 'nCells:[0-9]*' "$work/openfoam/constant/polyMesh/owner" || echo '?'), Froude $(grep -a -m1 -o 'nCells:[0-9]*' "$work/froude/constant/polyMesh/owner")"
 echo "OpenFOAM v1912 blockMesh + 6 x (topoSet, refineMesh): ${of_wall} s, peak ${of_rss} MB"
 echo "Froude         blockMesh + 6 x (topoSet, refineMesh): ${fr_wall} s, peak ${fr_rss} MB"
 awk -v f="$fr_wall" -v o="$of_wall" -v fm="$fr_rss" -v om="$of_rss" 'BEGIN {printf "ratio Froude/OpenFOAM: time %.2f, peak memory %.2f\n", f / o, fm / om}'
