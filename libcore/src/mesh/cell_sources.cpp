@@ -145,7 +145,7 @@ public:
             path = dict_file.parent_path().parent_path() / path;
         }
         if (!std::filesystem::exists(path)) file.fail("no surface file " + path.string(), "an STL file, relative to the case directory");
-        surface_ = std::make_unique<SurfaceSide>(read_stl(path), path.string());
+        surface_ = std::make_unique<SurfaceSide>(read_tri_surface(path), path.string());
         const Entry& outside = d.at("outsidePoints");
         TokenCursor cur(outside.tokens(), outside);
         cur.expect_punct('(');

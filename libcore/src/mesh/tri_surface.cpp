@@ -1,11 +1,12 @@
 #include "froude/core/mesh/tri_surface.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
 
+#include "froude/core/io/file_io.hpp"
 #include "froude/core/util/error.hpp"
 
 namespace froude {
@@ -20,23 +21,50 @@ namespace {
     throw InputError(std::move(info));
 }
 
-/// Merges coincident vertices as triangles arrive.
+/// Merges coincident vertices as triangles arrive; keeps each triangle's region.
 class Builder {
 public:
+    void region(const std::string& name) {
+        const std::string n = name.empty() ? "patch" + std::to_string(s_.region_names.size()) : name;
+        const auto it = std::find(s_.region_names.begin(), s_.region_names.end(), n);
+        region_ = static_cast<label>(it - s_.region_names.begin());
+        if (it == s_.region_names.end()) s_.region_names.push_back(n);
+    }
     void add(const std::array<Vec3, 3>& v) {
         std::array<label, 3> t{};
-        for (int k = 0; k < 3; ++k) {
-            const auto key = std::array<double, 3>{v[k][0], v[k][1], v[k][2]};
-            auto [it, fresh] = index_.try_emplace(key, static_cast<label>(s_.points.size()));
-            if (fresh) s_.points.push_back(v[k]);
-            t[k] = it->second;
-        }
-        s_.triangles.push_back(t);
+        for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = point(v[static_cast<std::size_t>(k)]);
+        add(t);
     }
-    TriSurface take() { return std::move(s_); }
+    label point(const Vec3& x) {
+        const auto key = std::array<double, 3>{x[0], x[1], x[2]};
+        auto [it, fresh] = index_.try_emplace(key, static_cast<label>(s_.points.size()));
+        if (fresh) s_.points.push_back(x);
+        return it->second;
+    }
+    void add(const std::array<label, 3>& t) {
+        if (region_ < 0) region("");
+        s_.triangles.push_back(t);
+        s_.regions.push_back(region_);
+    }
+    TriSurface take() {
+        // Regions no triangle uses (an empty solid, a group before its faces) are dropped.
+        std::vector<label> used(s_.region_names.size(), 0), renumber(s_.region_names.size(), -1);
+        for (const label r : s_.regions) used[static_cast<std::size_t>(r)] = 1;
+        std::vector<std::string> names;
+        for (std::size_t r = 0; r < used.size(); ++r) {
+            if (!used[r]) continue;
+            renumber[r] = static_cast<label>(names.size());
+            names.push_back(s_.region_names[r]);
+        }
+        for (label& r : s_.regions) r = renumber[static_cast<std::size_t>(r)];
+        s_.region_names = std::move(names);
+        return std::move(s_);
+    }
+    std::vector<Vec3>& points() { return s_.points; }
 
 private:
     TriSurface s_;
+    label region_ = -1;
     std::map<std::array<double, 3>, label> index_;
 };
 
@@ -81,7 +109,11 @@ TriSurface read_ascii(const std::filesystem::path& file, const std::string& text
         } else if (w == "endloop") {
             if (n_vertices != 3) fail(file, loop_line, "a facet with " + std::to_string(n_vertices) + " vertices", "triangles only (3 vertices per loop)");
             b.add(v);
-        } else if (w != "solid" && w != "facet" && w != "endfacet" && w != "endsolid") {
+        } else if (w == "solid") {
+            std::string name;
+            words >> name;
+            b.region(name);
+        } else if (w != "facet" && w != "endfacet" && w != "endsolid") {
             fail(file, number, "unexpected '" + w + "' in an ASCII STL file", "solid, facet normal, outer loop, vertex, endloop, endfacet, endsolid");
         }
     }
@@ -90,12 +122,20 @@ TriSurface read_ascii(const std::filesystem::path& file, const std::string& text
     return s;
 }
 
+/// The file's extension without a trailing .gz, lower case.
+std::string extension(const std::filesystem::path& file) {
+    std::filesystem::path p = file;
+    if (p.extension() == ".gz") p = p.stem();
+    std::string e = p.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return e;
+}
+
 }  // namespace
 
 TriSurface read_stl(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) fail(file, 0, "cannot open the surface file", "an STL file (constant/triSurface/<name>.stl)");
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!find_file_or_gz(file)) fail(file, 0, "cannot open the surface file", "an STL file (constant/triSurface/<name>.stl, or .stl.gz)");
+    const std::string bytes = read_file(file);
     // Binary when its size is that of its triangle count (an ASCII file may not start with 'solid').
     if (bytes.size() >= 84) {
         std::uint32_t n = 0;
@@ -104,6 +144,59 @@ TriSurface read_stl(const std::filesystem::path& file) {
     }
     if (bytes.compare(0, 5, "solid") != 0) fail(file, 1, "neither an ASCII STL file (it does not start with 'solid') nor a binary one (its size does not match its triangle count)");
     return read_ascii(file, bytes);
+}
+
+TriSurface read_obj(const std::filesystem::path& file) {
+    if (!find_file_or_gz(file)) fail(file, 0, "cannot open the surface file", "an OBJ file (constant/triSurface/<name>.obj, or .obj.gz)");
+    std::istringstream in(read_file(file));
+    std::string line;
+    int number = 0;
+    Builder b;
+    std::vector<label> vertex;  // OBJ vertex -> surface point (coincident vertices merged)
+    while (std::getline(in, line)) {
+        ++number;
+        std::istringstream words(line);
+        std::string w;
+        if (!(words >> w) || w[0] == '#') continue;
+        if (w == "v") {
+            double x = 0, y = 0, z = 0;
+            if (!(words >> x >> y >> z)) fail(file, number, "a vertex without three coordinates", "v x y z");
+            vertex.push_back(b.point(Vec3{x, y, z}));
+        } else if (w == "f") {
+            std::vector<label> f;
+            std::string item;
+            while (words >> item) {
+                // i, i/t, i//n or i/t/n: the vertex index is the first number.
+                long i = 0;
+                try {
+                    i = std::stol(item.substr(0, item.find('/')));
+                } catch (const std::exception&) {
+                    fail(file, number, "'" + item + "' is not a vertex index", "f i j k ... (1-based, or negative from the end)");
+                }
+                const long n = static_cast<long>(vertex.size());
+                const long k = i > 0 ? i - 1 : n + i;
+                if (i == 0 || k < 0 || k >= n) fail(file, number, "vertex index " + std::to_string(i) + " out of range (" + std::to_string(n) + " vertices so far)");
+                f.push_back(vertex[static_cast<std::size_t>(k)]);
+            }
+            if (f.size() < 3) fail(file, number, "a face with " + std::to_string(f.size()) + " vertices", "three or more");
+            for (std::size_t k = 1; k + 1 < f.size(); ++k) b.add(std::array<label, 3>{f[0], f[k], f[k + 1]});
+        } else if (w == "g" || w == "o") {
+            std::string name;
+            words >> name;
+            b.region(name);
+        }
+        // vt, vn, s, usemtl, mtllib, l: nothing a triangulated surface needs.
+    }
+    TriSurface s = b.take();
+    if (s.triangles.empty()) fail(file, number, "the OBJ file holds no faces");
+    return s;
+}
+
+TriSurface read_tri_surface(const std::filesystem::path& file) {
+    const std::string e = extension(file);
+    if (e == ".stl" || e == ".stlb") return read_stl(file);
+    if (e == ".obj") return read_obj(file);
+    fail(file, 0, "unknown surface format '" + e + "'", "an .stl, .stlb or .obj file (optionally .gz)");
 }
 
 }  // namespace froude

@@ -1,0 +1,1 @@
+froude_add_tool(surfaceFeatureExtract SOURCES main.cpp LIBS froude::core)
