@@ -284,3 +284,14 @@ set_tests_properties(validation_spring_cylinder_vof PROPERTIES LABELS "validatio
 add_test(NAME validation_dtcHull_refineMesh
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dtcHullMesh/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/dtcHull-refineMesh)
 set_tests_properties(validation_dtcHull_refineMesh PROPERTIES LABELS "validation" TIMEOUT 600)
+
+# surfaceFeatureExtract against OpenFOAM v1912: the KCS hull (tests/data/geometry), and the DTCHull tutorial's
+# DTC-scaled.stl.gz with its dictionary where the openfoam-examples package provides the surface.
+add_test(NAME validation_surfaceFeatures_kcs
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/surfaceFeatures/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/surfaceFeatures-kcs kcs)
+set_tests_properties(validation_surfaceFeatures_kcs PROPERTIES LABELS "validation" TIMEOUT 120)
+if(EXISTS /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scaled.stl.gz)
+    add_test(NAME validation_surfaceFeatures_dtc
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/surfaceFeatures/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/surfaceFeatures-dtc dtc)
+    set_tests_properties(validation_surfaceFeatures_dtc PROPERTIES LABELS "validation" TIMEOUT 120)
+endif()
