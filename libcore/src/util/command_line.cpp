@@ -1,5 +1,6 @@
 #include "froude/core/util/command_line.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -22,6 +23,11 @@ CommandLine& CommandLine::option(std::string name, std::string value_name, std::
     return *this;
 }
 
+CommandLine& CommandLine::argument(std::string name, std::string help) {
+    opts_.push_back({std::move(name), "", std::move(help), true, std::nullopt, false, true});
+    return *this;
+}
+
 CommandLine::Opt* CommandLine::find(const std::string& name) {
     for (auto& o : opts_)
         if (o.name == name) return &o;
@@ -37,11 +43,22 @@ bool CommandLine::parse(int argc, char** argv) {
         else name.clear();
         if (name == "h") name = "help";
         Opt* o = name.empty() ? nullptr : find(name);
+        if (o && o->positional) o = nullptr;
+        if (name.empty()) {
+            // A plain word: the next declared argument, if one is still free.
+            auto free = std::find_if(opts_.begin(), opts_.end(), [](const Opt& x) { return x.positional && !x.given; });
+            if (free != opts_.end()) {
+                free->given = true;
+                free->value = a;
+                continue;
+            }
+        }
         if (!o) {
             InputErrorInfo info;
             info.message = "unknown command-line argument '" + a + "' for " + tool_;
             std::vector<std::string> names;
             for (const auto& x : opts_) {
+                if (x.positional) continue;
                 info.choices.push_back("-" + x.name);
                 names.push_back(x.name);
             }
@@ -103,8 +120,21 @@ std::string CommandLine::case_dir() const {
 }
 
 std::string CommandLine::help() const {
-    std::string s = "Usage: froude " + tool_ + " [OPTIONS]\n\n" + summary_ + "\n\nOptions:\n";
+    std::string usage = "Usage: froude " + tool_ + " [OPTIONS]";
     for (const auto& o : opts_) {
+        if (o.positional) usage += " [" + o.name + "]";
+    }
+    std::string s = usage + "\n\n" + summary_ + "\n\n";
+    for (const auto& o : opts_) {
+        if (!o.positional) continue;
+        std::string left = "  " + o.name;
+        if (left.size() < 24) left.resize(24, ' ');
+        else left += "  ";
+        s += left + o.help + "\n";
+    }
+    s += "\nOptions:\n";
+    for (const auto& o : opts_) {
+        if (o.positional) continue;
         std::string left = "  -" + o.name + (o.takes_value ? " " + o.value_name : "");
         if (left.size() < 24) left.resize(24, ' ');
         else left += "  ";

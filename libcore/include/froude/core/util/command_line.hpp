@@ -16,6 +16,8 @@ public:
     /// A flag (`-name`) or an option with a value (`-name VALUE`).
     CommandLine& flag(std::string name, std::string help);
     CommandLine& option(std::string name, std::string value_name, std::string help);
+    /// An optional plain argument (`gmshToFoam mesh.msh`), in declaration order; value(name).
+    CommandLine& argument(std::string name, std::string help);
 
     /// Parses argv. Returns false when -help was given (the help text is then printed).
     /// Throws InputError for an unknown option or a missing value.
@@ -35,6 +37,7 @@ private:
         bool takes_value = false;
         std::optional<std::string> value;
         bool given = false;
+        bool positional = false;
     };
     Opt* find(const std::string& name);
     std::string tool_, summary_;

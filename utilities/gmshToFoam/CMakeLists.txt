@@ -1,0 +1,1 @@
+froude_add_tool(gmshToFoam SOURCES main.cpp LIBS froude::core)
