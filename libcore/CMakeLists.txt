@@ -2,7 +2,7 @@
 file(GLOB_RECURSE FROUDE_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 # The sources that use CGAL are compiled on their own: CGAL's target brings -frounding-math,
 # which the numerics must not get.
-set(FROUDE_CORE_CGAL_SOURCES src/mesh/surface_side.cpp src/mesh/triangle_distance.cpp)
+set(FROUDE_CORE_CGAL_SOURCES src/mesh/surface_side.cpp src/mesh/triangle_distance.cpp src/mesh/triangle_search.cpp)
 foreach(f ${FROUDE_CORE_CGAL_SOURCES})
     list(REMOVE_ITEM FROUDE_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
 endforeach()

@@ -1,0 +1,76 @@
+// froude snappyHexMesh: meshes the surfaces of system/snappyHexMeshDict into the background mesh,
+// as OpenFOAM's snappyHexMesh. This first layer castellates at the background mesh's resolution
+// (refinement levels 0, the DTCHull tutorial's way: refine with topoSet + refineMesh first):
+// cells beyond the surfaces and cells snapping would squash are removed, the exposed faces become
+// the surfaces' patches. Snapping and layer addition are not implemented yet: with `snap true` or
+// `addLayers true` the castellated mesh is written and a warning says so.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "castellation.hpp"
+#include "froude/core/io/run_context.hpp"
+#include "froude/core/io/run_control.hpp"
+#include "froude/core/mesh/mesh_check.hpp"
+#include "froude/core/mesh/poly_mesh_io.hpp"
+#include "froude/core/util/command_line.hpp"
+#include "snappy_settings.hpp"
+
+int main(int argc, char** argv) {
+    return froude::run_tool([&] {
+        auto ctx = froude::RunContext::from_command_line(
+            argc, argv, "snappyHexMesh", "Mesh surfaces into a background hex mesh (system/snappyHexMeshDict), as OpenFOAM's snappyHexMesh.",
+            [](froude::CommandLine& cl) {
+                cl.option("dict", "FILE", "snappyHexMeshDict to read (default: system/snappyHexMeshDict)");
+                cl.flag("overwrite", "write the mesh over constant/polyMesh (else into the next time directory)");
+            });
+        if (ctx.help_requested()) return 0;
+        namespace fs = std::filesystem;
+        froude::Case& run = ctx.case_dir();
+        const auto t0 = std::chrono::steady_clock::now();
+        auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+        const fs::path mesh_dir = run.time_root() / "constant" / "polyMesh";
+        const froude::PolyMesh mesh = froude::read_poly_mesh(mesh_dir);
+        std::cout << "Read mesh: cells:" << mesh.n_cells() << "  faces:" << mesh.n_faces() << "  points:" << mesh.n_points() << "\n";
+        const std::string dict_path = ctx.args().value("dict").value_or("system/snappyHexMeshDict");
+        const froude::Dict& dict = run.dict(dict_path);
+        const froude::snappy::Settings settings = froude::snappy::read_settings(dict, run.root() / "constant" / "triSurface");
+        std::cout << "Read " << settings.geometry.size() << " surfaces in " << seconds() << " s\n";
+        for (const auto& g : settings.geometry) {
+            std::cout << "    " << g->name() << " (" << g->type() << ", " << g->regions().size() << " region(s))\n";
+        }
+        froude::MeshWriteOptions opts;
+        opts.precision = 10;
+        std::string time_dir = "constant";
+        if (run.has_file("system/controlDict")) {
+            const froude::Dict& control = run.dict("system/controlDict");
+            const auto rc = froude::RunControl::from_dict(control);
+            opts.binary = rc.write_binary;
+            opts.precision = std::max(10, rc.write_precision);
+            opts.compress = rc.write_compression;
+            if (!ctx.args().has("overwrite")) time_dir = rc.time_name(run.start_time(rc).first + rc.delta_t);
+            control.mark_all_read();
+        } else if (!ctx.args().has("overwrite")) {
+            froude::throw_file_error((run.root() / "system/controlDict").string(), "snappyHexMesh without -overwrite writes to the next time and needs the controlDict", "give -overwrite");
+        }
+        ctx.check_inputs();
+
+        std::cout << "\nCastellated mesh\n----------------\n\n";
+        froude::snappy::CastellationReport report;
+        froude::PolyMesh result = froude::snappy::castellate(mesh, settings, std::cout, report);
+        std::cout << "Castellated mesh in = " << seconds() << " s\n\n";
+        if (settings.snap) std::cout << "warning: snapping is not implemented in Froude yet: the mesh written is the castellated one\n";
+        if (settings.add_layers) std::cout << "warning: layer addition is not implemented in Froude yet: no layers were added\n";
+
+        const froude::MeshCheckReport q = froude::check_mesh(result);
+        std::cout << "\nMesh: cells:" << result.n_cells() << "  faces:" << result.n_faces() << "  points:" << result.n_points() << "\n";
+        for (const auto& p : result.patches()) std::cout << "    patch " << p.name << " (" << p.type << "): " << p.size << " faces\n";
+        std::cout << "Mesh quality: max non-orthogonality " << q.non_orthogonality.value << ", max skewness " << q.skewness.value
+                  << (q.ok() ? " (checkMesh OK)" : " (checkMesh fails)") << "\n";
+        const fs::path out = time_dir == "constant" ? mesh_dir : run.time_root() / time_dir / "polyMesh";
+        std::cout << "Writing mesh to " << out.string() << "\n";
+        froude::write_poly_mesh(result, out, opts);
+        std::cout << "Finished meshing in = " << seconds() << " s\n";
+        return ctx.finish();
+    });
+}
