@@ -295,3 +295,9 @@ if(EXISTS /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scale
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/surfaceFeatures/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/surfaceFeatures-dtc dtc)
     set_tests_properties(validation_surfaceFeatures_dtc PROPERTIES LABELS "validation" TIMEOUT 120)
 endif()
+# ... and snappyHexMesh's castellation of the DTC hull into that mesh against OpenFOAM's castellated mesh.
+if(EXISTS /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scaled.stl.gz)
+    add_test(NAME validation_dtcHull_castellate
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dtcHullMesh/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/dtcHull-castellate castellate)
+    set_tests_properties(validation_dtcHull_castellate PROPERTIES LABELS "validation" TIMEOUT 900)
+endif()

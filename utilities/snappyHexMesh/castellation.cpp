@@ -1,6 +1,7 @@
 #include "castellation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <sstream>
@@ -253,15 +254,79 @@ PolyMesh castellate(const PolyMesh& mesh, const Settings& s, std::ostream& log, 
         << all_edge_faces << " faces with every edge on the surface\n";
     keep = flood(mesh, start, blocked);
 
-    // 4. Baffles left: blocked faces with both cells kept.
-    for (label f = 0; f < mesh.n_internal_faces(); ++f) {
-        if (blocked[static_cast<std::size_t>(f)] >= 0 && keep[static_cast<std::size_t>(own[static_cast<std::size_t>(f)])] && keep[static_cast<std::size_t>(nei[static_cast<std::size_t>(f)])]) ++report.baffles;
+    // 4. Baffles: blocked faces with both cells kept. Free-standing ones (an edge used by the two
+    //    baffle faces and no other boundary face) whose cell-to-cell segment crosses the surfaces at
+    //    two distinct points with normals within planarAngle are merged back, as OpenFOAM does.
+    auto is_baffle = [&](label f) {
+        return f < mesh.n_internal_faces() && blocked[static_cast<std::size_t>(f)] >= 0 && keep[static_cast<std::size_t>(own[static_cast<std::size_t>(f)])] &&
+               keep[static_cast<std::size_t>(nei[static_cast<std::size_t>(f)])];
+    };
+    std::unordered_map<std::uint64_t, label> edge_count;
+    constexpr label kBaffle = 1000000;
+    auto count_edges = [&](label f, label add) {
+        const auto pts = mesh.face(f);
+        for (std::size_t i = 0; i < pts.size(); ++i) edge_count[edge_key(pts[i], pts[(i + 1) % pts.size()])] += add;
+    };
+    for (const Patch& p : mesh.patches()) {
+        if (p.is_coupled()) continue;  // boundary faces of kept cells on uncoupled patches count
+        for (label f = p.start; f < p.start + p.size; ++f) {
+            if (keep[static_cast<std::size_t>(own[static_cast<std::size_t>(f)])]) count_edges(f, 1);
+        }
     }
+    for (label f = 0; f < mesh.n_internal_faces(); ++f) {
+        const bool o = keep[static_cast<std::size_t>(own[static_cast<std::size_t>(f)])] != 0;
+        if (blocked[static_cast<std::size_t>(f)] < 0) continue;
+        const bool n = keep[static_cast<std::size_t>(nei[static_cast<std::size_t>(f)])] != 0;
+        if (o && n) count_edges(f, 2 * (kBaffle + 1));
+        else if (o || n) count_edges(f, 1);
+    }
+    scalar box = 0;
+    {
+        Vec3 lo = mesh.points()[0], hi = lo;
+        for (const Vec3& x : mesh.points()) {
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], x[k]);
+                hi[k] = std::max(hi[k], x[k]);
+            }
+        }
+        box = mag(hi - lo);
+    }
+    const scalar merge_distance = s.merge_tolerance * box;
+    const scalar planar_cos = std::cos(s.planar_angle * 3.14159265358979323846 / 180.0);
+    label free_standing = 0, merged = 0;
+    for (label f = 0; f < mesh.n_internal_faces(); ++f) {
+        if (!is_baffle(f)) continue;
+        ++report.baffles;
+        const auto pts = mesh.face(f);
+        bool edge_of_region = false;
+        for (std::size_t i = 0; i < pts.size() && !edge_of_region; ++i) {
+            edge_of_region = edge_count[edge_key(pts[i], pts[(i + 1) % pts.size()])] == 2 * kBaffle + 2;
+        }
+        if (!edge_of_region) continue;
+        ++free_standing;
+        Vec3 a = C[static_cast<std::size_t>(own[static_cast<std::size_t>(f)])], b = C[static_cast<std::size_t>(nei[static_cast<std::size_t>(f)])];
+        const Vec3 extend = 1.5e-8 * (b - a);  // OpenFOAM's ROOTSMALL
+        a = a - extend;
+        b = b + extend;
+        std::vector<SurfaceHit> hits;
+        for (const MeshedSurface& m : s.surfaces) {
+            for (const SurfaceHit& h : m.surface->all_hits(a, b)) hits.push_back(h);
+        }
+        if (hits.size() < 2) continue;
+        const auto [first, last] = std::minmax_element(hits.begin(), hits.end(), [](const SurfaceHit& p, const SurfaceHit& q) { return p.t < q.t; });
+        if (mag(first->point - last->point) > merge_distance && dot(first->normal, last->normal) > planar_cos) {
+            blocked[static_cast<std::size_t>(f)] = -1;
+            ++merged;
+        }
+    }
+    report.baffles -= merged;
+    log << "Free-standing baffles: " << free_standing << " of " << report.baffles + merged << "; " << merged << " planar (normals within "
+        << s.planar_angle << " degrees) merged back into internal faces\n";
     // Boundary faces of kept cells keep their patch unless a surface crosses the segment from their
     // cell's centre to them: then they are the surface's (OpenFOAM repatches them).
     MeshSubset sub = subset_mesh(mesh, keep, blocked, std::move(patches));
     log << "After subsetting : cells:" << sub.mesh.n_cells() << "  faces:" << sub.mesh.n_faces() << "  points:" << sub.mesh.n_points() << "\n";
-    if (report.baffles > 0) log << "Free-standing baffles (a surface between two kept cells): " << report.baffles << ", kept as pairs of boundary faces\n";
+    if (report.baffles > 0) log << "Baffles left (a surface between two kept cells): " << report.baffles << ", as pairs of boundary faces\n";
     return std::move(sub.mesh);
 }
 

@@ -48,9 +48,10 @@ Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
 
     const Dict& cast = dict.sub("castellatedMeshControls");
     s.max_global_cells = cast.get<label>("maxGlobalCells");
-    for (const char* k : {"maxLocalCells", "minRefinementCells", "nCellsBetweenLevels", "resolveFeatureAngle", "allowFreeStandingZoneFaces", "planarAngle"}) {
+    for (const char* k : {"maxLocalCells", "minRefinementCells", "nCellsBetweenLevels", "allowFreeStandingZoneFaces"}) {
         if (const Entry* e = cast.find(k)) e->mark_read();
     }
+    s.planar_angle = cast.get_or<scalar>("planarAngle", cast.get_or<scalar>("resolveFeatureAngle", 30.0));
     s.location_entry = &cast.at("locationInMesh");
     s.location_in_mesh = s.location_entry->get<Vec3>();
     if (const Entry* f = cast.find("features")) {
@@ -104,7 +105,8 @@ Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
     for (const char* k : {"snapControls", "addLayersControls", "meshQualityControls"}) {
         if (const Dict* d = dict.sub_or_null(k)) d->mark_all_read();
     }
-    for (const char* k : {"debug", "mergeTolerance", "writeFlags", "debugFlags", "outputFlags"}) {
+    s.merge_tolerance = dict.get_or<scalar>("mergeTolerance", 1e-6);
+    for (const char* k : {"debug", "writeFlags", "debugFlags", "outputFlags"}) {
         if (const Entry* e = dict.find(k)) e->mark_read();
     }
     return s;

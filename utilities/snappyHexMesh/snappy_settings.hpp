@@ -27,6 +27,8 @@ struct Settings {
     Vec3 location_in_mesh{};
     const Entry* location_entry = nullptr;
     label max_global_cells = 0;
+    scalar planar_angle = 30;      ///< degrees (castellatedMeshControls planarAngle, else resolveFeatureAngle)
+    scalar merge_tolerance = 1e-6;  ///< of the mesh's bounding-box size
 };
 
 /// Reads `dict` (snappyHexMeshDict); surfaces from `tri_surface_dir`. InputError naming the key of
