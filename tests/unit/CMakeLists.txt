@@ -50,3 +50,13 @@ file(GLOB FROUDE_OVERSET_TESTS CONFIGURE_DEPENDS overset/test_*.cpp)
 add_executable(test_overset ${FROUDE_OVERSET_TESTS})
 target_link_libraries(test_overset PRIVATE froude::overset GTest::gtest_main froude_warnings)
 gtest_discover_tests(test_overset PROPERTIES LABELS "fast" DISCOVERY_TIMEOUT 60)
+
+# snappyHexMesh's phases (compiled from the utility's sources: they live with the executable).
+file(GLOB FROUDE_SNAPPY_TESTS CONFIGURE_DEPENDS snappy/test_*.cpp)
+add_executable(test_snappy ${FROUDE_SNAPPY_TESTS}
+    ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/castellation.cpp
+    ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/snappy_settings.cpp)
+target_include_directories(test_snappy PRIVATE ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh core)
+target_link_libraries(test_snappy PRIVATE froude::core GTest::gtest_main froude_warnings)
+target_compile_definitions(test_snappy PRIVATE FROUDE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(test_snappy PROPERTIES LABELS "fast" DISCOVERY_TIMEOUT 60)

@@ -31,7 +31,8 @@ struct Settings {
     scalar merge_tolerance = 1e-6;  ///< of the mesh's bounding-box size
 };
 
-/// Reads `dict` (snappyHexMeshDict); surfaces from `tri_surface_dir`. InputError naming the key of
+/// Reads `dict` (snappyHexMeshDict; it must outlive the settings, which point into it for
+/// errors); surfaces from `tri_surface_dir`. InputError naming the key of
 /// anything wrong, or of a feature Froude does not have yet (surface refinement levels above 0).
 Settings read_settings(const Dict& dict, const std::filesystem::path& tri_surface_dir);
 

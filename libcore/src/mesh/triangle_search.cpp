@@ -76,6 +76,8 @@ std::vector<TriangleHit> TriangleSearch::all_hits(const Vec3& a, const Vec3& b) 
         hits.push_back({x, impl_->id(it), dot(x - a, d) / L2});
     }
     std::sort(hits.begin(), hits.end(), [](const TriangleHit& p, const TriangleHit& q) { return p.t < q.t; });
+    // A segment through an edge or a corner meets each triangle there: one crossing.
+    hits.erase(std::unique(hits.begin(), hits.end(), [](const TriangleHit& p, const TriangleHit& q) { return q.t - p.t < 1e-12; }), hits.end());
     return hits;
 }
 

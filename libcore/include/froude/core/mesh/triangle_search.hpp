@@ -30,7 +30,8 @@ public:
     std::optional<TriangleHit> nearest(const Vec3& x) const;
     /// The intersection of the segment a -> b nearest to a, if any.
     std::optional<TriangleHit> first_hit(const Vec3& a, const Vec3& b) const;
-    /// Every intersection of the segment a -> b, by increasing t (one per triangle crossed).
+    /// Every intersection of the segment a -> b, by increasing t (one per crossing: triangles met
+    /// at the same point, through a shared edge or corner, count once).
     std::vector<TriangleHit> all_hits(const Vec3& a, const Vec3& b) const;
 
 private:
