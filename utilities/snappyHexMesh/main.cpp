@@ -2,13 +2,15 @@
 // as OpenFOAM's snappyHexMesh. This first layer castellates at the background mesh's resolution
 // (refinement levels 0, the DTCHull tutorial's way: refine with topoSet + refineMesh first):
 // cells beyond the surfaces and cells snapping would squash are removed, the exposed faces become
-// the surfaces' patches. Snapping and layer addition are not implemented yet: with `snap true` or
-// `addLayers true` the castellated mesh is written and a warning says so.
+// the surfaces' patches; then snapping moves those patches' points onto the surfaces (first
+// version: see snapping.hpp). Layer addition is not implemented yet: with `addLayers true` a
+// warning says no layers were added.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 
 #include "castellation.hpp"
+#include "snapping.hpp"
 #include "froude/core/io/run_context.hpp"
 #include "froude/core/io/run_control.hpp"
 #include "froude/core/mesh/mesh_check.hpp"
@@ -59,7 +61,16 @@ int main(int argc, char** argv) {
         froude::snappy::CastellationReport report;
         froude::PolyMesh result = froude::snappy::castellate(mesh, settings, std::cout, report);
         std::cout << "Castellated mesh in = " << seconds() << " s\n\n";
-        if (settings.snap) std::cout << "warning: snapping is not implemented in Froude yet: the mesh written is the castellated one\n";
+        if (settings.snap) {
+            std::cout << "Morphing phase\n--------------\n\n";
+            std::vector<froude::label> surface_patches;
+            for (const auto& m : settings.surfaces) {
+                for (const auto& name : m.patch_names) surface_patches.push_back(result.find_patch(name));
+            }
+            froude::snappy::SnapReport snap_report;
+            froude::snappy::snap(result, settings, surface_patches, std::cout, snap_report);
+            std::cout << "Mesh snapped in = " << seconds() << " s\n\n";
+        }
         if (settings.add_layers) std::cout << "warning: layer addition is not implemented in Froude yet: no layers were added\n";
 
         const froude::MeshCheckReport q = froude::check_mesh(result);

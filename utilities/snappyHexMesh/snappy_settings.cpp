@@ -56,6 +56,7 @@ Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
     s.location_in_mesh = s.location_entry->get<Vec3>();
     if (const Entry* f = cast.find("features")) {
         for (const Dict& feature : read_dict_list(*f, "{ file \"name.eMesh\"; level 0; }")) {
+            s.has_features = true;
             (void)feature.get<std::string>("file");
             const Entry& level = feature.at("level");
             if (level.get<int>() != 0) not_yet(level, "feature-edge refinement above level 0");
@@ -101,10 +102,25 @@ Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
     }
     if (s.surfaces.empty()) cast.at("refinementSurfaces").fail("no surface to mesh", "refinementSurfaces { name { level (0 0); } }");
 
-    // The later phases' controls (snapping and layers come in later layers of issue 10).
-    for (const char* k : {"snapControls", "addLayersControls", "meshQualityControls"}) {
-        if (const Dict* d = dict.sub_or_null(k)) d->mark_all_read();
+    if (const Dict* d = dict.sub_or_null("snapControls")) {
+        SnapControls& c = s.snap_controls;
+        c.n_smooth_patch = d->get_or<int>("nSmoothPatch", c.n_smooth_patch);
+        c.tolerance = d->get_or<double>("tolerance", c.tolerance);
+        c.n_solve_iter = d->get_or<int>("nSolveIter", c.n_solve_iter);
+        c.n_relax_iter = d->get_or<int>("nRelaxIter", c.n_relax_iter);
+        c.n_feature_snap_iter = d->get_or<int>("nFeatureSnapIter", c.n_feature_snap_iter);
+        c.implicit_feature_snap = d->get_or<bool>("implicitFeatureSnap", c.implicit_feature_snap);
+        c.explicit_feature_snap = d->get_or<bool>("explicitFeatureSnap", c.explicit_feature_snap);
+        for (const char* k : {"multiRegionFeatureSnap", "nSmoothInternal", "nFaceSplitInterval", "strictRegionSnap", "detectNearSurfacesSnap"}) {
+            if (const Entry* e = d->find(k)) e->mark_read();
+        }
+    } else if (s.snap) {
+        dict.at("snapControls");  // the missing-key error
     }
+    if (const Dict* q = dict.sub_or_null("meshQualityControls")) s.quality = read_motion_quality(*q);
+    else if (s.snap) dict.at("meshQualityControls");  // the missing-key error
+    // Layers come in a later layer of issue 10.
+    if (const Dict* d = dict.sub_or_null("addLayersControls")) d->mark_all_read();
     s.merge_tolerance = dict.get_or<scalar>("mergeTolerance", 1e-6);
     for (const char* k : {"debug", "writeFlags", "debugFlags", "outputFlags"}) {
         if (const Entry* e = dict.find(k)) e->mark_read();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "froude/core/io/dictionary.hpp"
+#include "froude/core/mesh/motion_quality.hpp"
 #include "froude/core/mesh/poly_mesh.hpp"
 #include "froude/core/mesh/searchable_surface.hpp"
 
@@ -20,6 +21,16 @@ struct MeshedSurface {
     std::vector<std::string> patch_types;  ///< per region (patchInfo type; wall by default)
 };
 
+/// snapControls.
+struct SnapControls {
+    int n_smooth_patch = 3;
+    double tolerance = 2;
+    int n_solve_iter = 30;
+    int n_relax_iter = 5;
+    int n_feature_snap_iter = 10;
+    bool implicit_feature_snap = false, explicit_feature_snap = true;
+};
+
 struct Settings {
     bool castellated = true, snap = true, add_layers = false;
     std::vector<std::unique_ptr<SearchableSurface>> geometry;
@@ -29,6 +40,9 @@ struct Settings {
     label max_global_cells = 0;
     scalar planar_angle = 30;      ///< degrees (castellatedMeshControls planarAngle, else resolveFeatureAngle)
     scalar merge_tolerance = 1e-6;  ///< of the mesh's bounding-box size
+    bool has_features = false;      ///< castellatedMeshControls names feature-edge files
+    SnapControls snap_controls;
+    MotionQualityLimits quality;
 };
 
 /// Reads `dict` (snappyHexMeshDict; it must outlive the settings, which point into it for

@@ -45,6 +45,29 @@ CellShapeCounts count_shapes(const PolyMesh& mesh) {
 
 }  // namespace
 
+double face_skewness(const PolyMesh& mesh, label face) {
+    const std::size_t f = static_cast<std::size_t>(face);
+    const auto sf = mesh.face_areas();
+    const auto cf = mesh.face_centres();
+    const auto cc = mesh.cell_centres();
+    const auto pts = mesh.points();
+    const Vec3& c_own = cc[static_cast<std::size_t>(mesh.owner()[f])];
+    // d: owner to neighbour centre, or for a boundary face owner to its projection on the face normal.
+    Vec3 d;
+    if (face < mesh.n_internal_faces()) {
+        d = cc[static_cast<std::size_t>(mesh.neighbour()[f])] - c_own;
+    } else {
+        const Vec3 n = sf[f] / (mag(sf[f]) + root_vsmall);
+        d = n * dot(n, cf[f] - c_own);
+    }
+    const Vec3 cpf = cf[f] - c_own;
+    const Vec3 sv = cpf - (dot(sf[f], cpf) / (dot(sf[f], d) + root_vsmall)) * d;
+    const Vec3 sv_hat = sv / (mag(sv) + root_vsmall);
+    double fd = 0.2 * mag(d) + root_vsmall;
+    for (label p : mesh.face(face)) fd = std::max(fd, std::abs(dot(sv_hat, pts[static_cast<std::size_t>(p)] - cf[f])));
+    return mag(sv) / fd;
+}
+
 MeshCheckReport check_mesh(const PolyMesh& mesh, const MeshCheckLimits& lim) {
     MeshCheckReport r;
     r.shapes = count_shapes(mesh);
@@ -170,14 +193,6 @@ MeshCheckReport check_mesh(const PolyMesh& mesh, const MeshCheckLimits& lim) {
 
     // Non-orthogonality, pyramids and skewness.
     double sum_cos = 0;  // OpenFOAM averages the cosine, then takes the angle
-    auto skew_of = [&](std::size_t f, const Vec3& c_own, const Vec3& d) {
-        const Vec3 cpf = cf[f] - c_own;
-        const Vec3 sv = cpf - (dot(sf[f], cpf) / (dot(sf[f], d) + root_vsmall)) * d;
-        const Vec3 sv_hat = sv / (mag(sv) + root_vsmall);
-        double fd = 0.2 * mag(d) + root_vsmall;
-        for (label p : mesh.face(static_cast<label>(f))) fd = std::max(fd, std::abs(dot(sv_hat, pts[static_cast<std::size_t>(p)] - cf[f])));
-        return mag(sv) / fd;
-    };
     for (std::size_t f = 0; f < nf; ++f) {
         const Vec3& co = cc[static_cast<std::size_t>(own[f])];
         if (dot(sf[f], cf[f] - co) <= 0) ++r.n_wrong_pyramids;
@@ -192,11 +207,10 @@ MeshCheckReport check_mesh(const PolyMesh& mesh, const MeshCheckLimits& lim) {
             if (angle > r.non_orthogonality.value) r.non_orthogonality = {angle, static_cast<label>(f)};
             if (angle > lim.non_orthogonality) ++r.n_severe_non_orthogonal;
             if (cosine < 0) ++r.n_wrong_non_orthogonal;
-            skew = skew_of(f, co, d);
+            skew = face_skewness(mesh, static_cast<label>(f));
             if (own[f] >= nei[f]) ++r.n_not_upper_triangular;
         } else {
-            const Vec3 n = sf[f] / (mag(sf[f]) + root_vsmall);
-            skew = skew_of(f, co, n * dot(n, cf[f] - co));
+            skew = face_skewness(mesh, static_cast<label>(f));
         }
         if (skew > r.skewness.value) r.skewness = {skew, static_cast<label>(f)};
         if (skew > lim.skewness) ++r.n_skew_faces;

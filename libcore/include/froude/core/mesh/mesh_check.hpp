@@ -50,6 +50,9 @@ struct MeshCheckLimits {
 };
 
 MeshCheckReport check_mesh(const PolyMesh& mesh, const MeshCheckLimits& limits = {});
+/// OpenFOAM's skewness of one face: the distance of the face centre from the owner-neighbour line
+/// (for a boundary face, from the owner's normal projection), over the face's size along it.
+double face_skewness(const PolyMesh& mesh, label face);
 /// The report as checkMesh prints it.
 std::string format_check_report(const PolyMesh& mesh, const MeshCheckReport& report);
 

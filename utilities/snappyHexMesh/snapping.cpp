@@ -1,0 +1,207 @@
+#include "snapping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace froude::snappy {
+
+namespace {
+
+/// How a boundary point may move: freely (interior or meshed surface), in a plane or along a line
+/// (symmetry patches), or not at all (other patches).
+struct Constraint {
+    int n = 0;  ///< number of normals removed (3: fixed)
+    std::array<Vec3, 2> normal{};
+    Vec3 apply(Vec3 d) const {
+        if (n >= 3) return Vec3{};
+        for (int i = 0; i < n; ++i) d -= dot(d, normal[static_cast<std::size_t>(i)]) * normal[static_cast<std::size_t>(i)];
+        return d;
+    }
+    void add(const Vec3& nrm) {
+        if (n >= 3) return;
+        Vec3 v = nrm;
+        for (int i = 0; i < n; ++i) v -= dot(v, normal[static_cast<std::size_t>(i)]) * normal[static_cast<std::size_t>(i)];
+        const scalar m = mag(v);
+        if (m < 1e-6) return;  // the same plane again
+        if (n == 2) {
+            n = 3;
+            return;
+        }
+        normal[static_cast<std::size_t>(n++)] = v / m;
+    }
+};
+
+bool slides(const std::string& type) { return type == "symmetryPlane" || type == "symmetry" || type == "empty" || type == "wedge"; }
+
+}  // namespace
+
+void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_patches, std::ostream& log, SnapReport& report) {
+    const SnapControls& c = s.snap_controls;
+    const label np = mesh.n_points();
+    // Edges (point pairs) as a neighbour list.
+    std::vector<std::pair<label, label>> edges;
+    for (label f = 0; f < mesh.n_faces(); ++f) {
+        const auto pts = mesh.face(f);
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            label a = pts[i], b = pts[(i + 1) % pts.size()];
+            if (a > b) std::swap(a, b);
+            edges.emplace_back(a, b);
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<label> offs(static_cast<std::size_t>(np) + 1, 0), nbr(2 * edges.size());
+    for (const auto& [a, b] : edges) ++offs[static_cast<std::size_t>(a) + 1], ++offs[static_cast<std::size_t>(b) + 1];
+    for (std::size_t i = 0; i < static_cast<std::size_t>(np); ++i) offs[i + 1] += offs[i];
+    {
+        std::vector<label> fill(offs.begin(), offs.end() - 1);
+        for (const auto& [a, b] : edges) {
+            nbr[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = b;
+            nbr[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = a;
+        }
+    }
+    // Boundary points: surface points (free to snap), constrained ones.
+    std::vector<char> on_surface(static_cast<std::size_t>(np), 0), boundary(static_cast<std::size_t>(np), 0);
+    std::vector<Constraint> constraint(static_cast<std::size_t>(np));
+    std::vector<scalar> snap_dist(static_cast<std::size_t>(np), 0);
+    const auto P0 = mesh.points();
+    for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
+        const Patch& patch = mesh.patches()[p];
+        const bool surface = std::find(surface_patches.begin(), surface_patches.end(), static_cast<label>(p)) != surface_patches.end();
+        for (label f = patch.start; f < patch.start + patch.size; ++f) {
+            const auto pts = mesh.face(f);
+            const Vec3 n = mesh.face_areas()[static_cast<std::size_t>(f)] / mesh.face_mag_areas()[static_cast<std::size_t>(f)];
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                const std::size_t q = static_cast<std::size_t>(pts[i]);
+                boundary[q] = 1;
+                if (surface) {
+                    on_surface[q] = 1;
+                    const Vec3 e = P0[static_cast<std::size_t>(pts[(i + 1) % pts.size()])] - P0[q];
+                    const Vec3 e2 = P0[static_cast<std::size_t>(pts[(i + pts.size() - 1) % pts.size()])] - P0[q];
+                    snap_dist[q] = std::max({snap_dist[q], c.tolerance * mag(e), c.tolerance * mag(e2)});
+                } else if (slides(patch.type)) {
+                    constraint[q].add(n);
+                } else if (!patch.is_coupled()) {
+                    constraint[q].n = 3;
+                }
+            }
+        }
+    }
+    for (std::size_t q = 0; q < on_surface.size(); ++q) report.patch_points += on_surface[q];
+    log << "Snapping " << report.patch_points << " points of the surfaces' patches; " << (s.has_features ? c.n_feature_snap_iter : 1)
+        << " morph iteration(s)\n";
+
+    auto wanted_displacement = [&](std::span<const Vec3> P, std::vector<Vec3>& d) {
+        d.assign(static_cast<std::size_t>(np), Vec3{});
+        double sum = 0, lo = std::numeric_limits<double>::max(), hi = 0;
+        label n = 0;
+        for (std::size_t q = 0; q < on_surface.size(); ++q) {
+            if (!on_surface[q]) continue;
+            scalar best = std::numeric_limits<scalar>::max();
+            Vec3 to{};
+            for (const MeshedSurface& m : s.surfaces) {
+                const SurfaceHit h = m.surface->nearest(P[q]);
+                if (h.t < best) {
+                    best = h.t;
+                    to = h.point;
+                }
+            }
+            if (best > snap_dist[q]) continue;  // no surface within reach: stays
+            d[q] = constraint[q].apply(to - P[q]);
+            const double m = mag(d[q]);
+            sum += m;
+            lo = std::min(lo, m);
+            hi = std::max(hi, m);
+            ++n;
+        }
+        log << "Wanted displacement : average:" << (n ? sum / static_cast<double>(n) : 0) << " min:" << (n ? lo : 0) << " max:" << hi << "\n";
+        return hi;
+    };
+
+    const int morph_iterations = s.has_features ? std::max(1, c.n_feature_snap_iter) : 1;
+    std::vector<Vec3> d, base(P0.begin(), P0.end());
+    FacesInError errors = faces_in_error(mesh, s.quality);
+    log << "Checking initial mesh ...\n" << format_faces_in_error(errors, s.quality);
+    const std::vector<label> initial_errors = errors.faces;
+    for (int it = 0; it < morph_iterations; ++it) {
+        log << "\nMorph iteration " << it << "\n";
+        const double wanted = wanted_displacement(base, d);
+        if (it == 0) report.max_wanted = wanted;
+        if (wanted <= 0) break;
+        // Spread into the mesh: Jacobi sweeps of the edge-neighbour average on the free points.
+        std::vector<Vec3> next(d);
+        for (int sweep = 0; sweep < c.n_solve_iter; ++sweep) {
+            for (std::size_t q = 0; q < static_cast<std::size_t>(np); ++q) {
+                if (on_surface[q] || constraint[q].n >= 3) continue;
+                Vec3 sum{};
+                for (label k = offs[q]; k < offs[q + 1]; ++k) sum += d[static_cast<std::size_t>(nbr[static_cast<std::size_t>(k)])];
+                next[q] = constraint[q].apply(sum / static_cast<scalar>(offs[q + 1] - offs[q]));
+            }
+            std::swap(d, next);
+        }
+        // Move, scaling the displacement down where faces fail the quality checks.
+        std::vector<scalar> scale(static_cast<std::size_t>(np), 1);
+        std::vector<Vec3> moved(base.size());
+        const int max_tries = c.n_relax_iter + 4;
+        for (int attempt = 0; attempt <= max_tries; ++attempt) {
+            scalar smin = 1, smax = 0;
+            for (std::size_t q = 0; q < moved.size(); ++q) {
+                moved[q] = base[q] + scale[q] * d[q];
+                smin = std::min(smin, scale[q]);
+                smax = std::max(smax, scale[q]);
+            }
+            mesh.move_points(moved);
+            errors = faces_in_error(mesh, s.quality);
+            // Faces that were bad before snapping do not stop it.
+            std::vector<label> new_errors;
+            std::set_difference(errors.faces.begin(), errors.faces.end(), initial_errors.begin(), initial_errors.end(), std::back_inserter(new_errors));
+            log << "Moving mesh using displacement scaling : min:" << smin << "  max:" << smax << "\n";
+            if (new_errors.empty()) {
+                log << "Successfully moved mesh\n";
+                break;
+            }
+            log << "Checking faces in error :\n" << format_faces_in_error(errors, s.quality);
+            if (attempt == max_tries) {
+                log << "warning: " << new_errors.size() << " faces still fail the quality checks; their points are left where they were\n";
+                for (const label f : new_errors) {
+                    for (const label p : mesh.face(f)) moved[static_cast<std::size_t>(p)] = base[static_cast<std::size_t>(p)];
+                }
+                mesh.move_points(moved);
+                break;
+            }
+            const scalar factor = attempt + 1 >= c.n_relax_iter ? 0 : s.quality.error_reduction;
+            if (factor == 0) log << "Displacement scaling for error reduction set to 0.\n";
+            std::vector<char> hit(static_cast<std::size_t>(np), 0);
+            for (const label f : new_errors) {
+                for (const label p : mesh.face(f)) hit[static_cast<std::size_t>(p)] = 1;
+            }
+            for (std::size_t q = 0; q < hit.size(); ++q) {
+                if (hit[q]) scale[q] *= factor;
+            }
+            // Smooth the scale (never raising it) so the reduction spreads over a few cells.
+            for (int k = 0; k < s.quality.n_smooth_scale; ++k) {
+                std::vector<scalar> sm(scale);
+                for (std::size_t q = 0; q < sm.size(); ++q) {
+                    scalar sum = 0;
+                    for (label j = offs[q]; j < offs[q + 1]; ++j) sum += scale[static_cast<std::size_t>(nbr[static_cast<std::size_t>(j)])];
+                    const label n = offs[q + 1] - offs[q];
+                    if (n > 0) sm[q] = std::min(scale[q], 0.5 * (scale[q] + sum / static_cast<scalar>(n)));
+                }
+                scale = std::move(sm);
+            }
+        }
+        base.assign(mesh.points().begin(), mesh.points().end());
+    }
+    // What is left: each surface point's distance from the surfaces.
+    for (std::size_t q = 0; q < on_surface.size(); ++q) {
+        if (!on_surface[q]) continue;
+        scalar best = std::numeric_limits<scalar>::max();
+        for (const MeshedSurface& m : s.surfaces) best = std::min(best, m.surface->nearest(base[q]).t);
+        report.max_remaining = std::max(report.max_remaining, static_cast<double>(best));
+    }
+    report.faces_in_error = static_cast<label>(errors.faces.size());
+    log << "Snapped: largest distance left between a patch point and its surface " << report.max_remaining << "\n";
+}
+
+}  // namespace froude::snappy
