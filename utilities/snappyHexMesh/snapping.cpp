@@ -89,6 +89,33 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
         }
     }
     for (std::size_t q = 0; q < on_surface.size(); ++q) report.patch_points += on_surface[q];
+    // A simple sheet at a point: its surface-patch faces there form one fan (as many distinct
+    // patch edges at the point as faces, when the point is inside the patch). 1: simple, 0: not.
+    std::vector<char> manifold_fan(static_cast<std::size_t>(np), 1);
+    {
+        std::vector<std::pair<label, label>> point_edge;  // (point, other end) over the surface patches' faces
+        std::vector<label> faces_at(static_cast<std::size_t>(np), 0);
+        for (const label p : surface_patches) {
+            const Patch& patch = mesh.patches()[static_cast<std::size_t>(p)];
+            for (label f = patch.start; f < patch.start + patch.size; ++f) {
+                const auto pts = mesh.face(f);
+                for (std::size_t i = 0; i < pts.size(); ++i) {
+                    ++faces_at[static_cast<std::size_t>(pts[i])];
+                    point_edge.emplace_back(pts[i], pts[(i + 1) % pts.size()]);
+                    point_edge.emplace_back(pts[i], pts[(i + pts.size() - 1) % pts.size()]);
+                }
+            }
+        }
+        std::sort(point_edge.begin(), point_edge.end());
+        std::vector<label> edge_uses(static_cast<std::size_t>(np), 0), distinct(static_cast<std::size_t>(np), 0);
+        for (std::size_t i = 0; i < point_edge.size(); ++i) {
+            if (i == 0 || point_edge[i] != point_edge[i - 1]) ++distinct[static_cast<std::size_t>(point_edge[i].first)];
+        }
+        // Inside a manifold sheet each edge at the point is shared by two of its faces.
+        for (std::size_t q = 0; q < manifold_fan.size(); ++q) {
+            if (on_surface[q]) manifold_fan[q] = distinct[q] == faces_at[q] && constraint[q].n == 0 ? 1 : 0;
+        }
+    }
     log << "Snapping " << report.patch_points << " points of the surfaces' patches; " << (s.has_features ? c.n_feature_snap_iter : 1)
         << " morph iteration(s)\n";
 
@@ -124,35 +151,77 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
     FacesInError errors = faces_in_error(mesh, s.quality);
     log << "Checking initial mesh ...\n" << format_faces_in_error(errors, s.quality);
     const std::vector<label> initial_errors = errors.faces;
-    for (int it = 0; it < morph_iterations; ++it) {
-        log << "\nMorph iteration " << it << "\n";
-        const double wanted = wanted_displacement(base, d);
-        if (it == 0) report.max_wanted = wanted;
-        if (wanted <= 0) break;
-        // Spread into the mesh: Jacobi sweeps of the edge-neighbour average on the free points.
-        std::vector<Vec3> next(d);
-        for (int sweep = 0; sweep < c.n_solve_iter; ++sweep) {
-            for (std::size_t q = 0; q < static_cast<std::size_t>(np); ++q) {
-                if (on_surface[q] || constraint[q].n >= 3) continue;
+    // Spreads the boundary displacement d into the mesh (Jacobi sweeps of the edge-neighbour average
+    // on the free points), then moves the mesh from `base`, scaling the displacement down where
+    // faces fail the quality checks; `base` becomes the new positions.
+    auto spread_and_move = [&](std::vector<Vec3>& disp) {
+        // Spread into the mesh: Jacobi sweeps of the edge-neighbour average on the free points. A
+        // sweep reaches one edge further: only the points within reach of a moving one are swept.
+        std::vector<char> active(static_cast<std::size_t>(np), 0);
+        std::vector<label> front;
+        auto activate_neighbours = [&](std::size_t q) {
+            for (label k = offs[q]; k < offs[q + 1]; ++k) {
+                const std::size_t r = static_cast<std::size_t>(nbr[static_cast<std::size_t>(k)]);
+                if (active[r] || on_surface[r] || constraint[r].n >= 3) continue;
+                active[r] = 1;
+                front.push_back(static_cast<label>(r));
+            }
+        };
+        for (std::size_t q = 0; q < static_cast<std::size_t>(np); ++q) {
+            if (dot(disp[q], disp[q]) > 0) activate_neighbours(q);
+        }
+        std::vector<Vec3> next(disp);
+        std::vector<label> swept;
+        for (int sweep = 0; sweep < c.n_solve_iter && !front.empty(); ++sweep) {
+            swept.insert(swept.end(), front.begin(), front.end());
+            front.clear();
+            for (const label qq : swept) {
+                const std::size_t q = static_cast<std::size_t>(qq);
                 Vec3 sum{};
-                for (label k = offs[q]; k < offs[q + 1]; ++k) sum += d[static_cast<std::size_t>(nbr[static_cast<std::size_t>(k)])];
+                for (label k = offs[q]; k < offs[q + 1]; ++k) sum += disp[static_cast<std::size_t>(nbr[static_cast<std::size_t>(k)])];
                 next[q] = constraint[q].apply(sum / static_cast<scalar>(offs[q + 1] - offs[q]));
             }
-            std::swap(d, next);
+            for (const label qq : swept) disp[static_cast<std::size_t>(qq)] = next[static_cast<std::size_t>(qq)];
+            if (sweep + 1 < c.n_solve_iter) {
+                const std::size_t n_swept = swept.size();
+                for (std::size_t i = 0; i < n_swept; ++i) activate_neighbours(static_cast<std::size_t>(swept[i]));
+            }
         }
         // Move, scaling the displacement down where faces fail the quality checks.
         std::vector<scalar> scale(static_cast<std::size_t>(np), 1);
+        std::vector<label> movers;
+        for (std::size_t q = 0; q < static_cast<std::size_t>(np); ++q) {
+            if (dot(disp[q], disp[q]) > 0) movers.push_back(static_cast<label>(q));
+        }
+        // The faces whose quality can change: those of the cells with a moving point.
+        std::vector<char> affected(static_cast<std::size_t>(mesh.n_faces()), 0);
+        {
+            std::vector<char> moving_cell(static_cast<std::size_t>(mesh.n_cells()), 0);
+            for (label f = 0; f < mesh.n_faces(); ++f) {
+                bool moves = false;
+                for (const label p : mesh.face(f)) moves = moves || dot(disp[static_cast<std::size_t>(p)], disp[static_cast<std::size_t>(p)]) > 0;
+                if (!moves) continue;
+                moving_cell[static_cast<std::size_t>(mesh.owner()[static_cast<std::size_t>(f)])] = 1;
+                if (f < mesh.n_internal_faces()) moving_cell[static_cast<std::size_t>(mesh.neighbour()[static_cast<std::size_t>(f)])] = 1;
+            }
+            const auto co = mesh.cell_face_offsets();
+            const auto cl = mesh.cell_face_labels();
+            for (std::size_t cell = 0; cell < moving_cell.size(); ++cell) {
+                if (!moving_cell[cell]) continue;
+                for (label k = co[cell]; k < co[cell + 1]; ++k) affected[static_cast<std::size_t>(cl[static_cast<std::size_t>(k)])] = 1;
+            }
+        }
         std::vector<Vec3> moved(base.size());
         const int max_tries = c.n_relax_iter + 4;
         for (int attempt = 0; attempt <= max_tries; ++attempt) {
             scalar smin = 1, smax = 0;
             for (std::size_t q = 0; q < moved.size(); ++q) {
-                moved[q] = base[q] + scale[q] * d[q];
+                moved[q] = base[q] + scale[q] * disp[q];
                 smin = std::min(smin, scale[q]);
                 smax = std::max(smax, scale[q]);
             }
             mesh.move_points(moved);
-            errors = faces_in_error(mesh, s.quality);
+            errors = faces_in_error(mesh, s.quality, &affected);
             // Faces that were bad before snapping do not stop it.
             std::vector<label> new_errors;
             std::set_difference(errors.faces.begin(), errors.faces.end(), initial_errors.begin(), initial_errors.end(), std::back_inserter(new_errors));
@@ -179,10 +248,12 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
             for (std::size_t q = 0; q < hit.size(); ++q) {
                 if (hit[q]) scale[q] *= factor;
             }
-            // Smooth the scale (never raising it) so the reduction spreads over a few cells.
+            // Smooth the scale (never raising it) so the reduction spreads over a few cells; only
+            // where points move does it matter.
             for (int k = 0; k < s.quality.n_smooth_scale; ++k) {
                 std::vector<scalar> sm(scale);
-                for (std::size_t q = 0; q < sm.size(); ++q) {
+                for (const label qq : movers) {
+                    const std::size_t q = static_cast<std::size_t>(qq);
                     scalar sum = 0;
                     for (label j = offs[q]; j < offs[q + 1]; ++j) sum += scale[static_cast<std::size_t>(nbr[static_cast<std::size_t>(j)])];
                     const label n = offs[q + 1] - offs[q];
@@ -191,6 +262,43 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
                 scale = std::move(sm);
             }
         }
+        base.assign(mesh.points().begin(), mesh.points().end());
+    };
+
+    // Patch smoothing first (nSmoothPatch): each surface point towards the area-weighted mean of its
+    // patch faces' centres, sliding where it must; points where the patch is not a simple sheet
+    // (a baffle's rim, more than one face fan) stay.
+    {
+        std::vector<Vec3> sum(static_cast<std::size_t>(np), Vec3{});
+        std::vector<scalar> weight(static_cast<std::size_t>(np), 0);
+        for (int it = 0; it < c.n_smooth_patch; ++it) {
+            log << "Smoothing patch points: iteration " << it << "\n";
+            std::fill(sum.begin(), sum.end(), Vec3{});
+            std::fill(weight.begin(), weight.end(), 0);
+            for (const label p : surface_patches) {
+                const Patch& patch = mesh.patches()[static_cast<std::size_t>(p)];
+                for (label f = patch.start; f < patch.start + patch.size; ++f) {
+                    const scalar a = mesh.face_mag_areas()[static_cast<std::size_t>(f)];
+                    for (const label q : mesh.face(f)) {
+                        sum[static_cast<std::size_t>(q)] += a * mesh.face_centres()[static_cast<std::size_t>(f)];
+                        weight[static_cast<std::size_t>(q)] += a;
+                    }
+                }
+            }
+            std::vector<Vec3> step(static_cast<std::size_t>(np), Vec3{});
+            for (std::size_t q = 0; q < step.size(); ++q) {
+                if (!on_surface[q] || manifold_fan[q] != 1 || weight[q] <= 0) continue;
+                step[q] = constraint[q].apply(sum[q] / weight[q] - base[q]);
+            }
+            spread_and_move(step);
+        }
+    }
+    for (int it = 0; it < morph_iterations; ++it) {
+        log << "\nMorph iteration " << it << "\n";
+        const double wanted = wanted_displacement(base, d);
+        if (it == 0) report.max_wanted = wanted;
+        if (wanted <= 0) break;
+        spread_and_move(d);
         base.assign(mesh.points().begin(), mesh.points().end());
     }
     // What is left: each surface point's distance from the surfaces.

@@ -42,13 +42,14 @@ scalar tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { 
 /// for the regular tetrahedron.
 scalar tet_quality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
     const scalar v = tet_volume(a, b, c, d);
+    if (v <= 0) return v;  // inverted or flat: its quality is not positive either
     const scalar l2 = (dot(b - a, b - a) + dot(c - a, c - a) + dot(d - a, d - a) + dot(c - b, c - b) + dot(d - b, d - b) + dot(d - c, d - c)) / 6;
-    return l2 > 0 ? v / (std::pow(l2, 1.5) / (6 * std::sqrt(2.0))) : -1;
+    return l2 > 0 ? v * (6 * std::numbers::sqrt2) / (l2 * std::sqrt(l2)) : -1;
 }
 
 }  // namespace
 
-FacesInError faces_in_error(const PolyMesh& mesh, const MotionQualityLimits& l) {
+FacesInError faces_in_error(const PolyMesh& mesh, const MotionQualityLimits& l, const std::vector<char>* only) {
     FacesInError e;
     const auto P = mesh.points();
     const auto Sf = mesh.face_areas();
@@ -65,12 +66,23 @@ FacesInError faces_in_error(const PolyMesh& mesh, const MotionQualityLimits& l) 
     };
     const scalar cos_ortho = std::cos(l.max_non_ortho * std::numbers::pi / 180);
     const scalar sin_concave = std::sin(l.max_concave * std::numbers::pi / 180);
+    // The cells of the faces checked (all without `only`).
+    std::vector<char> checked_cell;
+    if (only) {
+        checked_cell.assign(static_cast<std::size_t>(mesh.n_cells()), 0);
+        for (label f = 0; f < mesh.n_faces(); ++f) {
+            if (!(*only)[static_cast<std::size_t>(f)]) continue;
+            checked_cell[static_cast<std::size_t>(own[static_cast<std::size_t>(f)])] = 1;
+            if (f < ni) checked_cell[static_cast<std::size_t>(nei[static_cast<std::size_t>(f)])] = 1;
+        }
+    }
     // Cell determinant: det of 3 sum(Sf Sf / |Sf|) / sum |Sf| (1 for a cube, 0 for a flat cell).
     std::vector<char> bad_cell(static_cast<std::size_t>(mesh.n_cells()), 0);
     if (l.min_determinant >= 0) {
         std::vector<std::array<scalar, 6>> tensor(static_cast<std::size_t>(mesh.n_cells()), std::array<scalar, 6>{});
         std::vector<scalar> area(static_cast<std::size_t>(mesh.n_cells()), 0);
         auto add = [&](label c, const Vec3& s) {
+            if (only && !checked_cell[static_cast<std::size_t>(c)]) return;
             const scalar m = mag(s);
             if (m <= 0) return;
             auto& t = tensor[static_cast<std::size_t>(c)];
@@ -83,6 +95,7 @@ FacesInError faces_in_error(const PolyMesh& mesh, const MotionQualityLimits& l) 
             if (f < ni) add(nei[static_cast<std::size_t>(f)], Sf[static_cast<std::size_t>(f)]);
         }
         for (std::size_t c = 0; c < tensor.size(); ++c) {
+            if (only && !checked_cell[c]) continue;
             auto t = tensor[c];
             const scalar k = 3 / area[c];
             for (auto& x : t) x *= k;
@@ -92,6 +105,7 @@ FacesInError faces_in_error(const PolyMesh& mesh, const MotionQualityLimits& l) 
     }
     for (label f = 0; f < mesh.n_faces(); ++f) {
         const std::size_t F = static_cast<std::size_t>(f);
+        if (only && !(*only)[F]) continue;
         const auto pts = mesh.face(f);
         const Vec3& co = C[static_cast<std::size_t>(own[F])];
         const bool internal = f < ni;

@@ -38,8 +38,9 @@ struct FacesInError {
 };
 
 /// The faces of `mesh` failing `limits` on its current geometry (a face failing several checks
-/// is listed once, counted in each).
-FacesInError faces_in_error(const PolyMesh& mesh, const MotionQualityLimits& limits);
+/// is listed once, counted in each); only the faces flagged in `only` if that is given (one flag
+/// per face: a moving mesh checks the faces of the cells that moved).
+FacesInError faces_in_error(const PolyMesh& mesh, const MotionQualityLimits& limits, const std::vector<char>* only = nullptr);
 /// "    non-orthogonality > 70  degrees : 0" lines, as snappyHexMesh prints them.
 std::string format_faces_in_error(const FacesInError& e, const MotionQualityLimits& limits);
 
