@@ -55,6 +55,7 @@ gtest_discover_tests(test_overset PROPERTIES LABELS "fast" DISCOVERY_TIMEOUT 60)
 file(GLOB FROUDE_SNAPPY_TESTS CONFIGURE_DEPENDS snappy/test_*.cpp)
 add_executable(test_snappy ${FROUDE_SNAPPY_TESTS}
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/castellation.cpp
+    ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/snapping.cpp
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/snappy_settings.cpp)
 target_include_directories(test_snappy PRIVATE ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh core)
 target_link_libraries(test_snappy PRIVATE froude::core GTest::gtest_main froude_warnings)

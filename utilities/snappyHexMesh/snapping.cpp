@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
+
+#include "froude/core/mesh/triangle_search.hpp"
 
 namespace froude::snappy {
 
@@ -77,9 +81,6 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
                 boundary[q] = 1;
                 if (surface) {
                     on_surface[q] = 1;
-                    const Vec3 e = P0[static_cast<std::size_t>(pts[(i + 1) % pts.size()])] - P0[q];
-                    const Vec3 e2 = P0[static_cast<std::size_t>(pts[(i + pts.size() - 1) % pts.size()])] - P0[q];
-                    snap_dist[q] = std::max({snap_dist[q], c.tolerance * mag(e), c.tolerance * mag(e2)});
                 } else if (slides(patch.type)) {
                     constraint[q].add(n);
                 } else if (!patch.is_coupled()) {
@@ -88,7 +89,14 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
             }
         }
     }
-    for (std::size_t q = 0; q < on_surface.size(); ++q) report.patch_points += on_surface[q];
+    // Reach: tolerance times the longest mesh edge at the point (OpenFOAM's snap distance).
+    for (std::size_t q = 0; q < on_surface.size(); ++q) {
+        if (!on_surface[q]) continue;
+        ++report.patch_points;
+        for (label k = offs[q]; k < offs[q + 1]; ++k) {
+            snap_dist[q] = std::max(snap_dist[q], c.tolerance * mag(P0[static_cast<std::size_t>(nbr[static_cast<std::size_t>(k)])] - P0[q]));
+        }
+    }
     // A simple sheet at a point: its surface-patch faces there form one fan (as many distinct
     // patch edges at the point as faces, when the point is inside the patch). 1: simple, 0: not.
     std::vector<char> manifold_fan(static_cast<std::size_t>(np), 1);
@@ -118,6 +126,100 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
     }
     log << "Snapping " << report.patch_points << " points of the surfaces' patches; " << (s.has_features ? c.n_feature_snap_iter : 1)
         << " morph iteration(s)\n";
+
+    // Explicit feature snapping: the edges of the features' edge meshes, their points where three or
+    // more edges meet, and each surface point's surface-patch faces.
+    std::unique_ptr<SegmentSearch> feature_edges;
+    std::vector<Vec3> feature_points;
+    std::vector<label> pf_offs(static_cast<std::size_t>(np) + 1, 0), pf;
+    const bool attract_features = s.has_features && c.explicit_feature_snap;
+    if (attract_features) {
+        std::vector<std::array<Vec3, 2>> segments;
+        for (const FeatureEdges& fe : s.features) {
+            std::vector<int> degree(fe.points.size(), 0);
+            for (const auto& e : fe.edges) {
+                segments.push_back({fe.points[static_cast<std::size_t>(e[0])], fe.points[static_cast<std::size_t>(e[1])]});
+                ++degree[static_cast<std::size_t>(e[0])];
+                ++degree[static_cast<std::size_t>(e[1])];
+            }
+            for (std::size_t i = 0; i < degree.size(); ++i) {
+                if (degree[i] >= 3) feature_points.push_back(fe.points[i]);
+            }
+        }
+        feature_edges = std::make_unique<SegmentSearch>(segments);
+        for (const label p : surface_patches) {
+            const Patch& patch = mesh.patches()[static_cast<std::size_t>(p)];
+            for (label f = patch.start; f < patch.start + patch.size; ++f) {
+                for (const label q : mesh.face(f)) ++pf_offs[static_cast<std::size_t>(q) + 1];
+            }
+        }
+        for (std::size_t i = 0; i < static_cast<std::size_t>(np); ++i) pf_offs[i + 1] += pf_offs[i];
+        pf.resize(static_cast<std::size_t>(pf_offs.back()));
+        std::vector<label> fill(pf_offs.begin(), pf_offs.end() - 1);
+        for (const label p : surface_patches) {
+            const Patch& patch = mesh.patches()[static_cast<std::size_t>(p)];
+            for (label f = patch.start; f < patch.start + patch.size; ++f) {
+                for (const label q : mesh.face(f)) pf[static_cast<std::size_t>(fill[static_cast<std::size_t>(q)]++)] = f;
+            }
+        }
+        log << "Explicit feature snapping: " << segments.size() << " feature edges, " << feature_points.size() << " feature points\n";
+    }
+    const scalar feature_cos = std::cos(s.feature_angle * 3.14159265358979323846 / 180);
+    // Where the surface normals at a point's patch faces fall into two directions or more (further
+    // apart than the feature angle) the point belongs on a feature edge, three or more a feature
+    // point: the nearest one within reach replaces the nearest surface point.
+    auto attract_to_features = [&](std::span<const Vec3> P, std::vector<Vec3>& d) {
+        if (!attract_features) return;
+        std::vector<Vec3> face_normal(static_cast<std::size_t>(mesh.n_faces()));
+        for (const label p : surface_patches) {
+            const Patch& patch = mesh.patches()[static_cast<std::size_t>(p)];
+            for (label f = patch.start; f < patch.start + patch.size; ++f) {
+                scalar best = std::numeric_limits<scalar>::max();
+                for (const MeshedSurface& m : s.surfaces) {
+                    const SurfaceHit h = m.surface->nearest(mesh.face_centres()[static_cast<std::size_t>(f)]);
+                    if (h.t < best) {
+                        best = h.t;
+                        face_normal[static_cast<std::size_t>(f)] = h.normal;
+                    }
+                }
+            }
+        }
+        label n_point = 0, n_edge = 0, n_rest = 0;
+        std::vector<Vec3> groups;
+        for (std::size_t q = 0; q < static_cast<std::size_t>(np); ++q) {
+            if (!on_surface[q]) continue;
+            groups.clear();
+            for (label k = pf_offs[q]; k < pf_offs[q + 1]; ++k) {
+                const Vec3& n = face_normal[static_cast<std::size_t>(pf[static_cast<std::size_t>(k)])];
+                if (std::none_of(groups.begin(), groups.end(), [&](const Vec3& g) { return dot(g, n) > feature_cos; })) groups.push_back(n);
+            }
+            std::optional<Vec3> target;
+            if (groups.size() >= 3 && !feature_points.empty()) {
+                scalar best = snap_dist[q];
+                for (const Vec3& fp : feature_points) {
+                    const scalar dist = mag(fp - P[q]);
+                    if (dist < best) {
+                        best = dist;
+                        target = fp;
+                    }
+                }
+                if (target) ++n_point;
+            }
+            if (!target && groups.size() >= 2) {
+                const auto h = feature_edges->nearest(P[q]);
+                if (h && h->t <= snap_dist[q]) {
+                    target = h->point;
+                    ++n_edge;
+                }
+            }
+            if (!target) {
+                ++n_rest;
+                continue;
+            }
+            d[q] = constraint[q].apply(*target - P[q]);
+        }
+        log << "Feature analysis : attracted to feature point " << n_point << ", feature edge " << n_edge << ", rest (nearest surface point) " << n_rest << "\n";
+    };
 
     auto wanted_displacement = [&](std::span<const Vec3> P, std::vector<Vec3>& d) {
         d.assign(static_cast<std::size_t>(np), Vec3{});
@@ -232,18 +334,36 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
             }
             log << "Checking faces in error :\n" << format_faces_in_error(errors, s.quality);
             if (attempt == max_tries) {
-                log << "warning: " << new_errors.size() << " faces still fail the quality checks; their points are left where they were\n";
+                log << "warning: " << new_errors.size() << " faces still fail the quality checks; their cells' points are left where they were\n";
+                const auto cfo = mesh.cell_face_offsets();
+                const auto cfl = mesh.cell_face_labels();
+                auto keep_cell = [&](label cell) {
+                    for (label k = cfo[static_cast<std::size_t>(cell)]; k < cfo[static_cast<std::size_t>(cell) + 1]; ++k) {
+                        for (const label p : mesh.face(cfl[static_cast<std::size_t>(k)])) moved[static_cast<std::size_t>(p)] = base[static_cast<std::size_t>(p)];
+                    }
+                };
                 for (const label f : new_errors) {
-                    for (const label p : mesh.face(f)) moved[static_cast<std::size_t>(p)] = base[static_cast<std::size_t>(p)];
+                    keep_cell(mesh.owner()[static_cast<std::size_t>(f)]);
+                    if (f < mesh.n_internal_faces()) keep_cell(mesh.neighbour()[static_cast<std::size_t>(f)]);
                 }
                 mesh.move_points(moved);
                 break;
             }
             const scalar factor = attempt + 1 >= c.n_relax_iter ? 0 : s.quality.error_reduction;
             if (factor == 0) log << "Displacement scaling for error reduction set to 0.\n";
+            // The points of the cells on either side of each failing face (a face's checks see its
+            // cells' centres, which all their points move).
             std::vector<char> hit(static_cast<std::size_t>(np), 0);
+            const auto cfo = mesh.cell_face_offsets();
+            const auto cfl = mesh.cell_face_labels();
+            auto hit_cell = [&](label cell) {
+                for (label k = cfo[static_cast<std::size_t>(cell)]; k < cfo[static_cast<std::size_t>(cell) + 1]; ++k) {
+                    for (const label p : mesh.face(cfl[static_cast<std::size_t>(k)])) hit[static_cast<std::size_t>(p)] = 1;
+                }
+            };
             for (const label f : new_errors) {
-                for (const label p : mesh.face(f)) hit[static_cast<std::size_t>(p)] = 1;
+                hit_cell(mesh.owner()[static_cast<std::size_t>(f)]);
+                if (f < mesh.n_internal_faces()) hit_cell(mesh.neighbour()[static_cast<std::size_t>(f)]);
             }
             for (std::size_t q = 0; q < hit.size(); ++q) {
                 if (hit[q]) scale[q] *= factor;
@@ -298,15 +418,23 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
         const double wanted = wanted_displacement(base, d);
         if (it == 0) report.max_wanted = wanted;
         if (wanted <= 0) break;
+        attract_to_features(base, d);
         spread_and_move(d);
         base.assign(mesh.points().begin(), mesh.points().end());
     }
     // What is left: each surface point's distance from the surfaces.
+    label worst = -1, far = 0;
     for (std::size_t q = 0; q < on_surface.size(); ++q) {
         if (!on_surface[q]) continue;
         scalar best = std::numeric_limits<scalar>::max();
         for (const MeshedSurface& m : s.surfaces) best = std::min(best, m.surface->nearest(base[q]).t);
+        if (best > report.max_remaining) worst = static_cast<label>(q);
         report.max_remaining = std::max(report.max_remaining, static_cast<double>(best));
+        far += best > 0.1 * snap_dist[q] / c.tolerance ? 1 : 0;
+    }
+    if (worst >= 0) {
+        const Vec3& x = base[static_cast<std::size_t>(worst)];
+        log << "Surface points further than a tenth of their edge from the surface: " << far << "; the furthest at (" << x[0] << " " << x[1] << " " << x[2] << ")\n";
     }
     report.faces_in_error = static_cast<label>(errors.faces.size());
     log << "Snapped: largest distance left between a patch point and its surface " << report.max_remaining << "\n";

@@ -51,13 +51,14 @@ Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
     for (const char* k : {"maxLocalCells", "minRefinementCells", "nCellsBetweenLevels", "allowFreeStandingZoneFaces"}) {
         if (const Entry* e = cast.find(k)) e->mark_read();
     }
-    s.planar_angle = cast.get_or<scalar>("planarAngle", cast.get_or<scalar>("resolveFeatureAngle", 30.0));
+    s.feature_angle = cast.get_or<scalar>("resolveFeatureAngle", 30.0);
+    s.planar_angle = cast.get_or<scalar>("planarAngle", s.feature_angle);
     s.location_entry = &cast.at("locationInMesh");
     s.location_in_mesh = s.location_entry->get<Vec3>();
     if (const Entry* f = cast.find("features")) {
         for (const Dict& feature : read_dict_list(*f, "{ file \"name.eMesh\"; level 0; }")) {
             s.has_features = true;
-            (void)feature.get<std::string>("file");
+            s.features.push_back(read_edge_mesh(dir / feature.get<std::string>("file")));
             const Entry& level = feature.at("level");
             if (level.get<int>() != 0) not_yet(level, "feature-edge refinement above level 0");
             if (const Entry* l = feature.find("levels")) not_yet(*l, "feature-edge refinement by distance");

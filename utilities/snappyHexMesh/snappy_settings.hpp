@@ -10,6 +10,7 @@
 #include "froude/core/mesh/motion_quality.hpp"
 #include "froude/core/mesh/poly_mesh.hpp"
 #include "froude/core/mesh/searchable_surface.hpp"
+#include "froude/core/mesh/surface_features.hpp"
 
 namespace froude::snappy {
 
@@ -41,6 +42,8 @@ struct Settings {
     scalar planar_angle = 30;      ///< degrees (castellatedMeshControls planarAngle, else resolveFeatureAngle)
     scalar merge_tolerance = 1e-6;  ///< of the mesh's bounding-box size
     bool has_features = false;      ///< castellatedMeshControls names feature-edge files
+    std::vector<FeatureEdges> features;  ///< their edges (constant/triSurface/<file>)
+    scalar feature_angle = 30;      ///< degrees: resolveFeatureAngle; surface normals further apart meet at a feature
     SnapControls snap_controls;
     MotionQualityLimits quality;
 };

@@ -5,7 +5,11 @@
 #include <numbers>
 #include <numeric>
 
+#include "froude/core/io/file_io.hpp"
+#include "froude/core/io/lexer.hpp"
+#include "froude/core/io/parser.hpp"
 #include "froude/core/io/writer.hpp"
+#include "froude/core/util/error.hpp"
 
 namespace froude {
 
@@ -164,6 +168,26 @@ std::string edge_mesh_text(const FeatureEdges& f, const std::string& object) {
     s += ")\n\n\n// edges:\n\n" + std::to_string(f.edges.size()) + "\n(\n";
     for (const auto& e : f.edges) s += "(" + std::to_string(e[0]) + " " + std::to_string(e[1]) + ")\n";
     return s + ")\n\n" + foam_footer();
+}
+
+FeatureEdges read_edge_mesh(const std::filesystem::path& file) {
+    if (!find_file_or_gz(file)) throw_file_error(file.string(), "the feature-edge file does not exist", "run surfaceFeatureExtract first");
+    const std::string text = read_file(file);
+    Lexer lex(text, file.string());
+    read_foam_header(lex);
+    FeatureEdges f;
+    const auto points = lex.read_numeric_list(3, false).block;
+    for (std::size_t i = 0; i < points->n_items(); ++i) f.points.push_back(Vec3{points->values[3 * i], points->values[3 * i + 1], points->values[3 * i + 2]});
+    const auto edges = lex.read_numeric_list(2, true).block;
+    for (std::size_t i = 0; i < edges->n_items(); ++i) {
+        const label a = static_cast<label>(edges->values[2 * i]), b = static_cast<label>(edges->values[2 * i + 1]);
+        if (a < 0 || b < 0 || a >= static_cast<label>(f.points.size()) || b >= static_cast<label>(f.points.size())) {
+            throw_file_error(file.string(), "edge " + std::to_string(i) + " refers to a point it does not have");
+        }
+        f.edges.push_back({a, b});
+        f.kinds.push_back(FeatureKind::external);
+    }
+    return f;
 }
 
 std::string edge_mesh_obj(const FeatureEdges& f) {

@@ -5,6 +5,7 @@
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
@@ -88,6 +89,44 @@ std::optional<TriangleHit> TriangleSearch::first_hit(const Vec3& a, const Vec3& 
     const auto hits = all_hits(a, b);
     if (hits.empty()) return std::nullopt;
     return hits.front();
+}
+
+namespace {
+using SegmentIterator = std::vector<Segment>::const_iterator;
+using SegmentPrimitive = CGAL::AABB_segment_primitive<Kernel, SegmentIterator>;
+using SegmentTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, SegmentPrimitive>>;
+}  // namespace
+
+struct SegmentSearch::Impl {
+    std::vector<Segment> segments;
+    std::vector<label> index;
+    SegmentTree tree;
+};
+
+SegmentSearch::SegmentSearch(std::span<const std::array<Vec3, 2>> segments) : impl_(std::make_unique<Impl>()) {
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const Segment seg(point(segments[i][0]), point(segments[i][1]));
+        if (seg.is_degenerate()) continue;
+        impl_->segments.push_back(seg);
+        impl_->index.push_back(static_cast<label>(i));
+    }
+    if (impl_->segments.empty()) return;
+    impl_->tree.insert(impl_->segments.cbegin(), impl_->segments.cend());
+    impl_->tree.build();
+    impl_->tree.accelerate_distance_queries();
+}
+
+SegmentSearch::~SegmentSearch() = default;
+SegmentSearch::SegmentSearch(SegmentSearch&&) noexcept = default;
+SegmentSearch& SegmentSearch::operator=(SegmentSearch&&) noexcept = default;
+
+bool SegmentSearch::empty() const { return impl_->segments.empty(); }
+
+std::optional<TriangleHit> SegmentSearch::nearest(const Vec3& x) const {
+    if (empty()) return std::nullopt;
+    const auto [p, it] = impl_->tree.closest_point_and_primitive(point(x));
+    const Vec3 q = vec(p);
+    return TriangleHit{q, impl_->index[static_cast<std::size_t>(it - impl_->segments.cbegin())], mag(q - x)};
 }
 
 }  // namespace froude

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "castellation.hpp"
+#include "snapping.hpp"
 #include "froude/core/io/parser.hpp"
 #include "froude/core/mesh/block_mesh.hpp"
 #include "froude/core/mesh/mesh_check.hpp"
@@ -164,4 +165,43 @@ TEST(Castellation, LocationInsideTheBodyOrOutsideTheMeshIsAnError) {
                                                " refinementSurfaces { ball { level (0 2); } } }", "snappyHexMeshDict"), ".");
     });
     EXPECT_NE(err.find("surface refinement above level 0 is not implemented"), std::string::npos) << err;
+}
+
+TEST(Snapping, SphereInABoxSnapsOntoTheSphereWithinTheQualityLimits) {
+    // 24^3 cells, the sphere r = 0.3 (7 cells across its radius); meshQualityControls as the
+    // DTCHull tutorial's; snapControls as OpenFOAM's defaults.
+    const PolyMesh m = unit_cube(24);
+    const Dict d = parse_dictionary(
+        "castellatedMesh true; snap true; addLayers false;\n"
+        "geometry { ball { type searchableSphere; centre (0.5 0.5 0.5); radius 0.3; } }\n"
+        "castellatedMeshControls { maxGlobalCells 1000000; locationInMesh (0.04 0.04 0.04); refinementSurfaces { ball { level (0 0); } } }\n"
+        "snapControls { nSmoothPatch 3; tolerance 2.0; nSolveIter 30; nRelaxIter 5; }\n"
+        "meshQualityControls { maxNonOrtho 65; maxBoundarySkewness 20; maxInternalSkewness 4; maxConcave 80; minVol 1e-13; minTetQuality 1e-15;"
+        " minArea -1; minTwist 0.02; minDeterminant 0.001; minFaceWeight 0.05; minVolRatio 0.01; nSmoothScale 4; errorReduction 0.75; }",
+        "snappyHexMeshDict");
+    const snappy::Settings s = snappy::read_settings(d, ".");
+    std::ostringstream log;
+    snappy::CastellationReport cr;
+    PolyMesh c = snappy::castellate(m, s, log, cr);
+    auto ball_area = [](const PolyMesh& mesh) {
+        const Patch& p = mesh.patches()[static_cast<std::size_t>(mesh.find_patch("ball"))];
+        double a = 0;
+        for (label f = p.start; f < p.start + p.size; ++f) a += mesh.face_mag_areas()[static_cast<std::size_t>(f)];
+        return a;
+    };
+    const double castellated_area = ball_area(c);
+    snappy::SnapReport sr;
+    snappy::snap(c, s, {c.find_patch("ball")}, log, sr);
+    const MeshCheckReport r = check_mesh(c);
+    EXPECT_TRUE(r.ok()) << format_check_report(c, r) << log.str();
+    EXPECT_LT(sr.max_remaining, 1e-3) << log.str();  // every ball point within 1 mm of the sphere
+    const double sphere = 4.0 / 3 * M_PI * 0.027;
+    // The fluid volume within 0.5 % of box minus sphere (the target); the sphere's own volume
+    // within 1 %: flat faces 0.042 m across lose h^2/(8 r) x area = 0.72 % of it (measured 0.70 %);
+    // the sphere's area within 1 % (the castellated staircase's is half as much again).
+    EXPECT_NEAR(r.total_volume / (1 - sphere), 1, 5e-3);
+    EXPECT_NEAR((1 - r.total_volume) / sphere, 1, 1e-2);
+    const double area = 4 * M_PI * 0.09;
+    EXPECT_NEAR(ball_area(c) / area, 1, 1e-2);
+    EXPECT_GT(castellated_area / area, 1.3);
 }

@@ -5,6 +5,7 @@
 // triangle) and multiply connected ones (more than two), then subsets and trims. The result is the
 // edge mesh snappyHexMesh reads (constant/triSurface/<name>.eMesh).
 #include <array>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -43,6 +44,10 @@ FeatureEdges extract_feature_edges(const TriSurface& surface, const FeatureSetti
 
 /// The edge mesh in OpenFOAM's featureEdgeMesh format (ASCII), its object named `object`.
 std::string edge_mesh_text(const FeatureEdges& features, const std::string& object);
+/// Reads an edge mesh (constant/triSurface/<name>.eMesh, OpenFOAM's featureEdgeMesh, ASCII or
+/// binary); kinds are not stored there (all external). InputError naming the file if malformed.
+FeatureEdges read_edge_mesh(const std::filesystem::path& file);
+
 /// The edges as a Wavefront OBJ (v and l lines), for viewing.
 std::string edge_mesh_obj(const FeatureEdges& features);
 

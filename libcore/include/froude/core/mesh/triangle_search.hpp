@@ -39,4 +39,20 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
+/// Nearest points on a set of line segments (feature edges) through a CGAL AABB tree.
+class SegmentSearch {
+public:
+    explicit SegmentSearch(std::span<const std::array<Vec3, 2>> segments);
+    ~SegmentSearch();
+    SegmentSearch(SegmentSearch&&) noexcept;
+    SegmentSearch& operator=(SegmentSearch&&) noexcept;
+    bool empty() const;
+    /// The nearest point of the segments to `x` (`triangle` is the segment's index, t its distance).
+    std::optional<TriangleHit> nearest(const Vec3& x) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
 }  // namespace froude
