@@ -301,3 +301,9 @@ if(EXISTS /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scale
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dtcHullMesh/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/dtcHull-castellate castellate)
     set_tests_properties(validation_dtcHull_castellate PROPERTIES LABELS "validation" TIMEOUT 900)
 endif()
+# ... and with snapping: the wetted area, non-orthogonality and skewness targets (the skewness target is not met yet).
+if(EXISTS /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scaled.stl.gz)
+    add_test(NAME validation_dtcHull_snap
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dtcHullMesh/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/dtcHull-snap snap)
+    set_tests_properties(validation_dtcHull_snap PROPERTIES LABELS "validation-full" TIMEOUT 1800)
+endif()

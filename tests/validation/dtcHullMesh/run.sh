@@ -6,7 +6,11 @@
 # castellation (the tutorial's snappyHexMeshDict with snap and addLayers off), against OpenFOAM's
 # castellated mesh: cells, faces, distinct points and patch sizes equal (needs DTC-scaled.stl.gz
 # from the openfoam-examples package).
-#   run.sh <froude command> <scratch dir> [castellate]
+# With `snap`, snappyHexMesh with snapping (addLayers off) against the issue's targets: the
+# castellated cell count, the wetted area below z = 0.244 m within 0.5 % of the surface's, max
+# non-orthogonality not above 69.96 and no face skewness above 4 (validation-full: the skewness
+# target is not met yet, see docs/VALIDATION.md).
+#   run.sh <froude command> <scratch dir> [castellate|snap]
 set -euo pipefail
 froude=$1 work=$2 stage=${3:-refine}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -21,13 +25,34 @@ for i in 1 2 3 4 5 6; do
 done
 python3 "$here/counts.py" log.checkMesh > counts.csv
 python3 "$here/compare.py" counts.csv "$here/reference/openfoam-v1912-counts.csv"
-[ "$stage" = castellate ] || exit 0
+[ "$stage" = refine ] && exit 0
 py=python3   # numpy: Debian's python3 (scripts/install-deps)
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
 mkdir -p constant/triSurface
 cp /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scaled.stl.gz constant/triSurface/
 "$froude" surfaceFeatureExtract > log.surfaceFeatureExtract
-zcat system/snappyHexMeshDict.gz | sed 's/^snap  *true;/snap false;/; s/^addLayers  *true;/addLayers false;/' > system/snappyHexMeshDict.castellated
-"$froude" snappyHexMesh -dict system/snappyHexMeshDict.castellated -overwrite > log.snappyHexMesh
-"$froude" checkMesh > log.checkMesh.castellated
-"$py" "$here/compare_castellated.py" compare log.checkMesh.castellated constant/polyMesh/points "$here/reference/openfoam-v1912-castellated.csv"
+if [ "$stage" = castellate ]; then
+    zcat system/snappyHexMeshDict.gz | sed 's/^snap  *true;/snap false;/; s/^addLayers  *true;/addLayers false;/' > system/snappyHexMeshDict.castellated
+    "$froude" snappyHexMesh -dict system/snappyHexMeshDict.castellated -overwrite > log.snappyHexMesh
+    "$froude" checkMesh > log.checkMesh.castellated
+    "$py" "$here/compare_castellated.py" compare log.checkMesh.castellated constant/polyMesh/points "$here/reference/openfoam-v1912-castellated.csv"
+    exit 0
+fi
+zcat system/snappyHexMeshDict.gz | sed 's/^addLayers  *true;/addLayers false;/' > system/snappyHexMeshDict.snapped
+"$froude" snappyHexMesh -dict system/snappyHexMeshDict.snapped -overwrite > log.snappyHexMesh
+"$froude" checkMesh > log.checkMesh.snapped || true   # its verdict is one of the checks below
+"$py" "$here/wetted_area.py" constant/polyMesh hull constant/triSurface/DTC-scaled.stl.gz 0.244 0 --max-percent 0.5
+"$py" - log.checkMesh.snapped <<'PY'
+import re, sys
+log = open(sys.argv[1]).read()
+cells = int(re.search(r"^\s+cells:\s+(\d+)", log, re.M).group(1))
+ortho = float(re.search(r"non-orthogonality Max:\s+([-0-9.e+]+)", log).group(1))
+skew = float(re.search(r"Max skewness = ([-0-9.e+]+)", log).group(1))
+checks = [("cells (the castellated mesh's)", cells == 766876, cells), ("max non-orthogonality <= 69.96", ortho <= 69.96, ortho),
+          ("max skewness <= 4", skew <= 4, skew)]
+for what, ok, value in checks:
+    print(f"snapped {what:34s} {value:>10}  {'ok' if ok else 'NOT MET'}")
+if not all(ok for _, ok, _ in checks):
+    sys.exit("FAIL: the snapped DTCHull mesh misses a target")
+print("PASS: the snapped DTCHull mesh meets the targets")
+PY

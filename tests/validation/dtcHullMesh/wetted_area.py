@@ -1,7 +1,8 @@
 """Wetted area of a hull: the area of a polyMesh patch below a waterline z = zwl, against the area of
 the STL surface below it (each face or triangle clipped by the plane); with ymax, both are clipped
 at y = ymax too (a half-hull mesh against the whole hull's surface).
-    wetted_area.py <polyMesh dir> <patch> <surface.stl[.gz]> <zwl> [ymax]"""
+    wetted_area.py <polyMesh dir> <patch> <surface.stl[.gz]> <zwl> [ymax] [--max-percent P]
+With --max-percent, the exit status is 1 when the difference exceeds P %."""
 import gzip
 import re
 import struct
@@ -83,8 +84,14 @@ def stl_triangles(path):
     return v.reshape(-1, 3, 3)
 
 
-mesh_dir, patch, stl, zwl = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
-ymax = float(sys.argv[5]) if len(sys.argv) > 5 else None
+args = sys.argv[1:]
+limit = None
+if "--max-percent" in args:
+    i = args.index("--max-percent")
+    limit = float(args[i + 1])
+    del args[i:i + 2]
+mesh_dir, patch, stl, zwl = args[0], args[1], args[2], float(args[3])
+ymax = float(args[4]) if len(args) > 4 else None
 P = read_points(f"{mesh_dir}/points")
 F = read_faces(f"{mesh_dir}/faces")
 start, size = read_patch(f"{mesh_dir}/boundary", patch)
@@ -95,4 +102,9 @@ for f in F[start:start + size]:
     for i in range(len(pts)):
         mesh_area += clipped_area(np.array([c, pts[i], pts[(i + 1) % len(pts)]]), zwl)
 surface_area = sum(clipped_area(t, zwl) for t in stl_triangles(stl))
-print(f"wetted area below z = {zwl}: patch {patch} {mesh_area:.6f} m^2, surface {surface_area:.6f} m^2, difference {100 * (mesh_area / surface_area - 1):+.3f} %")
+difference = 100 * (mesh_area / surface_area - 1)
+print(f"wetted area below z = {zwl}: patch {patch} {mesh_area:.6f} m^2, surface {surface_area:.6f} m^2, difference {difference:+.3f} %")
+if limit is not None:
+    if abs(difference) > limit:
+        sys.exit(f"FAIL: the wetted area differs by more than {limit} %")
+    print(f"PASS: within {limit} %")
