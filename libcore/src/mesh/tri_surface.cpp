@@ -199,4 +199,45 @@ TriSurface read_tri_surface(const std::filesystem::path& file) {
     fail(file, 0, "unknown surface format '" + e + "'", "an .stl, .stlb or .obj file (optionally .gz)");
 }
 
+void write_tri_surface(const TriSurface& s, const std::filesystem::path& file) {
+    const std::string e = extension(file);
+    const bool gz = file.extension() == ".gz";
+    std::ostringstream out;
+    out.precision(10);
+    const auto& P = s.points;
+    if (e == ".stl") {
+        for (std::size_t r = 0; r < std::max<std::size_t>(s.region_names.size(), 1); ++r) {
+            const std::string name = r < s.region_names.size() ? s.region_names[r] : "patch0";
+            out << "solid " << name << "\n";
+            for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+                if (!s.regions.empty() && static_cast<std::size_t>(s.regions[t]) != r) continue;
+                const auto& tri = s.triangles[t];
+                const Vec3 &a = P[static_cast<std::size_t>(tri[0])], &b = P[static_cast<std::size_t>(tri[1])], &c = P[static_cast<std::size_t>(tri[2])];
+                Vec3 n = cross(b - a, c - a);
+                const scalar m = mag(n);
+                if (m > 0) n = n / m;
+                out << "  facet normal " << n[0] << " " << n[1] << " " << n[2] << "\n    outer loop\n";
+                for (const Vec3* v : {&a, &b, &c}) out << "      vertex " << (*v)[0] << " " << (*v)[1] << " " << (*v)[2] << "\n";
+                out << "    endloop\n  endfacet\n";
+            }
+            out << "endsolid " << name << "\n";
+        }
+    } else if (e == ".obj") {
+        out << "# " << P.size() << " vertices, " << s.triangles.size() << " triangles\n";
+        for (const Vec3& x : P) out << "v " << x[0] << " " << x[1] << " " << x[2] << "\n";
+        for (std::size_t r = 0; r < std::max<std::size_t>(s.region_names.size(), 1); ++r) {
+            out << "g " << (r < s.region_names.size() ? s.region_names[r] : "patch0") << "\n";
+            for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+                if (!s.regions.empty() && static_cast<std::size_t>(s.regions[t]) != r) continue;
+                out << "f " << s.triangles[t][0] + 1 << " " << s.triangles[t][1] + 1 << " " << s.triangles[t][2] + 1 << "\n";
+            }
+        }
+    } else {
+        fail(file, 0, "unknown surface format '" + e + "' to write", "an .stl or .obj file (optionally .gz)");
+    }
+    std::filesystem::path target = file;
+    if (gz) target.replace_extension();  // write_file_atomic appends the .gz
+    write_file_atomic(target, out.str(), gz);
+}
+
 }  // namespace froude

@@ -28,5 +28,8 @@ TriSurface read_stl(const std::filesystem::path& file);
 TriSurface read_obj(const std::filesystem::path& file);
 /// STL or OBJ by the file's extension (.stl, .stlb, .obj, each possibly with .gz).
 TriSurface read_tri_surface(const std::filesystem::path& file);
+/// Writes `s` by the file's extension: ASCII STL with a solid per region (.stl), or OBJ with a
+/// group per region (.obj); gzip-compressed if the name ends in .gz. Atomically.
+void write_tri_surface(const TriSurface& s, const std::filesystem::path& file);
 
 }  // namespace froude

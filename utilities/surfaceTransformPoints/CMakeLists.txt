@@ -1,0 +1,1 @@
+froude_add_tool(surfaceTransformPoints SOURCES main.cpp LIBS froude::core)
