@@ -20,12 +20,13 @@ if [ -f "$gold/endTime" ]; then
 fi
 FROUDE=$froude "$case_dir/Allrun"
 gold_files=()
-# A tutorial with a mesh: the XDMF index and the HDF5 files it points to must exist, and the mesh
-# statistics and quality as checkMesh printed them (without paths) are compared.
+# A tutorial with a mesh: the XDMF index and the HDF5 files it points to must exist (a first time
+# when a solver ran), and the mesh statistics and quality as checkMesh printed them (without paths)
+# are compared.
 if [ -f "$case_dir/log.checkMesh" ]; then
     test -s "$case_dir/$name.xdmf"
     test -s "$case_dir/froude/mesh.h5"
-    test -s "$case_dir/froude/0.h5"
+    if [ -f "$case_dir/log.flow" ] || [ -f "$case_dir/log.vof" ]; then test -s "$case_dir/froude/0.h5"; fi
     sed -n '/^Mesh stats/,/^Mesh OK\|^Failed/p' "$case_dir/log.checkMesh" > "$work/checkMesh.txt"
     gold_files+=(checkMesh.txt)
 fi

@@ -285,7 +285,7 @@ add_test(NAME validation_dtcHull_refineMesh
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dtcHullMesh/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/dtcHull-refineMesh)
 set_tests_properties(validation_dtcHull_refineMesh PROPERTIES LABELS "validation" TIMEOUT 600)
 
-# surfaceFeatureExtract against OpenFOAM v1912: the KCS hull (tests/data/geometry), and the DTCHull tutorial's
+# surfaceFeatureExtract against OpenFOAM v1912: the KCS hull (tutorials/kcsMesh/constant/triSurface), and the DTCHull tutorial's
 # DTC-scaled.stl.gz with its dictionary where the openfoam-examples package provides the surface.
 add_test(NAME validation_surfaceFeatures_kcs
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/surfaceFeatures/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/surfaceFeatures-kcs kcs)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates reference/: OpenFOAM v1912's surfaceFeatureExtract on the KCS hull (tests/data/geometry)
+# Regenerates reference/: OpenFOAM v1912's surfaceFeatureExtract on the KCS hull (tutorials/kcsMesh/constant/triSurface)
 # and on the DTCHull tutorial's DTC-scaled.stl.gz with its own dictionary; the .eMesh files and the
 # counts of its log. Needs the openfoam and openfoam-examples packages.
 #   openfoam.sh <scratch dir>
@@ -14,7 +14,7 @@ for c in kcs dtc; do
     cp -r "$here/$c/system" "$work/$c/"
     cp "$tutorial/system/controlDict" "$tutorial/system/fvSchemes" "$tutorial/system/fvSolution" "$work/$c/system/"
 done
-cp "$root/tests/data/geometry/kcs_fullscale_barehull_shipbuilder.stl" "$work/kcs/constant/triSurface/KCS.stl"
+cp "$root/tutorials/kcsMesh/constant/triSurface/kcs_fullscale_barehull_shipbuilder.stl" "$work/kcs/constant/triSurface/KCS.stl"
 cp /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scaled.stl.gz "$work/dtc/constant/triSurface/"
 set +u
 source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true
