@@ -6,6 +6,7 @@
 #include "froude/core/io/run_context.hpp"
 #include "froude/core/io/run_control.hpp"
 #include "froude/core/mesh/block_mesh.hpp"
+#include "froude/core/mesh/mesh_output.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/output/xdmf_writer.hpp"
 #include "froude/core/util/command_line.hpp"
@@ -22,19 +23,7 @@ int main(int argc, char** argv) {
         const std::string dict_path = ctx.args().value("dict").value_or("system/blockMeshDict");
         std::cout << "Creating block mesh from \"" << dict_path << "\"\n";
         const froude::Dict& dict = run.dict(dict_path);
-        froude::MeshWriteOptions opts;
-        opts.precision = 10;
-        if (run.has_file("system/controlDict")) {
-            // Validated as a solver would; blockMesh uses only the output format.
-            const froude::Dict& control = run.dict("system/controlDict");
-            const auto rc = froude::RunControl::from_dict(control);
-            opts.binary = rc.write_binary;
-            // Points with at least 10 digits, as OpenFOAM's blockMesh writes them: fewer would
-            // move the points of a 2-D mesh's two planes apart (edges no longer straight in z).
-            opts.precision = std::max(10, rc.write_precision);
-            opts.compress = rc.write_compression;
-            control.mark_all_read();
-        }
+        const froude::MeshOutput out = froude::mesh_output(run, false, "blockMesh");
         const froude::PolyMesh mesh = froude::block_mesh(dict);
         ctx.check_inputs();
         std::cout << "Writing polyMesh with " << mesh.n_points() << " points, " << mesh.n_cells() << " cells, "
@@ -43,7 +32,7 @@ int main(int argc, char** argv) {
         for (const auto& p : mesh.patches()) {
             std::cout << "    patch " << p.name << " (" << p.type << "): " << p.size << " faces\n";
         }
-        froude::write_poly_mesh(mesh, run.root() / "constant" / "polyMesh", opts);
+        froude::write_poly_mesh(mesh, out.dir, out.options);
         if (!ctx.args().has("noXdmf")) {
             const auto xdmf = froude::write_mesh_xdmf(mesh, run.root());
             std::cout << "Wrote " << xdmf.string() << " (open it in ParaView)\n";

@@ -7,8 +7,8 @@
 #include <iostream>
 
 #include "froude/core/io/run_context.hpp"
-#include "froude/core/io/run_control.hpp"
 #include "froude/core/mesh/gmsh_mesh.hpp"
+#include "froude/core/mesh/mesh_output.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/util/command_line.hpp"
 #include "froude/core/util/error.hpp"
@@ -26,22 +26,13 @@ int main(int argc, char** argv) {
         if (path.is_relative() && !std::filesystem::exists(path)) path = run.root() / path;
         std::cout << "Reading " << path.string() << "\n";
         const froude::PolyMesh mesh = froude::read_gmsh(path);
-        froude::MeshWriteOptions opts;
-        opts.precision = 10;
-        if (run.has_file("system/controlDict")) {
-            const froude::Dict& control = run.dict("system/controlDict");
-            const auto rc = froude::RunControl::from_dict(control);
-            opts.binary = rc.write_binary;
-            opts.precision = std::max(10, rc.write_precision);
-            opts.compress = rc.write_compression;
-            control.mark_all_read();
-        }
+        const froude::MeshOutput out = froude::mesh_output(run, false, "gmshToFoam");
         ctx.check_inputs();
         std::cout << "Writing polyMesh with " << mesh.n_points() << " points, " << mesh.n_cells() << " cells, " << mesh.n_faces() << " faces ("
                   << mesh.n_internal_faces() << " internal), " << mesh.patches().size() << " patches\n";
         for (const auto& p : mesh.patches()) std::cout << "    patch " << p.name << ": " << p.size << " faces\n";
         for (const auto& z : mesh.cell_zones()) std::cout << "    cellZone " << z.name << ": " << z.items.size() << " cells\n";
-        froude::write_poly_mesh(mesh, run.root() / "constant" / "polyMesh", opts);
+        froude::write_poly_mesh(mesh, out.dir, out.options);
         return ctx.finish();
     });
 }

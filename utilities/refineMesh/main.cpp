@@ -17,8 +17,8 @@
 
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/run_context.hpp"
-#include "froude/core/io/run_control.hpp"
 #include "froude/core/mesh/hex_refinement.hpp"
+#include "froude/core/mesh/mesh_output.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/util/command_line.hpp"
 #include "froude/core/util/error.hpp"
@@ -35,17 +35,7 @@ void print_edge_statistics(const PolyMesh& mesh) {
         double lo = 1e15, hi = -1e15;
     };
     std::array<Stat, 4> s{};
-    std::vector<std::pair<label, label>> edges;
-    for (label f = 0; f < mesh.n_faces(); ++f) {
-        const auto pts = mesh.face(f);
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            label a = pts[i], b = pts[(i + 1) % pts.size()];
-            if (a > b) std::swap(a, b);
-            edges.emplace_back(a, b);
-        }
-    }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    const auto edges = mesh_edges(mesh);
     const auto P = mesh.points();
     for (const auto& [a, b] : edges) {
         const Vec3 d = P[static_cast<std::size_t>(b)] - P[static_cast<std::size_t>(a)];
@@ -170,20 +160,7 @@ int main(int argc, char** argv) {
             cells.resize(static_cast<std::size_t>(mesh.n_cells()));
             for (froude::label c = 0; c < mesh.n_cells(); ++c) cells[static_cast<std::size_t>(c)] = c;
         }
-        froude::MeshWriteOptions opts;
-        opts.precision = 10;
-        std::string time_dir = "constant";
-        if (run.has_file("system/controlDict")) {
-            const froude::Dict& control = run.dict("system/controlDict");
-            const auto rc = froude::RunControl::from_dict(control);
-            opts.binary = rc.write_binary;
-            opts.precision = std::max(10, rc.write_precision);
-            opts.compress = rc.write_compression;
-            if (!ctx.args().has("overwrite")) time_dir = rc.time_name(run.start_time(rc).first + rc.delta_t);
-            control.mark_all_read();
-        } else if (!ctx.args().has("overwrite")) {
-            froude::throw_file_error((run.root() / "system/controlDict").string(), "refineMesh without -overwrite writes to the next time and needs the controlDict", "give -overwrite");
-        }
+        const froude::MeshOutput output = froude::mesh_output(run, !ctx.args().has("overwrite"), "refineMesh");
         ctx.check_inputs();
 
         froude::HexRefinement r;
@@ -195,13 +172,13 @@ int main(int argc, char** argv) {
             info.key_path = set_name.empty() ? "" : "cellSet " + set_name;
             throw froude::InputError(std::move(info));
         }
-        const fs::path out = time_dir == "constant" ? mesh_dir : run.time_root() / time_dir / "polyMesh";
+        const fs::path& out = output.dir;
         std::cout << "Split " << cells.size() << " cells into " << r.refined_cells.size() << ": " << mesh.n_cells() << " -> "
                   << r.mesh.n_cells() << " cells\n\n";
         print_edge_statistics(r.mesh);
         std::cout << "Writing polyMesh with " << r.mesh.n_points() << " points, " << r.mesh.n_cells() << " cells, " << r.mesh.n_faces()
                   << " faces (" << r.mesh.n_internal_faces() << " internal) to " << out.string() << "\n";
-        froude::write_poly_mesh(r.mesh, out, opts);
+        froude::write_poly_mesh(r.mesh, out, output.options);
         map_sets(mesh_dir / "sets", out / "sets", r, mesh.n_cells(), mesh.n_faces());
         fs::create_directories(out / "sets");
         froude::write_set_file(out / "sets" / "refinedCells", "cellSet", r.refined_cells);

@@ -12,8 +12,8 @@
 #include "castellation.hpp"
 #include "snapping.hpp"
 #include "froude/core/io/run_context.hpp"
-#include "froude/core/io/run_control.hpp"
 #include "froude/core/mesh/mesh_check.hpp"
+#include "froude/core/mesh/mesh_output.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/util/command_line.hpp"
 #include "snappy_settings.hpp"
@@ -41,20 +41,7 @@ int main(int argc, char** argv) {
         for (const auto& g : settings.geometry) {
             std::cout << "    " << g->name() << " (" << g->type() << ", " << g->regions().size() << " region(s))\n";
         }
-        froude::MeshWriteOptions opts;
-        opts.precision = 10;
-        std::string time_dir = "constant";
-        if (run.has_file("system/controlDict")) {
-            const froude::Dict& control = run.dict("system/controlDict");
-            const auto rc = froude::RunControl::from_dict(control);
-            opts.binary = rc.write_binary;
-            opts.precision = std::max(10, rc.write_precision);
-            opts.compress = rc.write_compression;
-            if (!ctx.args().has("overwrite")) time_dir = rc.time_name(run.start_time(rc).first + rc.delta_t);
-            control.mark_all_read();
-        } else if (!ctx.args().has("overwrite")) {
-            froude::throw_file_error((run.root() / "system/controlDict").string(), "snappyHexMesh without -overwrite writes to the next time and needs the controlDict", "give -overwrite");
-        }
+        const froude::MeshOutput output = froude::mesh_output(run, !ctx.args().has("overwrite"), "snappyHexMesh");
         ctx.check_inputs();
 
         std::cout << "\nCastellated mesh\n----------------\n\n";
@@ -78,9 +65,8 @@ int main(int argc, char** argv) {
         for (const auto& p : result.patches()) std::cout << "    patch " << p.name << " (" << p.type << "): " << p.size << " faces\n";
         std::cout << "Mesh quality: max non-orthogonality " << q.non_orthogonality.value << ", max skewness " << q.skewness.value
                   << (q.ok() ? " (checkMesh OK)" : " (checkMesh fails)") << "\n";
-        const fs::path out = time_dir == "constant" ? mesh_dir : run.time_root() / time_dir / "polyMesh";
-        std::cout << "Writing mesh to " << out.string() << "\n";
-        froude::write_poly_mesh(result, out, opts);
+        std::cout << "Writing mesh to " << output.dir.string() << "\n";
+        froude::write_poly_mesh(result, output.dir, output.options);
         std::cout << "Finished meshing in = " << seconds() << " s\n";
         return ctx.finish();
     });

@@ -44,17 +44,7 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
     const SnapControls& c = s.snap_controls;
     const label np = mesh.n_points();
     // Edges (point pairs) as a neighbour list.
-    std::vector<std::pair<label, label>> edges;
-    for (label f = 0; f < mesh.n_faces(); ++f) {
-        const auto pts = mesh.face(f);
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            label a = pts[i], b = pts[(i + 1) % pts.size()];
-            if (a > b) std::swap(a, b);
-            edges.emplace_back(a, b);
-        }
-    }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    const auto edges = mesh_edges(mesh);
     std::vector<label> offs(static_cast<std::size_t>(np) + 1, 0), nbr(2 * edges.size());
     for (const auto& [a, b] : edges) ++offs[static_cast<std::size_t>(a) + 1], ++offs[static_cast<std::size_t>(b) + 1];
     for (std::size_t i = 0; i < static_cast<std::size_t>(np); ++i) offs[i + 1] += offs[i];

@@ -203,4 +203,19 @@ std::size_t PolyMesh::memory_bytes() const {
            bytes(cell_volumes_) + bytes(weights_) + bytes(cell_face_offsets_) + bytes(cell_face_labels_);
 }
 
+std::vector<std::pair<label, label>> mesh_edges(const PolyMesh& mesh) {
+    std::vector<std::pair<label, label>> edges;
+    edges.reserve(mesh.face_point_labels().size());
+    for (label f = 0; f < mesh.n_faces(); ++f) {
+        const auto pts = mesh.face(f);
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const label a = pts[i], b = pts[(i + 1) % pts.size()];
+            edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    return edges;
+}
+
 }  // namespace froude

@@ -7,6 +7,7 @@
 // the cell's face centres.
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "froude/core/types.hpp"
@@ -103,5 +104,8 @@ private:
     std::vector<scalar> mag_sf_, cell_volumes_, weights_;
     mutable std::vector<label> cell_face_offsets_, cell_face_labels_;
 };
+
+/// The mesh's edges: each pair of points consecutive in some face, (lower, higher) label, sorted.
+std::vector<std::pair<label, label>> mesh_edges(const PolyMesh& mesh);
 
 }  // namespace froude
