@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
-#include <sstream>
 
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/run_context.hpp"
@@ -21,6 +20,7 @@
 #include "froude/core/mesh/mesh_output.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/util/command_line.hpp"
+#include "froude/core/io/writer.hpp"
 #include "froude/core/util/error.hpp"
 
 namespace {
@@ -57,12 +57,6 @@ void print_edge_statistics(const PolyMesh& mesh) {
 }
 
 /// The sets of constant/polyMesh/sets carried over to the refined mesh: a cell's parts, a face's parts.
-std::string str(const Vec3& v) {
-    std::ostringstream s;
-    s << "(" << v[0] << " " << v[1] << " " << v[2] << ")";
-    return s.str();
-}
-
 void map_sets(const fs::path& dir, const fs::path& out, const HexRefinement& r, label n_old_cells, label n_old_faces) {
     if (!fs::is_directory(dir)) return;
     fs::create_directories(out);
@@ -129,8 +123,8 @@ int main(int argc, char** argv) {
             const froude::Vec3 tan1 = g.get<froude::Vec3>("tan1"), tan2 = g.get<froude::Vec3>("tan2");
             const froude::Vec3 normal = froude::cross(tan1, tan2);
             if (!(froude::mag(normal) > 1e-12 * froude::mag(tan1) * froude::mag(tan2))) g.at("tan2").fail("tan1 and tan2 are parallel", "two non-parallel directions");
-            std::cout << "Global Coordinate system:\n     normal : " << str(normal / froude::mag(normal)) << "\n     tan1   : " << str(tan1)
-                      << "\n     tan2   : " << str(tan2) << "\n\n";
+            std::cout << "Global Coordinate system:\n     normal : " << froude::format_vector(normal / froude::mag(normal)) << "\n     tan1   : " << froude::format_vector(tan1)
+                      << "\n     tan2   : " << froude::format_vector(tan2) << "\n\n";
             for (const std::string& w : d.get<std::vector<std::string>>("directions")) {
                 if (w == "tan1") directions.push_back(tan1);
                 else if (w == "tan2") directions.push_back(tan2);

@@ -4,21 +4,15 @@
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <sstream>
 #include <unordered_map>
 
 #include "froude/core/mesh/mesh_subset.hpp"
+#include "froude/core/io/writer.hpp"
 #include "froude/core/util/error.hpp"
 
 namespace froude::snappy {
 
 namespace {
-
-std::string str(const Vec3& v) {
-    std::ostringstream s;
-    s << "(" << v[0] << " " << v[1] << " " << v[2] << ")";
-    return s.str();
-}
 
 /// The cell holding `x`: the nearest cell centre whose cell has x behind all its faces; -1 if none.
 label find_cell(const PolyMesh& mesh, const Vec3& x) {
@@ -65,11 +59,6 @@ std::vector<char> flood(const PolyMesh& mesh, label start, const std::vector<lab
         }
     }
     return reached;
-}
-
-std::uint64_t edge_key(label a, label b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
 }  // namespace
@@ -121,13 +110,13 @@ PolyMesh castellate(const PolyMesh& mesh, const Settings& s, std::ostream& log, 
 
     // 2. The cells reached from locationInMesh.
     const label start = find_cell(mesh, s.location_in_mesh);
-    if (start < 0) s.location_entry->fail("locationInMesh " + str(s.location_in_mesh) + " is not inside the mesh", "a point inside the background mesh, in the fluid");
+    if (start < 0) s.location_entry->fail("locationInMesh " + froude::format_vector(s.location_in_mesh) + " is not inside the mesh", "a point inside the background mesh, in the fluid");
     for (const MeshedSurface& m : s.surfaces) {
         const auto& [lo, hi] = m.surface->bounds();
         bool in_box = true;
         for (int k = 0; k < 3; ++k) in_box = in_box && s.location_in_mesh[k] >= lo[k] && s.location_in_mesh[k] <= hi[k];
         if (in_box && m.surface->side(s.location_in_mesh) == Side::inside) {
-            s.location_entry->fail("locationInMesh " + str(s.location_in_mesh) + " is inside the surface " + m.surface->name(), "a point in the fluid, outside every body");
+            s.location_entry->fail("locationInMesh " + froude::format_vector(s.location_in_mesh) + " is inside the surface " + m.surface->name(), "a point in the fluid, outside every body");
         }
     }
     log << "Removing mesh beyond surface intersections\nKeeping all cells containing inside points\n";

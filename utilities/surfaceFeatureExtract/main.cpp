@@ -14,6 +14,7 @@
 
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/run_context.hpp"
+#include "froude/core/io/writer.hpp"
 #include "froude/core/mesh/surface_features.hpp"
 #include "froude/core/mesh/tri_surface.hpp"
 #include "froude/core/util/command_line.hpp"
@@ -22,12 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace froude;
-
-std::string str(const Vec3& v) {
-    std::ostringstream s;
-    s << "(" << v[0] << " " << v[1] << " " << v[2] << ")";
-    return s.str();
-}
 
 std::pair<Vec3, Vec3> read_box(const Entry& e) {
     const auto b = e.get<std::vector<Vec3>>();
@@ -101,7 +96,7 @@ int main(int argc, char** argv) {
             }
             std::cout << "Surfaces     : " << e.key() << "\nOutput       : " << name << "\n\nStatistics:\nTriangles    : " << surface.triangles.size()
                       << " in " << surface.region_names.size() << " region(s)\nVertices     : " << surface.points.size()
-                      << "\nBounding Box : " << str(lo) << " " << str(hi) << "\n\nConstructing feature set from included angle " << settings.included_angle << "\n\n";
+                      << "\nBounding Box : " << froude::format_vector(lo) << " " << froude::format_vector(hi) << "\n\nConstructing feature set from included angle " << settings.included_angle << "\n\n";
             const froude::FeatureEdges f = froude::extract_feature_edges(surface, settings);
             using K = froude::FeatureKind;
             const froude::label special = f.convex_points + f.concave_points + f.mixed_points;

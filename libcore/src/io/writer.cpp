@@ -30,6 +30,10 @@ std::string foam_footer() {
     return "\n\n// ************************************************************************* //\n";
 }
 
+std::string format_vector(const Vec3& v, int precision) {
+    return "(" + format_scalar(v[0], precision) + " " + format_scalar(v[1], precision) + " " + format_scalar(v[2], precision) + ")";
+}
+
 std::string format_scalar(double v, int precision) {
     // Same text as a C++ stream in general format at this precision (printf's %g), much faster.
     char buf[64];

@@ -27,11 +27,6 @@ int corner_at(int u, int v, int w) {
     return -1;
 }
 
-std::uint64_t edge_key(label a, label b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
-
 struct Hex {
     label cell = -1;
     std::array<label, 8> corner{};  ///< mesh point of each local corner
@@ -178,14 +173,15 @@ private:
             h.corner[static_cast<std::size_t>(j) + 4] = top;
         }
         // Each local face is one of the cell's faces.
+        std::array<std::vector<label>, 6> sorted_corners = corners_of;
+        for (auto& v : sorted_corners) std::sort(v.begin(), v.end());
         for (int lf = 0; lf < 6; ++lf) {
             std::array<label, 4> want{};
             for (int j = 0; j < 4; ++j) want[static_cast<std::size_t>(j)] = h.corner[static_cast<std::size_t>(kFace[static_cast<std::size_t>(lf)][static_cast<std::size_t>(j)])];
             std::sort(want.begin(), want.end());
             int found = -1;
             for (int i = 0; i < 6; ++i) {
-                std::vector<label> have = corners_of[static_cast<std::size_t>(i)];
-                std::sort(have.begin(), have.end());
+                const auto& have = sorted_corners[static_cast<std::size_t>(i)];
                 if (std::equal(have.begin(), have.end(), want.begin())) found = i;
             }
             if (found < 0) fail_cell(mesh_, c, "its faces do not form a hexahedron");
@@ -347,13 +343,12 @@ private:
         return edge_mid(s.k[1], s.k[2]);
     }
 
-    /// The new cell of split cell `h` holding the part of its face `f` around face-lattice
+    /// The new cell of split cell `h` holding the part of its face split `s` around face-lattice
     /// position (sc, tc) (in half units, strictly inside (0, 2)).
-    label sub_cell(const Hex& h, label f, const FaceSplit& s, scalar sc, scalar tc) const {
+    label sub_cell(const Hex& h, const FaceSplit& s, scalar sc, scalar tc) const {
         const auto& c0 = kCorner[static_cast<std::size_t>(h.local(s.k[0]))];
         const auto& c1 = kCorner[static_cast<std::size_t>(h.local(s.k[1]))];
         const auto& c3 = kCorner[static_cast<std::size_t>(h.local(s.k[3]))];
-        (void)f;
         std::array<int, 3> idx{};
         for (int a = 0; a < 3; ++a) {
             const std::size_t A = static_cast<std::size_t>(a);
@@ -404,8 +399,8 @@ private:
                     for (std::size_t i = (pos(pa) + 1) % rg.size(); rg[i] != pb; i = (i + 1) % rg.size()) poly.push_back(rg[i]);
                 }
                 const scalar sc = 0.5 * (s0 + s1), tc = 0.5 * (t0 + t1);
-                const label own = ho >= 0 ? sub_cell(hexes_[static_cast<std::size_t>(ho)], f, s, sc, tc) : base_[static_cast<std::size_t>(o)];
-                const label nei = n < 0 ? -1 : hn >= 0 ? sub_cell(hexes_[static_cast<std::size_t>(hn)], f, s, sc, tc) : base_[static_cast<std::size_t>(n)];
+                const label own = ho >= 0 ? sub_cell(hexes_[static_cast<std::size_t>(ho)], s, sc, tc) : base_[static_cast<std::size_t>(o)];
+                const label nei = n < 0 ? -1 : hn >= 0 ? sub_cell(hexes_[static_cast<std::size_t>(hn)], s, sc, tc) : base_[static_cast<std::size_t>(n)];
                 emit(std::move(poly), own, nei, patch, f);
             }
         }

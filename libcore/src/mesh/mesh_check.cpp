@@ -14,9 +14,7 @@ namespace {
 constexpr double vsmall = 1e-300;
 constexpr double root_vsmall = 1e-150;
 
-std::string vec_str(const Vec3& v) {
-    return "(" + format_scalar(v.x(), 6) + " " + format_scalar(v.y(), 6) + " " + format_scalar(v.z(), 6) + ")";
-}
+std::string vec_str(const Vec3& v) { return format_vector(v); }
 
 CellShapeCounts count_shapes(const PolyMesh& mesh) {
     CellShapeCounts s;

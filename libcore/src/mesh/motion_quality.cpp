@@ -24,7 +24,7 @@ MotionQualityLimits read_motion_quality(const Dict& d) {
     l.min_area = d.get_or<double>("minArea", l.min_area);
     l.error_reduction = d.get_or<double>("errorReduction", l.error_reduction);
     l.n_smooth_scale = d.get_or<int>("nSmoothScale", l.n_smooth_scale);
-    for (const char* k : {"minTriangleTwist", "minFaceFlatness", "minVolCollapseRatio", "relaxed", "nSmoothScale"}) {
+    for (const char* k : {"minTriangleTwist", "minFaceFlatness", "minVolCollapseRatio", "relaxed"}) {
         if (const Entry* e = d.find(k)) {
             e->mark_read();
             if (e->is_dict()) e->dict().mark_all_read();

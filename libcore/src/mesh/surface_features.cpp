@@ -164,7 +164,7 @@ FeatureEdges extract_feature_edges(const TriSurface& s, const FeatureSettings& s
 std::string edge_mesh_text(const FeatureEdges& f, const std::string& object) {
     std::string s = foam_header({"featureEdgeMesh", object, "constant/triSurface", false, ""});
     s += "\n// points:\n\n" + std::to_string(f.points.size()) + "\n(\n";
-    for (const Vec3& x : f.points) s += "(" + format_scalar(x[0], 10) + " " + format_scalar(x[1], 10) + " " + format_scalar(x[2], 10) + ")\n";
+    for (const Vec3& x : f.points) s += format_vector(x, 10) + "\n";
     s += ")\n\n\n// edges:\n\n" + std::to_string(f.edges.size()) + "\n(\n";
     for (const auto& e : f.edges) s += "(" + std::to_string(e[0]) + " " + std::to_string(e[1]) + ")\n";
     return s + ")\n\n" + foam_footer();

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "froude/core/io/dictionary.hpp"
+#include "froude/core/types.hpp"
 
 namespace froude {
 
@@ -22,6 +23,8 @@ std::string foam_footer();
 
 /// `v` with `precision` significant digits in general format ("0.005", "1e-05", "2").
 std::string format_scalar(double v, int precision);
+/// "(x y z)", each component as format_scalar writes it.
+std::string format_vector(const Vec3& v, int precision = 6);
 /// Entries of `d` in OpenFOAM layout (key padded to 16, sub-dictionaries in braces).
 std::string write_dict_entries(const Dict& d, int indent = 0);
 /// A token stream as text, with OpenFOAM's spacing around parentheses.

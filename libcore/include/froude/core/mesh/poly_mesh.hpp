@@ -5,6 +5,7 @@
 // as OpenFOAM computes it: face centres and area vectors by triangle decomposition about the
 // face's point average, cell centres and volumes by pyramid decomposition about the average of
 // the cell's face centres.
+#include <cstdint>
 #include <span>
 #include <string>
 #include <utility>
@@ -104,6 +105,12 @@ private:
     std::vector<scalar> mag_sf_, cell_volumes_, weights_;
     mutable std::vector<label> cell_face_offsets_, cell_face_labels_;
 };
+
+/// One key per edge whichever way round its points are given (for hash maps over edges).
+inline std::uint64_t edge_key(label a, label b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
 
 /// The mesh's edges: each pair of points consecutive in some face, (lower, higher) label, sorted.
 std::vector<std::pair<label, label>> mesh_edges(const PolyMesh& mesh);
