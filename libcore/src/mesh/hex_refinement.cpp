@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "froude/core/mesh/mesh_assembly.hpp"
 #include "froude/core/util/error.hpp"
 
 namespace froude {
@@ -364,9 +365,8 @@ private:
         return base_[static_cast<std::size_t>(h.cell)] + idx[0] + nu * (idx[1] + nv * idx[2]);
     }
 
-    void emit(std::vector<label> pts, label owner, label neighbour, label patch, label origin) {
-        faces_.push_back({owner, neighbour, patch, origin, static_cast<label>(face_points_.size()), static_cast<label>(pts.size())});
-        face_points_.insert(face_points_.end(), pts.begin(), pts.end());
+    void emit(const std::vector<label>& pts, label owner, label neighbour, label patch, label origin) {
+        faces_.add_face(pts, owner, neighbour, patch, origin);
     }
 
     void emit_original_face(label f) {
@@ -401,7 +401,7 @@ private:
                 const scalar sc = 0.5 * (s0 + s1), tc = 0.5 * (t0 + t1);
                 const label own = ho >= 0 ? sub_cell(hexes_[static_cast<std::size_t>(ho)], s, sc, tc) : base_[static_cast<std::size_t>(o)];
                 const label nei = n < 0 ? -1 : hn >= 0 ? sub_cell(hexes_[static_cast<std::size_t>(hn)], s, sc, tc) : base_[static_cast<std::size_t>(n)];
-                emit(std::move(poly), own, nei, patch, f);
+                emit(poly, own, nei, patch, f);
             }
         }
     }
@@ -471,7 +471,7 @@ private:
                     hi[static_cast<std::size_t>(a)] = 1;
                     lo[static_cast<std::size_t>(b)] = hi[static_cast<std::size_t>(b)] = (h.cut & (1 << b)) && b0 >= 1 ? 1 : 0;
                     lo[static_cast<std::size_t>(c)] = hi[static_cast<std::size_t>(c)] = (h.cut & (1 << c)) && c0 >= 1 ? 1 : 0;
-                    emit(std::move(poly), sub_cell(h, lo), sub_cell(h, hi), -1, -1);
+                    emit(poly, sub_cell(h, lo), sub_cell(h, hi), -1, -1);
                 }
             }
         }
@@ -487,77 +487,16 @@ private:
     }
 
     HexRefinement assemble() {
-        // Internal faces in upper-triangular order (by owner, then neighbour), then each patch's.
-        std::vector<std::size_t> order(faces_.size());
-        std::iota(order.begin(), order.end(), std::size_t{0});
-        for (NewFace& f : faces_) {
-            if (f.neighbour >= 0 && f.owner > f.neighbour) {
-                std::swap(f.owner, f.neighbour);
-                std::reverse(face_points_.begin() + f.start, face_points_.begin() + f.start + f.size);
-            }
-        }
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-            const NewFace& a = faces_[x];
-            const NewFace& b = faces_[y];
-            const bool ia = a.neighbour >= 0, ib = b.neighbour >= 0;
-            if (ia != ib) return ia;
-            if (ia) return a.owner != b.owner ? a.owner < b.owner : a.neighbour < b.neighbour;
-            return a.patch < b.patch;
-        });
-        std::vector<label> offsets{0}, labels, owner, neighbour;
         HexRefinement r;
-        std::vector<Patch> patches = mesh_.patches();
-        for (Patch& p : patches) p.size = 0;
-        offsets.reserve(faces_.size() + 1);
-        labels.reserve(face_points_.size());
-        for (std::size_t i = 0; i < order.size(); ++i) {
-            const NewFace& f = faces_[order[i]];
-            labels.insert(labels.end(), face_points_.begin() + f.start, face_points_.begin() + f.start + f.size);
-            offsets.push_back(static_cast<label>(labels.size()));
-            owner.push_back(f.owner);
-            if (f.neighbour >= 0) neighbour.push_back(f.neighbour);
-            else ++patches[static_cast<std::size_t>(f.patch)].size;
-            r.face_map.push_back(f.origin);
-        }
-        label start = static_cast<label>(neighbour.size());
-        for (Patch& p : patches) {
-            p.start = start;
-            start += p.size;
-        }
-        r.mesh = PolyMesh(std::move(points_), std::move(offsets), std::move(labels), std::move(owner), std::move(neighbour), std::move(patches));
-        // Zones follow: a cell's parts are in its zones, a face's parts in its zone (same flip).
-        for (const Zone& z : mesh_.cell_zones()) {
-            std::vector<char> in(static_cast<std::size_t>(mesh_.n_cells()), 0);
-            for (const label c : z.items) in[static_cast<std::size_t>(c)] = 1;
-            Zone nz{z.name, {}, {}};
-            for (std::size_t c = 0; c < cell_map_.size(); ++c) {
-                if (in[static_cast<std::size_t>(cell_map_[c])]) nz.items.push_back(static_cast<label>(c));
-            }
-            r.mesh.cell_zones().push_back(std::move(nz));
-        }
-        for (const Zone& z : mesh_.face_zones()) {
-            std::vector<signed char> flip(static_cast<std::size_t>(mesh_.n_faces()), -1);
-            for (std::size_t i = 0; i < z.items.size(); ++i) flip[static_cast<std::size_t>(z.items[i])] = i < z.flip_map.size() ? z.flip_map[i] : 0;
-            Zone nz{z.name, {}, {}};
-            for (std::size_t f = 0; f < r.face_map.size(); ++f) {
-                const label o = r.face_map[f];
-                if (o < 0 || flip[static_cast<std::size_t>(o)] < 0) continue;
-                nz.items.push_back(static_cast<label>(f));
-                nz.flip_map.push_back(flip[static_cast<std::size_t>(o)]);
-            }
-            r.mesh.face_zones().push_back(std::move(nz));
-        }
-        r.mesh.point_zones() = mesh_.point_zones();
+        MeshAssembly::Result m = faces_.assemble(mesh_, std::move(points_), cell_map_);
+        r.mesh = std::move(m.mesh);
+        r.face_map = std::move(m.face_map);
         r.cell_map = std::move(cell_map_);
         for (std::size_t c = 0; c < r.cell_map.size(); ++c) {
             if (hex_of_[static_cast<std::size_t>(r.cell_map[c])] >= 0) r.refined_cells.push_back(static_cast<label>(c));
         }
         return r;
     }
-
-    struct NewFace {
-        label owner, neighbour, patch, origin, start, size;
-    };
 
     const PolyMesh& mesh_;
     std::vector<Hex> hexes_;
@@ -567,8 +506,7 @@ private:
     std::unordered_map<std::uint64_t, std::vector<label>> inserted_;
     std::unordered_map<label, FaceSplit> splits_;
     std::unordered_map<label, label> cell_centre_;
-    std::vector<NewFace> faces_;
-    std::vector<label> face_points_;
+    MeshAssembly faces_;
 };
 
 }  // namespace
