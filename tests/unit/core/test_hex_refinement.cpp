@@ -10,9 +10,12 @@
 #include "froude/core/mesh/mesh_check.hpp"
 #include "froude/core/mesh/poly_mesh_io.hpp"
 #include "froude/core/mesh/topo_set.hpp"
+#include "mesh_expectations.hpp"
 #include "test_helpers.hpp"
 
 using namespace froude;
+using froude::test::expect_valid;
+using froude::test::total_volume;
 
 namespace {
 
@@ -24,27 +27,6 @@ PolyMesh box(int nx, int ny, int nz, double grading = 1) {
       << "boundary ( xmin { type patch; faces ((0 4 7 3)); } xmax { type patch; faces ((1 2 6 5)); }\n"
       << "  rest { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); } );\n";
     return block_mesh(parse_dictionary(s.str(), "blockMeshDict"));
-}
-
-scalar total_volume(const PolyMesh& m) {
-    scalar v = 0;
-    for (const scalar x : m.cell_volumes()) v += x;
-    return v;
-}
-
-/// Every cell closed (its outward face areas sum to zero) and the mesh passes checkMesh.
-void expect_valid(const PolyMesh& m) {
-    std::vector<Vec3> sum(static_cast<std::size_t>(m.n_cells()));
-    for (label f = 0; f < m.n_faces(); ++f) {
-        const Vec3 S = m.face_areas()[static_cast<std::size_t>(f)];
-        sum[static_cast<std::size_t>(m.owner()[static_cast<std::size_t>(f)])] += S;
-        if (f < m.n_internal_faces()) sum[static_cast<std::size_t>(m.neighbour()[static_cast<std::size_t>(f)])] -= S;
-    }
-    for (label c = 0; c < m.n_cells(); ++c) ASSERT_LT(mag(sum[static_cast<std::size_t>(c)]), 1e-12) << "cell " << c << " is open";
-    const MeshCheckReport r = check_mesh(m);
-    EXPECT_TRUE(r.ok()) << format_check_report(m, r);
-    EXPECT_EQ(r.n_not_upper_triangular, 0);
-    EXPECT_EQ(r.n_unused_points, 0);
 }
 
 const std::vector<Vec3> kXY{{1, 0, 0}, {0, 1, 0}};
