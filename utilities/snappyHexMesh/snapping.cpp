@@ -7,76 +7,26 @@
 #include <optional>
 
 #include "froude/core/mesh/triangle_search.hpp"
+#include "mesh_motion.hpp"
 
 namespace froude::snappy {
-
-namespace {
-
-/// How a boundary point may move: freely (interior or meshed surface), in a plane or along a line
-/// (symmetry patches), or not at all (other patches).
-struct Constraint {
-    int n = 0;  ///< number of normals removed (3: fixed)
-    std::array<Vec3, 2> normal{};
-    Vec3 apply(Vec3 d) const {
-        if (n >= 3) return Vec3{};
-        for (int i = 0; i < n; ++i) d -= dot(d, normal[static_cast<std::size_t>(i)]) * normal[static_cast<std::size_t>(i)];
-        return d;
-    }
-    void add(const Vec3& nrm) {
-        if (n >= 3) return;
-        Vec3 v = nrm;
-        for (int i = 0; i < n; ++i) v -= dot(v, normal[static_cast<std::size_t>(i)]) * normal[static_cast<std::size_t>(i)];
-        const scalar m = mag(v);
-        if (m < 1e-6) return;  // the same plane again
-        if (n == 2) {
-            n = 3;
-            return;
-        }
-        normal[static_cast<std::size_t>(n++)] = v / m;
-    }
-};
-
-bool slides(const std::string& type) { return type == "symmetryPlane" || type == "symmetry" || type == "empty" || type == "wedge"; }
-
-}  // namespace
 
 void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_patches, std::ostream& log, SnapReport& report) {
     const SnapControls& c = s.snap_controls;
     const label np = mesh.n_points();
-    // Edges (point pairs) as a neighbour list.
-    const auto edges = mesh_edges(mesh);
-    std::vector<label> offs(static_cast<std::size_t>(np) + 1, 0), nbr(2 * edges.size());
-    for (const auto& [a, b] : edges) ++offs[static_cast<std::size_t>(a) + 1], ++offs[static_cast<std::size_t>(b) + 1];
-    for (std::size_t i = 0; i < static_cast<std::size_t>(np); ++i) offs[i + 1] += offs[i];
-    {
-        std::vector<label> fill(offs.begin(), offs.end() - 1);
-        for (const auto& [a, b] : edges) {
-            nbr[static_cast<std::size_t>(fill[static_cast<std::size_t>(a)]++)] = b;
-            nbr[static_cast<std::size_t>(fill[static_cast<std::size_t>(b)]++)] = a;
-        }
-    }
-    // Boundary points: surface points (free to snap), constrained ones.
-    std::vector<char> on_surface(static_cast<std::size_t>(np), 0), boundary(static_cast<std::size_t>(np), 0);
-    std::vector<Constraint> constraint(static_cast<std::size_t>(np));
+    const PointNeighbours nbrs(mesh);
+    const auto& offs = nbrs.offsets;
+    const auto& nbr = nbrs.labels;
+    // Boundary points: surface points (free to snap), constrained ones (sliding or fixed).
+    std::vector<char> on_surface(static_cast<std::size_t>(np), 0), surface_patch(mesh.patches().size(), 0);
+    for (const label p : surface_patches) surface_patch[static_cast<std::size_t>(p)] = 1;
+    const std::vector<Constraint> constraint = boundary_constraints(mesh, surface_patch);
     std::vector<scalar> snap_dist(static_cast<std::size_t>(np), 0);
     const auto P0 = mesh.points();
-    for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
-        const Patch& patch = mesh.patches()[p];
-        const bool surface = std::find(surface_patches.begin(), surface_patches.end(), static_cast<label>(p)) != surface_patches.end();
+    for (const label p : surface_patches) {
+        const Patch& patch = mesh.patches()[static_cast<std::size_t>(p)];
         for (label f = patch.start; f < patch.start + patch.size; ++f) {
-            const auto pts = mesh.face(f);
-            const Vec3 n = mesh.face_areas()[static_cast<std::size_t>(f)] / mesh.face_mag_areas()[static_cast<std::size_t>(f)];
-            for (std::size_t i = 0; i < pts.size(); ++i) {
-                const std::size_t q = static_cast<std::size_t>(pts[i]);
-                boundary[q] = 1;
-                if (surface) {
-                    on_surface[q] = 1;
-                } else if (slides(patch.type)) {
-                    constraint[q].add(n);
-                } else if (!patch.is_coupled()) {
-                    constraint[q].n = 3;
-                }
-            }
+            for (const label q : mesh.face(f)) on_surface[static_cast<std::size_t>(q)] = 1;
         }
     }
     // Reach: tolerance times the longest mesh edge at the point (OpenFOAM's snap distance).
@@ -279,99 +229,8 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
                 for (std::size_t i = 0; i < n_swept; ++i) activate_neighbours(static_cast<std::size_t>(swept[i]));
             }
         }
-        // Move, scaling the displacement down where faces fail the quality checks.
-        std::vector<scalar> scale(static_cast<std::size_t>(np), 1);
-        std::vector<label> movers;
-        for (std::size_t q = 0; q < static_cast<std::size_t>(np); ++q) {
-            if (dot(disp[q], disp[q]) > 0) movers.push_back(static_cast<label>(q));
-        }
-        // The faces whose quality can change: those of the cells with a moving point.
-        std::vector<char> affected(static_cast<std::size_t>(mesh.n_faces()), 0);
-        {
-            std::vector<char> moving_cell(static_cast<std::size_t>(mesh.n_cells()), 0);
-            for (label f = 0; f < mesh.n_faces(); ++f) {
-                bool moves = false;
-                for (const label p : mesh.face(f)) moves = moves || dot(disp[static_cast<std::size_t>(p)], disp[static_cast<std::size_t>(p)]) > 0;
-                if (!moves) continue;
-                moving_cell[static_cast<std::size_t>(mesh.owner()[static_cast<std::size_t>(f)])] = 1;
-                if (f < mesh.n_internal_faces()) moving_cell[static_cast<std::size_t>(mesh.neighbour()[static_cast<std::size_t>(f)])] = 1;
-            }
-            const auto co = mesh.cell_face_offsets();
-            const auto cl = mesh.cell_face_labels();
-            for (std::size_t cell = 0; cell < moving_cell.size(); ++cell) {
-                if (!moving_cell[cell]) continue;
-                for (label k = co[cell]; k < co[cell + 1]; ++k) affected[static_cast<std::size_t>(cl[static_cast<std::size_t>(k)])] = 1;
-            }
-        }
-        std::vector<Vec3> moved(base.size());
-        const int max_tries = c.n_relax_iter + 4;
-        for (int attempt = 0; attempt <= max_tries; ++attempt) {
-            scalar smin = 1, smax = 0;
-            for (std::size_t q = 0; q < moved.size(); ++q) {
-                moved[q] = base[q] + scale[q] * disp[q];
-                smin = std::min(smin, scale[q]);
-                smax = std::max(smax, scale[q]);
-            }
-            mesh.move_points(moved);
-            errors = faces_in_error(mesh, s.quality, &affected);
-            // Faces that were bad before snapping do not stop it.
-            std::vector<label> new_errors;
-            std::set_difference(errors.faces.begin(), errors.faces.end(), initial_errors.begin(), initial_errors.end(), std::back_inserter(new_errors));
-            log << "Moving mesh using displacement scaling : min:" << smin << "  max:" << smax << "\n";
-            if (new_errors.empty()) {
-                log << "Successfully moved mesh\n";
-                break;
-            }
-            log << "Checking faces in error :\n" << format_faces_in_error(errors, s.quality);
-            if (attempt == max_tries) {
-                log << "warning: " << new_errors.size() << " faces still fail the quality checks; their cells' points are left where they were\n";
-                const auto cfo = mesh.cell_face_offsets();
-                const auto cfl = mesh.cell_face_labels();
-                auto keep_cell = [&](label cell) {
-                    for (label k = cfo[static_cast<std::size_t>(cell)]; k < cfo[static_cast<std::size_t>(cell) + 1]; ++k) {
-                        for (const label p : mesh.face(cfl[static_cast<std::size_t>(k)])) moved[static_cast<std::size_t>(p)] = base[static_cast<std::size_t>(p)];
-                    }
-                };
-                for (const label f : new_errors) {
-                    keep_cell(mesh.owner()[static_cast<std::size_t>(f)]);
-                    if (f < mesh.n_internal_faces()) keep_cell(mesh.neighbour()[static_cast<std::size_t>(f)]);
-                }
-                mesh.move_points(moved);
-                break;
-            }
-            const scalar factor = attempt + 1 >= c.n_relax_iter ? 0 : s.quality.error_reduction;
-            if (factor == 0) log << "Displacement scaling for error reduction set to 0.\n";
-            // The points of the cells on either side of each failing face (a face's checks see its
-            // cells' centres, which all their points move).
-            std::vector<char> hit(static_cast<std::size_t>(np), 0);
-            const auto cfo = mesh.cell_face_offsets();
-            const auto cfl = mesh.cell_face_labels();
-            auto hit_cell = [&](label cell) {
-                for (label k = cfo[static_cast<std::size_t>(cell)]; k < cfo[static_cast<std::size_t>(cell) + 1]; ++k) {
-                    for (const label p : mesh.face(cfl[static_cast<std::size_t>(k)])) hit[static_cast<std::size_t>(p)] = 1;
-                }
-            };
-            for (const label f : new_errors) {
-                hit_cell(mesh.owner()[static_cast<std::size_t>(f)]);
-                if (f < mesh.n_internal_faces()) hit_cell(mesh.neighbour()[static_cast<std::size_t>(f)]);
-            }
-            for (std::size_t q = 0; q < hit.size(); ++q) {
-                if (hit[q]) scale[q] *= factor;
-            }
-            // Smooth the scale (never raising it) so the reduction spreads over a few cells; only
-            // where points move does it matter.
-            for (int k = 0; k < s.quality.n_smooth_scale; ++k) {
-                std::vector<scalar> sm(scale);
-                for (const label qq : movers) {
-                    const std::size_t q = static_cast<std::size_t>(qq);
-                    scalar sum = 0;
-                    for (label j = offs[q]; j < offs[q + 1]; ++j) sum += scale[static_cast<std::size_t>(nbr[static_cast<std::size_t>(j)])];
-                    const label n = offs[q + 1] - offs[q];
-                    if (n > 0) sm[q] = std::min(scale[q], 0.5 * (scale[q] + sum / static_cast<scalar>(n)));
-                }
-                scale = std::move(sm);
-            }
-        }
+        const MoveResult moved = move_with_quality(mesh, base, disp, nbrs, s.quality, c.n_relax_iter, initial_errors, log);
+        errors = moved.errors;
         base.assign(mesh.points().begin(), mesh.points().end());
     };
 
