@@ -3,13 +3,13 @@
 // (refinement levels 0, the DTCHull tutorial's way: refine with topoSet + refineMesh first):
 // cells beyond the surfaces and cells snapping would squash are removed, the exposed faces become
 // the surfaces' patches; then snapping moves those patches' points onto the surfaces (first
-// version: see snapping.hpp). Layer addition is not implemented yet: with `addLayers true` a
-// warning says no layers were added.
+// version: see snapping.hpp); then layers are added where addLayersControls asks (layers.hpp).
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 
 #include "castellation.hpp"
+#include "layers.hpp"
 #include "snapping.hpp"
 #include "froude/core/io/run_context.hpp"
 #include "froude/core/mesh/mesh_check.hpp"
@@ -58,7 +58,12 @@ int main(int argc, char** argv) {
             froude::snappy::snap(result, settings, surface_patches, std::cout, snap_report);
             std::cout << "Mesh snapped in = " << seconds() << " s\n\n";
         }
-        if (settings.add_layers) std::cout << "warning: layer addition is not implemented in Froude yet: no layers were added\n";
+        if (settings.add_layers) {
+            std::cout << "Shrinking and layer addition phase\n----------------------------------\n\n";
+            froude::snappy::LayerReport layer_report;
+            froude::snappy::add_layers(result, settings, froude::snappy::shortest_edge(mesh), std::cout, layer_report);
+            std::cout << "Layers added in = " << seconds() << " s\n\n";
+        }
 
         const froude::MeshCheckReport q = froude::check_mesh(result);
         std::cout << "\nMesh: cells:" << result.n_cells() << "  faces:" << result.n_faces() << "  points:" << result.n_points() << "\n";

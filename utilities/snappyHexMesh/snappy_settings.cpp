@@ -1,5 +1,7 @@
 #include "snappy_settings.hpp"
 
+#include <cmath>
+
 #include "froude/core/io/parser.hpp"
 #include "froude/core/util/error.hpp"
 
@@ -27,7 +29,98 @@ std::pair<int, int> levels(const Entry& e) {
     e.fail(what + " is not implemented in Froude's snappyHexMesh yet", "level 0 (refine with topoSet + refineMesh before snappyHexMesh, as the DTCHull tutorial does)");
 }
 
+/// 1 + r + ... + r^(n-1): a stack's thickness in first layers.
+scalar stack(scalar r, int n) {
+    scalar sum = 0, term = 1;
+    for (int i = 0; i < n; ++i, term *= r) sum += term;
+    return sum;
+}
+
+/// The r in [1e-3, 1e3] with f(r) = target, f monotonic (bisection on log r).
+template <class F> scalar solve_ratio(F f, scalar target) {
+    scalar lo = std::log(1e-3), hi = std::log(1e3);
+    const bool increasing = f(std::exp(hi)) > f(std::exp(lo));
+    for (int it = 0; it < 200; ++it) {
+        const scalar mid = 0.5 * (lo + hi);
+        if ((f(std::exp(mid)) < target) == increasing) lo = mid;
+        else hi = mid;
+    }
+    return std::exp(0.5 * (lo + hi));
+}
+
+/// A patch's layers from its own keys (`own`, may be null) over the global ones (`global`).
+/// `how` gets the specification's name.
+LayerSpec resolve_layers(const Dict* own, const Dict& global, std::string* how) {
+    auto find = [&](const char* k) -> const Entry* {
+        const Entry* e = own ? own->find(k) : nullptr;
+        return e ? e : global.find(k);
+    };
+    LayerSpec l;
+    if (own) {
+        const Entry& n = own->at("nSurfaceLayers");
+        l.n_layers = n.get<int>();
+        if (l.n_layers < 0) n.fail("nSurfaceLayers is 0 or more");
+    }
+    const Entry* first = find("firstLayerThickness");
+    const Entry* final = find("finalLayerThickness");
+    const Entry* total = find("thickness");
+    const Entry* ratio = find("expansionRatio");
+    const Entry* min = find("minThickness");
+    auto positive = [](const Entry* e) {
+        const scalar v = e->get<scalar>();
+        if (!(v > 0)) e->fail("a layer thickness or expansion ratio is positive");
+        return v;
+    };
+    const int n = std::max(1, l.n_layers);
+    std::string spec;
+    if (first && ratio) {
+        spec = "first layer and expansion ratio";
+        l.first_thickness = positive(first);
+        l.expansion_ratio = positive(ratio);
+    } else if (first && final) {
+        spec = "first and final layer";
+        l.first_thickness = positive(first);
+        l.expansion_ratio = n > 1 ? std::pow(positive(final) / l.first_thickness, 1.0 / (n - 1)) : 1;
+    } else if (first && total) {
+        spec = "first layer and overall thickness";
+        l.first_thickness = positive(first);
+        const scalar t = positive(total);
+        if (t < l.first_thickness) total->fail("the overall thickness is at least the first layer's");
+        l.expansion_ratio = n > 1 ? solve_ratio([&](scalar r) { return l.first_thickness * stack(r, n); }, t) : 1;
+    } else if (final && ratio) {
+        spec = "final layer and expansion ratio";
+        l.expansion_ratio = positive(ratio);
+        l.first_thickness = positive(final) / std::pow(l.expansion_ratio, n - 1);
+    } else if (final && total) {
+        spec = "final layer and overall thickness";
+        const scalar f = positive(final), t = positive(total);
+        if (t < f) total->fail("the overall thickness is at least the final layer's");
+        l.expansion_ratio = n > 1 ? solve_ratio([&](scalar r) { return f * stack(r, n) / std::pow(r, n - 1); }, t) : 1;
+        l.first_thickness = f / std::pow(l.expansion_ratio, n - 1);
+    } else if (total && ratio) {
+        spec = "overall thickness and expansion ratio";
+        l.expansion_ratio = positive(ratio);
+        l.first_thickness = positive(total) / stack(l.expansion_ratio, n);
+    } else {
+        const Entry& where = own && own->size() > 0 ? own->entry(0) : global.at("layers");
+        where.fail("the layer thickness needs two of firstLayerThickness, finalLayerThickness, thickness and expansionRatio",
+                   "finalLayerThickness 0.3; expansionRatio 1.2;");
+    }
+    l.total_thickness = l.first_thickness * stack(l.expansion_ratio, n);
+    if (!min) global.at("minThickness");  // the missing-key error
+    l.min_thickness = min->get<scalar>();
+    if (l.min_thickness < 0) min->fail("minThickness is 0 or more");
+    if (how) *how = spec;
+    return l;
+}
+
 }  // namespace
+
+LayerSpec layer_spec(const LayerControls& c, const std::string& patch) {
+    const Dict* own = c.layers ? c.layers->sub_or_null(patch) : nullptr;
+    if (!own) return LayerSpec{};
+    return resolve_layers(own, *c.dict, nullptr);
+}
 
 Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
     Settings s;
@@ -118,10 +211,44 @@ Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
     } else if (s.snap) {
         dict.at("snapControls");  // the missing-key error
     }
-    if (const Dict* q = dict.sub_or_null("meshQualityControls")) s.quality = read_motion_quality(*q);
+    if (const Dict* q = dict.sub_or_null("meshQualityControls")) {
+        s.quality = read_motion_quality(*q);
+        s.relaxed_quality = read_relaxed_motion_quality(*q);
+    }
     else if (s.snap) dict.at("meshQualityControls");  // the missing-key error
-    // Layers come in a later layer of issue 10.
-    if (const Dict* d = dict.sub_or_null("addLayersControls")) d->mark_all_read();
+    if (const Dict* d = dict.sub_or_null("addLayersControls"); d && s.add_layers) {
+        LayerControls& c = s.layer_controls;
+        c.dict = d;
+        c.relative_sizes = d->get<bool>("relativeSizes");
+        c.layers = &d->sub("layers");
+        for (std::size_t i = 0; i < c.layers->size(); ++i) {
+            const Entry& e = c.layers->entry(i);
+            if (!e.is_dict()) e.fail("a layers entry is a dictionary", "hull { nSurfaceLayers 3; }");
+            resolve_layers(&e.dict(), *d, &c.specification);  // checked now, before anything runs
+        }
+        c.feature_angle = d->get<scalar>("featureAngle");
+        c.slip_feature_angle = d->get_or<scalar>("slipFeatureAngle", 0.5 * c.feature_angle);
+        c.n_grow = d->get<int>("nGrow");
+        c.n_relax_iter = d->get<int>("nRelaxIter");
+        c.n_smooth_surface_normals = d->get<int>("nSmoothSurfaceNormals");
+        c.n_smooth_normals = d->get<int>("nSmoothNormals");
+        c.n_smooth_thickness = d->get<int>("nSmoothThickness");
+        c.max_face_thickness_ratio = d->get<scalar>("maxFaceThicknessRatio");
+        c.max_thickness_to_medial_ratio = d->get<scalar>("maxThicknessToMedialRatio");
+        c.min_medial_axis_angle = d->get<scalar>("minMedialAxisAngle");
+        c.n_layer_iter = d->get<int>("nLayerIter");
+        c.n_relaxed_iter = d->get_or<int>("nRelaxedIter", c.n_layer_iter);
+        if (const Entry* e = d->find("nBufferCellsNoExtrude"); e && e->get<int>() != 0) {
+            e->fail("nBufferCellsNoExtrude above 0 is not implemented in Froude's snappyHexMesh yet", "nBufferCellsNoExtrude 0;");
+        }
+        for (const char* k : {"meshShrinker", "nMedialAxisIter", "nSmoothDisplacement", "additionalReporting", "detectExtrusionIsland", "nOuterIter", "layerTerminationAngle"}) {
+            if (const Entry* e = d->find(k)) e->mark_read();
+        }
+    } else if (s.add_layers) {
+        dict.at("addLayersControls");  // the missing-key error
+    } else if (d) {
+        d->mark_all_read();
+    }
     s.merge_tolerance = dict.get_or<scalar>("mergeTolerance", 1e-6);
     for (const char* k : {"debug", "writeFlags", "debugFlags", "outputFlags"}) {
         if (const Entry* e = dict.find(k)) e->mark_read();

@@ -9,8 +9,10 @@
 
 namespace froude {
 
-MotionQualityLimits read_motion_quality(const Dict& d) {
-    MotionQualityLimits l;
+namespace {
+
+/// The keys of `d` over the limits `l`.
+MotionQualityLimits read_limits(const Dict& d, MotionQualityLimits l) {
     l.max_non_ortho = d.get_or<double>("maxNonOrtho", l.max_non_ortho);
     l.min_vol = d.get_or<double>("minVol", l.min_vol);
     l.min_tet_quality = d.get_or<double>("minTetQuality", l.min_tet_quality);
@@ -24,13 +26,26 @@ MotionQualityLimits read_motion_quality(const Dict& d) {
     l.min_area = d.get_or<double>("minArea", l.min_area);
     l.error_reduction = d.get_or<double>("errorReduction", l.error_reduction);
     l.n_smooth_scale = d.get_or<int>("nSmoothScale", l.n_smooth_scale);
-    for (const char* k : {"minTriangleTwist", "minFaceFlatness", "minVolCollapseRatio", "relaxed"}) {
-        if (const Entry* e = d.find(k)) {
-            e->mark_read();
-            if (e->is_dict()) e->dict().mark_all_read();
-        }
+    for (const char* k : {"minTriangleTwist", "minFaceFlatness", "minVolCollapseRatio"}) {
+        if (const Entry* e = d.find(k)) e->mark_read();
     }
     return l;
+}
+
+}  // namespace
+
+MotionQualityLimits read_motion_quality(const Dict& d) {
+    if (const Entry* e = d.find("relaxed")) {
+        e->mark_read();
+        if (e->is_dict()) e->dict().mark_all_read();  // read by read_relaxed_motion_quality
+    }
+    return read_limits(d, MotionQualityLimits{});
+}
+
+MotionQualityLimits read_relaxed_motion_quality(const Dict& d) {
+    const MotionQualityLimits l = read_motion_quality(d);
+    const Dict* relaxed = d.sub_or_null("relaxed");
+    return relaxed ? read_limits(*relaxed, l) : l;
 }
 
 namespace {

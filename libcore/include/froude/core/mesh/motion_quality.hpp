@@ -27,8 +27,11 @@ struct MotionQualityLimits {
     int n_smooth_scale = 4;
 };
 
-/// meshQualityControls' keys (maxNonOrtho, minVol, ...); `relaxed` is not read.
+/// meshQualityControls' keys (maxNonOrtho, minVol, ...), the `relaxed` sub-dictionary aside.
 MotionQualityLimits read_motion_quality(const Dict& d);
+/// The same limits with the `relaxed` sub-dictionary's keys over them (what layer addition uses
+/// after nRelaxedIter iterations); the plain limits if there is none.
+MotionQualityLimits read_relaxed_motion_quality(const Dict& d);
 
 enum QualityCheck { kNonOrtho, kPyramid, kTetQuality, kConcave, kSkewness, kWeight, kVolRatio, kTwist, kDeterminant, kArea, kQualityChecks };
 
