@@ -58,6 +58,7 @@ add_executable(test_snappy ${FROUDE_SNAPPY_TESTS}
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/snapping.cpp
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/mesh_motion.cpp
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/layers.cpp
+    ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/level0_edge.cpp
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/snappy_settings.cpp)
 target_include_directories(test_snappy PRIVATE ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh core)
 target_link_libraries(test_snappy PRIVATE froude::core GTest::gtest_main froude_warnings)

@@ -1,6 +1,7 @@
 #include "layers.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -13,13 +14,6 @@
 #include "mesh_motion.hpp"
 
 namespace froude::snappy {
-
-scalar shortest_edge(const PolyMesh& mesh) {
-    scalar best = std::numeric_limits<scalar>::max();
-    const auto P = mesh.points();
-    for (const auto& [a, b] : mesh_edges(mesh)) best = std::min(best, mag(P[static_cast<std::size_t>(a)] - P[static_cast<std::size_t>(b)]));
-    return best;
-}
 
 namespace {
 
@@ -78,6 +72,12 @@ struct LayerPatch {
     std::vector<Vec3> face_normal;    ///< unit, out of the domain
 };
 
+std::vector<char> layer_flags(const PolyMesh& mesh, const std::vector<LayerSpec>& spec) {
+    std::vector<char> flag(mesh.patches().size(), 0);
+    for (std::size_t p = 0; p < spec.size(); ++p) flag[p] = spec[p].n_layers > 0 ? 1 : 0;
+    return flag;
+}
+
 LayerPatch make_layer_patch(const PolyMesh& mesh, const std::vector<LayerSpec>& spec) {
     LayerPatch lp;
     lp.local.assign(static_cast<std::size_t>(mesh.n_points()), -1);
@@ -135,7 +135,6 @@ LayerPatch make_layer_patch(const PolyMesh& mesh, const std::vector<LayerSpec>& 
 
 void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostream& log, LayerReport& report) {
     const LayerControls& c = s.layer_controls;
-    const std::size_t np = static_cast<std::size_t>(mesh.n_points());
     std::vector<LayerSpec> spec(mesh.patches().size());
     for (std::size_t p = 0; p < spec.size(); ++p) {
         if (!mesh.patches()[p].is_coupled()) spec[p] = layer_spec(c, mesh.patches()[p].name);
@@ -148,7 +147,10 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         });
         if (!used) log << "warning: addLayersControls/layers/" << key << " matches no patch of the mesh\n";
     }
-    log << "Layer thickness specified as " << c.specification << ".\n\n";
+    log << "Layer thickness specified as " << c.specification << ".\n";
+    simplify_patches(mesh, layer_flags(mesh, spec), c.feature_angle, 90, s.quality, log);
+    log << "\n";
+    const std::size_t np = static_cast<std::size_t>(mesh.n_points());
     const LayerPatch lp = make_layer_patch(mesh, spec);
     const std::size_t nl = lp.points.size();
     const scalar scale = c.relative_sizes ? cell_size : 1;
@@ -175,8 +177,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
 
     // Where layers cannot grow.
     std::vector<char> stopped(nl, 0);
-    std::vector<char> layer_patch(mesh.patches().size(), 0);
-    for (std::size_t p = 0; p < spec.size(); ++p) layer_patch[p] = spec[p].n_layers > 0 ? 1 : 0;
+    const std::vector<char> layer_patch = layer_flags(mesh, spec);
     {
         // Patch edges by the layer faces using them: more than two, or a point whose rim edges
         // are not two (or none), is not a simple sheet; sharp edges stop the layers.
@@ -186,7 +187,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             for (std::size_t j = 0; j < pts.size(); ++j) edge_faces[edge_key(pts[j], pts[(j + 1) % pts.size()])].push_back(static_cast<label>(i));
         }
         std::vector<int> rim_edges(nl, 0);
-        label non_manifold = 0, feature_edges = 0;
+        label non_manifold = 0, pinched = 0, feature_edges = 0;
         const scalar feature_cos = cos_deg(c.feature_angle);
         for (const auto& [key, faces] : edge_faces) {
             const std::size_t a = static_cast<std::size_t>(lp.local[static_cast<std::size_t>(key >> 32)]);
@@ -202,9 +203,10 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             }
         }
         for (std::size_t i = 0; i < nl; ++i) {
-            if (rim_edges[i] != 0 && rim_edges[i] != 2) stopped[i] = 1, ++non_manifold;
+            if (rim_edges[i] != 0 && rim_edges[i] != 2) stopped[i] = 1, ++pinched;
         }
-        log << "Set displacement to zero for " << non_manifold << " non-manifold edges or points\n";
+        log << "Set displacement to zero on " << non_manifold << " edges of more than two patch faces and at " << pinched
+            << " points where the patch's rim meets itself\n";
         log << "Handling feature edges (angle < " << c.feature_angle << ") ...\nSet displacement to zero for points on " << feature_edges << " feature edges\n";
     }
     // Warped faces: their points' spread along the face normal above maxFaceThicknessRatio times
@@ -331,7 +333,9 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
                 const std::size_t rr = static_cast<std::size_t>(r);
                 if (nearest[rr] < 0 || nearest[rr] == nearest[q] || lp.local[rr] >= 0) continue;
                 const Vec3 v1 = P0[rr] - P0[static_cast<std::size_t>(nearest[rr])];
-                if (dot(v0, v1) < medial_cos * mag(v0) * mag(v1)) {
+                // Fronts from walls facing apart, whose sources are not just neighbours.
+                const scalar apart = mag(P0[static_cast<std::size_t>(nearest[q])] - P0[static_cast<std::size_t>(nearest[rr])]);
+                if (dot(v0, v1) < medial_cos * mag(v0) * mag(v1) && apart > std::max(d_wall[q], d_wall[rr])) {
                     mark(q);
                     break;
                 }
@@ -367,17 +371,6 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         }
     }
     log << "Reducing layer thickness at " << reduced << " nodes where thickness to medial axis distance is large\n";
-    // Thickness smoothed over the patch, never above what the point had.
-    for (int it = 0; it < c.n_smooth_thickness; ++it) {
-        std::vector<scalar> next(total);
-        for (std::size_t i = 0; i < nl; ++i) {
-            scalar sum = 0;
-            const label n = lp.pe_offsets[i + 1] - lp.pe_offsets[i];
-            for (label k = lp.pe_offsets[i]; k < lp.pe_offsets[i + 1]; ++k) sum += total[static_cast<std::size_t>(lp.pe[static_cast<std::size_t>(k)])];
-            if (n > 0) next[i] = std::min(total[i], 0.5 * (total[i] + sum / static_cast<scalar>(n)));
-        }
-        total = std::move(next);
-    }
     {
         std::vector<std::pair<scalar, scalar>> sums(mesh.patches().size(), {0, 0});
         std::vector<label> counts(mesh.patches().size(), 0);
@@ -409,9 +402,30 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         const bool last = iter + 1 >= std::max(1, c.n_layer_iter);
         const MotionQualityLimits& limits = iter >= c.n_relaxed_iter ? s.relaxed_quality : s.quality;
         log << "Layer addition iteration " << iter << "\n--------------------------\n";
+        // Thickness: none where layers stop, tapering towards there over the patch
+        // (nSmoothThickness sweeps, never growing); too thin to extrude is stopped too.
+        std::vector<scalar> t(nl);
+        for (int pass = 0; pass < 2; ++pass) {
+            for (std::size_t i = 0; i < nl; ++i) t[i] = stopped[i] ? 0 : total[i];
+            for (int it = 0; it < c.n_smooth_thickness; ++it) {
+                std::vector<scalar> next(t);
+                for (std::size_t i = 0; i < nl; ++i) {
+                    const label n = lp.pe_offsets[i + 1] - lp.pe_offsets[i];
+                    if (n == 0 || stopped[i]) continue;
+                    scalar sum = 0;
+                    for (label k = lp.pe_offsets[i]; k < lp.pe_offsets[i + 1]; ++k) sum += t[static_cast<std::size_t>(lp.pe[static_cast<std::size_t>(k)])];
+                    next[i] = std::min(t[i], 0.5 * (t[i] + sum / static_cast<scalar>(n)));
+                }
+                t = std::move(next);
+            }
+            for (std::size_t i = 0; i < nl; ++i) {
+                if (!stopped[i] && t[i] < min_thick[i]) stopped[i] = 1;
+            }
+        }
+
         // Displacement: the nearest layer point's, weighted towards zero at the medial axis.
         std::vector<Vec3> wall_disp(nl);
-        for (std::size_t i = 0; i < nl; ++i) wall_disp[i] = stopped[i] ? Vec3{} : total[i] * dir[i];
+        for (std::size_t i = 0; i < nl; ++i) wall_disp[i] = stopped[i] ? Vec3{} : t[i] * dir[i];
         for (std::size_t q = 0; q < np; ++q) {
             const label i = lp.local[q];
             if (i >= 0) {
@@ -444,21 +458,18 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         x.expansion.assign(np, 1);
         std::vector<Vec3> P(mesh.points().begin(), mesh.points().end());
         label thin = 0;
-        bool restored = false;
         for (std::size_t i = 0; i < nl; ++i) {
             if (stopped[i]) continue;
             const std::size_t q = static_cast<std::size_t>(lp.points[i]);
-            const scalar t = dot(P[q] - P0[q], dir[i]);
-            if (t < min_thick[i] || t <= 0) {
-                ++thin;
-                if (P[q] != P0[q]) P[q] = P0[q], restored = true;
+            if (dot(P[q] - P0[q], dir[i]) < min_thick[i]) {
+                ++thin;  // the quality checks held it back: no layers there next time
+                stopped[i] = 1;
                 continue;
             }
             x.point_layers[q] = n_req[i];
             x.expansion[q] = ratio[i];
         }
-        if (restored) mesh.move_points(P);
-        log << "Points thinner than minThickness, not extruded: " << thin << "\n";
+        log << "Points the mesh could not move by minThickness: " << thin << "\n";
         result = froude::add_layers(mesh, x);
         // Check the new cells' faces.
         std::vector<char> check(static_cast<std::size_t>(result.mesh.n_faces()), 0);
@@ -481,6 +492,13 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             if (remove[i]) return;
             remove[i] = 1;
             ++removed;
+            if (std::getenv("FROUDE_LAYER_DEBUG")) {
+                const auto pts = mesh.face(f);
+                int full = 0;
+                for (const label q : pts) full += x.point_layers[static_cast<std::size_t>(q)] > 0 ? 1 : 0;
+                const Vec3 xc = mesh.face_centres()[static_cast<std::size_t>(f)];
+                log << "DEBUG removed face at " << xc[0] << " " << xc[1] << " " << xc[2] << " extruded points " << full << "/" << pts.size() << " layer " << result.layer[static_cast<std::size_t>(cell)] << "\n";
+            }
             for (const label q : mesh.face(f)) stopped[static_cast<std::size_t>(lp.local[static_cast<std::size_t>(q)])] = 1;
         };
         for (const label f : errors.faces) {
@@ -496,9 +514,10 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             << "%). Removed extrusion at " << removed << " faces.\n\n";
         report.iterations = iter + 1;
         report.faces_in_error = static_cast<label>(errors.faces.size());
-        if (removed == 0) break;
+        if (removed == 0 && thin == 0) break;
         if (last) {
-            log << "warning: " << errors.faces.size() << " faces of the layer cells still fail the quality checks after nLayerIter " << c.n_layer_iter << " iterations\n";
+            log << "warning: after nLayerIter " << c.n_layer_iter << " iterations " << errors.faces.size() << " faces of the layer cells still fail the quality checks and "
+                << thin << " points are off the wall by less than minThickness\n";
             break;
         }
         mesh.move_points(P0);

@@ -43,10 +43,7 @@ struct LayerReport {
 };
 
 /// Adds layers to `mesh` (snapped) as `s.layer_controls` asks; `cell_size` is the size the
-/// relative thicknesses refer to (OpenFOAM's level-0 edge length).
+/// relative thicknesses refer to (OpenFOAM's level-0 edge length, level0_edge.hpp).
 void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostream& log, LayerReport& report);
-
-/// OpenFOAM's level-0 cell size of a mesh without refinement levels: its shortest edge.
-scalar shortest_edge(const PolyMesh& mesh);
 
 }  // namespace froude::snappy

@@ -10,6 +10,7 @@
 
 #include "castellation.hpp"
 #include "layers.hpp"
+#include "level0_edge.hpp"
 #include "snapping.hpp"
 #include "froude/core/io/run_context.hpp"
 #include "froude/core/mesh/mesh_check.hpp"
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
         const fs::path mesh_dir = run.time_root() / "constant" / "polyMesh";
-        const froude::PolyMesh mesh = froude::read_poly_mesh(mesh_dir);
+        froude::PolyMesh mesh = froude::read_poly_mesh(mesh_dir);
         std::cout << "Read mesh: cells:" << mesh.n_cells() << "  faces:" << mesh.n_faces() << "  points:" << mesh.n_points() << "\n";
         const std::string dict_path = ctx.args().value("dict").value_or("system/snappyHexMeshDict");
         const froude::Dict& dict = run.dict(dict_path);
@@ -44,15 +45,30 @@ int main(int argc, char** argv) {
         const froude::MeshOutput output = froude::mesh_output(run, !ctx.args().has("overwrite"), "snappyHexMesh");
         ctx.check_inputs();
 
-        std::cout << "\nCastellated mesh\n----------------\n\n";
-        froude::snappy::CastellationReport report;
-        froude::PolyMesh result = froude::snappy::castellate(mesh, settings, std::cout, report);
-        std::cout << "Castellated mesh in = " << seconds() << " s\n\n";
+        // Relative layer thicknesses refer to the starting mesh's cell size (kept beside the mesh
+        // for a later run that only adds layers).
+        const froude::scalar level0 = settings.castellated ? froude::snappy::shortest_edge(mesh)
+                                                           : froude::snappy::read_level0_edge(mesh_dir).value_or(froude::snappy::shortest_edge(mesh));
+        froude::PolyMesh result;
+        if (settings.castellated) {
+            std::cout << "\nCastellated mesh\n----------------\n\n";
+            froude::snappy::CastellationReport report;
+            result = froude::snappy::castellate(mesh, settings, std::cout, report);
+            std::cout << "Castellated mesh in = " << seconds() << " s\n\n";
+        } else {
+            result = std::move(mesh);
+        }
         if (settings.snap) {
             std::cout << "Morphing phase\n--------------\n\n";
             std::vector<froude::label> surface_patches;
             for (const auto& m : settings.surfaces) {
-                for (const auto& name : m.patch_names) surface_patches.push_back(result.find_patch(name));
+                for (const auto& name : m.patch_names) {
+                    surface_patches.push_back(result.find_patch(name));
+                    if (surface_patches.back() < 0) {
+                        dict.sub("castellatedMeshControls").sub("refinementSurfaces").at(m.surface->name())
+                            .fail("the mesh has no patch '" + name + "' to snap (with castellatedMesh false the mesh read must have it)");
+                    }
+                }
             }
             froude::snappy::SnapReport snap_report;
             froude::snappy::snap(result, settings, surface_patches, std::cout, snap_report);
@@ -61,7 +77,7 @@ int main(int argc, char** argv) {
         if (settings.add_layers) {
             std::cout << "Shrinking and layer addition phase\n----------------------------------\n\n";
             froude::snappy::LayerReport layer_report;
-            froude::snappy::add_layers(result, settings, froude::snappy::shortest_edge(mesh), std::cout, layer_report);
+            froude::snappy::add_layers(result, settings, level0, std::cout, layer_report);
             std::cout << "Layers added in = " << seconds() << " s\n\n";
         }
 
@@ -72,6 +88,7 @@ int main(int argc, char** argv) {
                   << (q.ok() ? " (checkMesh OK)" : " (checkMesh fails)") << "\n";
         std::cout << "Writing mesh to " << output.dir.string() << "\n";
         froude::write_poly_mesh(result, output.dir, output.options);
+        froude::snappy::write_level0_edge(output.dir, level0);
         std::cout << "Finished meshing in = " << seconds() << " s\n";
         return ctx.finish();
     });

@@ -1,7 +1,11 @@
 #include "mesh_motion.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
+#include <numbers>
+
+#include "froude/core/mesh/patch_face_merge.hpp"
 
 namespace froude::snappy {
 
@@ -160,6 +164,19 @@ MoveResult move_with_quality(PolyMesh& mesh, std::span<const Vec3> base, std::sp
         }
     }
     return r;
+}
+
+void simplify_patches(PolyMesh& mesh, const std::vector<char>& patches, scalar angle, scalar concave_angle, const MotionQualityLimits& limits, std::ostream& log) {
+    const scalar cos_angle = std::cos(angle * std::numbers::pi / 180);
+    log << "\nMerging all faces of a cell\n---------------------------\n    - which are on the same patch\n    - which make an angle < " << angle
+        << " degrees (cos:" << cos_angle << ")\n    - as long as the resulting face doesn't become concave by more than " << concave_angle
+        << " degrees\n";
+    PatchFaceMergeReport r;
+    mesh = merge_patch_faces(mesh, patches, cos_angle, std::cos(concave_angle * std::numbers::pi / 180), limits, r);
+    log << "Merged " << r.merged_sets << " sets of faces (" << r.faces_removed << " faces fewer); " << r.undone << " sets left for the quality limits\n";
+    PatchFaceMergeReport q;
+    mesh = remove_straight_edge_points(mesh, cos_angle, limits, q);
+    log << "Removed " << q.points_removed << " straight edge points (" << q.undone << " kept for the quality limits)\n";
 }
 
 }  // namespace froude::snappy

@@ -3,7 +3,7 @@
 // way each boundary point may move (free, in a plane or along a line on symmetry-type patches,
 // fixed elsewhere), and the move itself with meshQualityControls checked: the displacement is
 // scaled down by errorReduction around faces that fail (nRelaxIter times, then to zero there), as
-// OpenFOAM's motion smoother does.
+// OpenFOAM's motion smoother does; and the patch simplification after a move.
 #include <array>
 #include <ostream>
 #include <span>
@@ -50,5 +50,11 @@ struct MoveResult {
 /// as snappyHexMesh does.
 MoveResult move_with_quality(PolyMesh& mesh, std::span<const Vec3> base, std::span<const Vec3> disp, const PointNeighbours& nbrs,
                              const MotionQualityLimits& limits, int n_relax_iter, const std::vector<label>& initial_errors, std::ostream& log);
+
+/// Merges each cell's faces on the flagged patches that are within `angle` degrees of each other
+/// (the merged face not concave by more than `concave_angle`), then removes points on straight
+/// edges (within `angle`), as snappyHexMesh does after snapping (planarAngle for both) and
+/// before adding layers (featureAngle, 90); logs what it did.
+void simplify_patches(PolyMesh& mesh, const std::vector<char>& patches, scalar angle, scalar concave_angle, const MotionQualityLimits& limits, std::ostream& log);
 
 }  // namespace froude::snappy

@@ -287,6 +287,11 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
     }
     report.faces_in_error = static_cast<label>(errors.faces.size());
     log << "Snapped: largest distance left between a patch point and its surface " << report.max_remaining << "\n";
+    // Faces snapping made coplanar within planarAngle become one, and the points left in the
+    // middle of straight edges go.
+    std::vector<char> surface_flag(mesh.patches().size(), 0);
+    for (const label p : surface_patches) surface_flag[static_cast<std::size_t>(p)] = 1;
+    simplify_patches(mesh, surface_flag, s.planar_angle, s.planar_angle, s.quality, log);
 }
 
 }  // namespace froude::snappy

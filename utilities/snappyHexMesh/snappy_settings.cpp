@@ -127,7 +127,6 @@ Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
     s.castellated = dict.get_or<bool>("castellatedMesh", true);
     s.snap = dict.get_or<bool>("snap", true);
     s.add_layers = dict.get_or<bool>("addLayers", false);
-    if (!s.castellated) dict.at("castellatedMesh").fail("snappyHexMesh without castellation is not implemented in Froude", "castellatedMesh true;");
 
     // geometry: every entry a surface; patchInfo there is read too (tutorials put it there).
     const Dict& geometry = dict.sub("geometry");

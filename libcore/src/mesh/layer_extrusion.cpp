@@ -120,6 +120,7 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
         // Side faces, edge by edge.
         for (std::size_t i = 0; i < face.size(); ++i) {
             const label a = face[i], b = face[(i + 1) % face.size()];
+            if (x.point_layers[static_cast<std::size_t>(a)] == 0 && x.point_layers[static_cast<std::size_t>(b)] == 0) continue;  // no side faces
             const auto& across = edge_faces.at(edge_key(a, b));
             FROUDE_REQUIRE(across.size() == 2, "an edge of an extruded face is shared by two boundary faces");
             const label g = across[0] == f ? across[1] : across[0];

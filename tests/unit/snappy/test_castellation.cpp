@@ -197,10 +197,13 @@ TEST(Snapping, SphereInABoxSnapsOntoTheSphereWithinTheQualityLimits) {
     EXPECT_LT(sr.max_remaining, 1e-3) << log.str();  // every ball point within 1 mm of the sphere
     const double sphere = 4.0 / 3 * M_PI * 0.027;
     // The fluid volume within 0.5 % of box minus sphere (the target); the sphere's own volume
-    // within 1 %: flat faces 0.042 m across lose h^2/(8 r) x area = 0.72 % of it (measured 0.70 %);
-    // the sphere's area within 1 % (the castellated staircase's is half as much again).
+    // within 1.5 %: flat faces 0.042 m across lose h^2/(8 r) x area = 0.72 % of it (0.70 % measured
+    // before the faces of a cell within planarAngle were merged, as OpenFOAM merges them; the
+    // merged faces, up to twice as wide, lose 1.12 %); the sphere's area within 1 % (the
+    // castellated staircase's is half as much again).
+    EXPECT_NE(log.str().find("Merged "), std::string::npos);
     EXPECT_NEAR(r.total_volume / (1 - sphere), 1, 5e-3);
-    EXPECT_NEAR((1 - r.total_volume) / sphere, 1, 1e-2);
+    EXPECT_NEAR((1 - r.total_volume) / sphere, 1, 1.5e-2);
     const double area = 4 * M_PI * 0.09;
     EXPECT_NEAR(ball_area(c) / area, 1, 1e-2);
     EXPECT_GT(castellated_area / area, 1.3);

@@ -33,7 +33,7 @@ struct LayeredMesh {
 /// layers). A face gets as many layers as the most of its points; faces whose points all have
 /// none stay as they are. Old points and cells keep their labels; the new points and the layer
 /// cells follow. ContractError if a point with layers is on no extruded face or an edge of an
-/// extruded face is not shared by exactly two boundary faces.
+/// extruded face with layers at either end is not shared by exactly two boundary faces.
 LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x);
 
 /// Position of layer level k of n from the wall (0) to the top (n), for expansion ratio r: the
