@@ -1,7 +1,6 @@
 #include "layers.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -394,6 +393,64 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         log << "\n";
     }
 
+    // A face extrudes when all its points do; a point extrudes only under an extruded face; a
+    // face left out keeps to the wall and its cell wraps round the layers' end, which it cannot
+    // do at the rim (where the layers slide along another patch): points there stop too.
+    std::vector<label> face_index(static_cast<std::size_t>(mesh.n_faces()), -1);
+    for (std::size_t i = 0; i < lp.faces.size(); ++i) face_index[static_cast<std::size_t>(lp.faces[i])] = static_cast<label>(i);
+    std::vector<label> across_offsets{0}, across;  // per layer face and edge: the boundary face across
+    {
+        std::unordered_map<std::uint64_t, std::vector<label>> edge_faces;
+        for (const label f : lp.faces) {
+            const auto pts = mesh.face(f);
+            for (std::size_t j = 0; j < pts.size(); ++j) edge_faces.try_emplace(edge_key(pts[j], pts[(j + 1) % pts.size()]));
+        }
+        for (label f = mesh.n_internal_faces(); f < mesh.n_faces(); ++f) {
+            const auto pts = mesh.face(f);
+            for (std::size_t j = 0; j < pts.size(); ++j) {
+                const auto it = edge_faces.find(edge_key(pts[j], pts[(j + 1) % pts.size()]));
+                if (it != edge_faces.end()) it->second.push_back(f);
+            }
+        }
+        for (const label f : lp.faces) {
+            const auto pts = mesh.face(f);
+            for (std::size_t j = 0; j < pts.size(); ++j) {
+                const auto& fs = edge_faces.at(edge_key(pts[j], pts[(j + 1) % pts.size()]));
+                across.push_back(fs.size() == 2 ? (fs[0] == f ? fs[1] : fs[0]) : -1);
+            }
+            across_offsets.push_back(static_cast<label>(across.size()));
+        }
+    }
+    std::vector<char> extrudes(lp.faces.size(), 0);
+    auto settle = [&] {
+        for (bool changed = true; changed;) {
+            changed = false;
+            std::vector<char> under(nl, 0);
+            for (std::size_t i = 0; i < lp.faces.size(); ++i) {
+                const auto pts = mesh.face(lp.faces[i]);
+                extrudes[i] = std::none_of(pts.begin(), pts.end(), [&](label q) { return stopped[static_cast<std::size_t>(lp.local[static_cast<std::size_t>(q)])]; });
+                if (extrudes[i]) {
+                    for (const label q : pts) under[static_cast<std::size_t>(lp.local[static_cast<std::size_t>(q)])] = 1;
+                }
+            }
+            for (std::size_t i = 0; i < nl; ++i) {
+                if (!stopped[i] && !under[i]) stopped[i] = 1, changed = true;
+            }
+            for (std::size_t i = 0; i < lp.faces.size(); ++i) {
+                if (extrudes[i]) continue;
+                const auto pts = mesh.face(lp.faces[i]);
+                for (std::size_t j = 0; j < pts.size(); ++j) {
+                    const label g = across[static_cast<std::size_t>(across_offsets[i]) + j];
+                    if (g >= 0 && face_index[static_cast<std::size_t>(g)] >= 0) continue;  // another layer face: it wraps or extrudes
+                    for (const label q : {pts[j], pts[(j + 1) % pts.size()]}) {
+                        char& st = stopped[static_cast<std::size_t>(lp.local[static_cast<std::size_t>(q)])];
+                        if (!st) st = 1, changed = true;
+                    }
+                }
+            }
+        }
+    };
+
     // The shrinking, layer insertion and check, until no layer cell fails.
     const FacesInError initial = faces_in_error(mesh, s.quality);
     std::vector<Vec3> disp(np);
@@ -406,6 +463,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         // (nSmoothThickness sweeps, never growing); too thin to extrude is stopped too.
         std::vector<scalar> t(nl);
         for (int pass = 0; pass < 2; ++pass) {
+            settle();
             for (std::size_t i = 0; i < nl; ++i) t[i] = stopped[i] ? 0 : total[i];
             for (int it = 0; it < c.n_smooth_thickness; ++it) {
                 std::vector<scalar> next(t);
@@ -421,6 +479,10 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             for (std::size_t i = 0; i < nl; ++i) {
                 if (!stopped[i] && t[i] < min_thick[i]) stopped[i] = 1;
             }
+        }
+        settle();
+        for (std::size_t i = 0; i < nl; ++i) {
+            if (stopped[i]) t[i] = 0;
         }
 
         // Displacement: the nearest layer point's, weighted towards zero at the medial axis.
@@ -451,32 +513,45 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         }
         move_with_quality(mesh, P0, disp, nbrs, limits, c.n_relax_iter, initial.faces, log);
         // Layers where the points moved far enough.
+        const std::vector<Vec3> P(mesh.points().begin(), mesh.points().end());
+        label thin = 0;
+        for (std::size_t i = 0; i < nl; ++i) {
+            const std::size_t q = static_cast<std::size_t>(lp.points[i]);
+            if (!stopped[i] && dot(P[q] - P0[q], dir[i]) < min_thick[i]) {
+                ++thin;  // the quality checks held it back: no layers there next time
+                stopped[i] = 1;
+            }
+        }
+        log << "Points the mesh could not move by minThickness: " << thin << "\n";
+        settle();
         LayerExtrusion x;
-        x.faces = lp.faces;
         x.point_layers.assign(np, 0);
         x.wall = P0;
         x.expansion.assign(np, 1);
-        std::vector<Vec3> P(mesh.points().begin(), mesh.points().end());
-        label thin = 0;
+        x.wrap_patches = layer_patch;
+        for (std::size_t i = 0; i < lp.faces.size(); ++i) {
+            if (extrudes[i]) x.faces.push_back(lp.faces[i]);
+        }
         for (std::size_t i = 0; i < nl; ++i) {
             if (stopped[i]) continue;
             const std::size_t q = static_cast<std::size_t>(lp.points[i]);
-            if (dot(P[q] - P0[q], dir[i]) < min_thick[i]) {
-                ++thin;  // the quality checks held it back: no layers there next time
-                stopped[i] = 1;
-                continue;
-            }
             x.point_layers[q] = n_req[i];
             x.expansion[q] = ratio[i];
         }
-        log << "Points the mesh could not move by minThickness: " << thin << "\n";
         result = froude::add_layers(mesh, x);
         // Check the new cells' faces.
         std::vector<char> check(static_cast<std::size_t>(result.mesh.n_faces()), 0);
         const auto co = result.mesh.cell_face_offsets();
         const auto cl = result.mesh.cell_face_labels();
-        for (std::size_t cell = static_cast<std::size_t>(mesh.n_cells()); cell < static_cast<std::size_t>(result.mesh.n_cells()); ++cell) {
+        auto check_cell = [&](std::size_t cell) {
             for (label k = co[cell]; k < co[cell + 1]; ++k) check[static_cast<std::size_t>(cl[static_cast<std::size_t>(k)])] = 1;
+        };
+        for (std::size_t cell = static_cast<std::size_t>(mesh.n_cells()); cell < static_cast<std::size_t>(result.mesh.n_cells()); ++cell) check_cell(cell);
+        std::vector<label> wrapped_face_of(static_cast<std::size_t>(mesh.n_cells()), -1);  // a wrapping cell's wrapping face
+        for (const label f : result.wrapped) {
+            const label cell = mesh.owner()[static_cast<std::size_t>(f)];
+            wrapped_face_of[static_cast<std::size_t>(cell)] = f;
+            check_cell(static_cast<std::size_t>(cell));
         }
         const FacesInError errors = faces_in_error(result.mesh, limits, &check);
         log << "Checking mesh with layer ...\nChecking faces in error :\n" << format_faces_in_error(errors, limits);
@@ -486,30 +561,20 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         for (std::size_t i = 0; i < lp.faces.size(); ++i) layer_index.emplace(lp.faces[i], i);
         label removed = 0;
         auto stop_under = [&](label cell) {
-            const label f = result.layer_face[static_cast<std::size_t>(cell)];
+            label f = result.layer_face[static_cast<std::size_t>(cell)];
+            if (f < 0 && cell < mesh.n_cells()) f = wrapped_face_of[static_cast<std::size_t>(cell)];
             if (f < 0) return;
             const std::size_t i = layer_index.at(f);
             if (remove[i]) return;
             remove[i] = 1;
             ++removed;
-            if (std::getenv("FROUDE_LAYER_DEBUG")) {
-                const auto pts = mesh.face(f);
-                int full = 0;
-                for (const label q : pts) full += x.point_layers[static_cast<std::size_t>(q)] > 0 ? 1 : 0;
-                const Vec3 xc = mesh.face_centres()[static_cast<std::size_t>(f)];
-                log << "DEBUG removed face at " << xc[0] << " " << xc[1] << " " << xc[2] << " extruded points " << full << "/" << pts.size() << " layer " << result.layer[static_cast<std::size_t>(cell)] << "\n";
-            }
             for (const label q : mesh.face(f)) stopped[static_cast<std::size_t>(lp.local[static_cast<std::size_t>(q)])] = 1;
         };
         for (const label f : errors.faces) {
             stop_under(result.mesh.owner()[static_cast<std::size_t>(f)]);
             if (f < result.mesh.n_internal_faces()) stop_under(result.mesh.neighbour()[static_cast<std::size_t>(f)]);
         }
-        label extruded = 0;
-        for (const label f : lp.faces) {
-            const auto pts = mesh.face(f);
-            extruded += std::any_of(pts.begin(), pts.end(), [&](label q) { return x.point_layers[static_cast<std::size_t>(q)] > 0; }) ? 1 : 0;
-        }
+        const label extruded = static_cast<label>(x.faces.size());
         log << "Extruding " << extruded << " out of " << lp.faces.size() << " faces (" << 100.0 * static_cast<double>(extruded) / static_cast<double>(lp.faces.size())
             << "%). Removed extrusion at " << removed << " faces.\n\n";
         report.iterations = iter + 1;

@@ -64,10 +64,26 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
         const int n = x.point_layers[static_cast<std::size_t>(p)];
         return k >= n ? p : first_copy[static_cast<std::size_t>(p)] + k;
     };
-    // The boundary faces on each edge of the extruded faces.
+    // Faces that wrap: not extruded, on a wrapping patch, with a layered point.
+    std::vector<char> wraps(static_cast<std::size_t>(mesh.n_faces()), 0);
+    std::vector<label> wrapped;
+    auto layered = [&](label p) { return x.point_layers[static_cast<std::size_t>(p)] > 0; };
+    for (std::size_t p = 0; p < x.wrap_patches.size() && p < mesh.patches().size(); ++p) {
+        if (!x.wrap_patches[p]) continue;
+        const Patch& patch = mesh.patches()[p];
+        for (label f = patch.start; f < patch.start + patch.size; ++f) {
+            if (face_layers[static_cast<std::size_t>(f)] > 0) continue;
+            const auto pts = mesh.face(f);
+            if (std::any_of(pts.begin(), pts.end(), layered)) {
+                wraps[static_cast<std::size_t>(f)] = 1;
+                wrapped.push_back(f);
+            }
+        }
+    }
+    // The boundary faces on each edge of the extruded and wrapping faces.
     std::unordered_map<std::uint64_t, std::vector<label>> edge_faces;
-    for (const label f : x.faces) {
-        if (face_layers[static_cast<std::size_t>(f)] == 0) continue;
+    for (label f = mesh.n_internal_faces(); f < mesh.n_faces(); ++f) {
+        if (face_layers[static_cast<std::size_t>(f)] == 0 && !wraps[static_cast<std::size_t>(f)]) continue;
         const auto pts = mesh.face(f);
         for (std::size_t i = 0; i < pts.size(); ++i) edge_faces.try_emplace(edge_key(pts[i], pts[(i + 1) % pts.size()]));
     }
@@ -79,14 +95,53 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
         }
     }
 
+    auto other_face = [&](label f, label a, label b) {
+        const auto& across = edge_faces.at(edge_key(a, b));
+        FROUDE_REQUIRE(across.size() == 2, "an edge of an extruded or wrapping face is shared by two boundary faces");
+        return across[0] == f ? across[1] : across[0];
+    };
+    // Edges between two wrapping faces with a layered end: the mesh faces along them take the
+    // layered points' columns.
+    std::unordered_map<std::uint64_t, char> column_edges;
+    for (const label f : wrapped) {
+        const auto pts = mesh.face(f);
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const label a = pts[i], b = pts[(i + 1) % pts.size()];
+            if (!layered(a) && !layered(b)) continue;
+            const label g = other_face(f, a, b);
+            if (face_layers[static_cast<std::size_t>(g)] > 0) continue;  // the stack's side faces close the cell
+            FROUDE_REQUIRE(wraps[static_cast<std::size_t>(g)], "a wrapping face meets only extruded or wrapping faces at a layered point");
+            column_edges.emplace(edge_key(a, b), 1);
+        }
+    }
     MeshAssembly out;
     std::vector<label> pts;
     for (label f = 0; f < mesh.n_faces(); ++f) {
         const label own = mesh.owner()[static_cast<std::size_t>(f)];
-        if (face_layers[static_cast<std::size_t>(f)] == 0) {
-            const bool internal = f < mesh.n_internal_faces();
-            out.add_face(mesh.face(f), own, internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : patch_of(mesh, f), f);
+        if (face_layers[static_cast<std::size_t>(f)] > 0) continue;
+        const bool internal = f < mesh.n_internal_faces();
+        const auto face = mesh.face(f);
+        if (wraps[static_cast<std::size_t>(f)]) {
+            pts.clear();
+            for (const label p : face) pts.push_back(level(p, 0));
+            out.add_face(pts, own, -1, patch_of(mesh, f), f);
+            continue;
         }
+        const bool touches = !column_edges.empty() && std::any_of(face.begin(), face.end(), layered);
+        if (!touches) {
+            out.add_face(face, own, internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : patch_of(mesh, f), f);
+            continue;
+        }
+        // Down the column of a, along the wall, up the column of b, for each column edge (a, b).
+        pts.clear();
+        for (std::size_t i = 0; i < face.size(); ++i) {
+            const label a = face[i], b = face[(i + 1) % face.size()];
+            pts.push_back(a);
+            if (!column_edges.count(edge_key(a, b))) continue;
+            for (int k = x.point_layers[static_cast<std::size_t>(a)] - 1; k >= 0; --k) pts.push_back(level(a, k));
+            for (int k = 0; k < x.point_layers[static_cast<std::size_t>(b)]; ++k) pts.push_back(level(b, k));
+        }
+        out.add_face(pts, own, internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : patch_of(mesh, f), f);
     }
     LayeredMesh r;
     std::vector<label> cell_map(static_cast<std::size_t>(n_cells));
@@ -121,9 +176,7 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
         for (std::size_t i = 0; i < face.size(); ++i) {
             const label a = face[i], b = face[(i + 1) % face.size()];
             if (x.point_layers[static_cast<std::size_t>(a)] == 0 && x.point_layers[static_cast<std::size_t>(b)] == 0) continue;  // no side faces
-            const auto& across = edge_faces.at(edge_key(a, b));
-            FROUDE_REQUIRE(across.size() == 2, "an edge of an extruded face is shared by two boundary faces");
-            const label g = across[0] == f ? across[1] : across[0];
+            const label g = other_face(f, a, b);
             const bool joins = face_layers[static_cast<std::size_t>(g)] > 0;
             if (joins && g < f) continue;  // added from g's side
             for (int k = 1; k <= n; ++k) {
@@ -136,6 +189,8 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
                 if (joins) {
                     FROUDE_REQUIRE(face_layers[static_cast<std::size_t>(g)] >= k, "the neighbouring stack reaches this layer");
                     out.add_face(pts, c1 + k - 1, first_cell[static_cast<std::size_t>(g)] + k - 1, -1, -1);
+                } else if (wraps[static_cast<std::size_t>(g)]) {
+                    out.add_face(pts, c1 + k - 1, mesh.owner()[static_cast<std::size_t>(g)], -1, -1);  // the wrapping cell
                 } else {
                     out.add_face(pts, c1 + k - 1, -1, patch_of(mesh, g), -1);
                 }
@@ -146,6 +201,7 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
     r.mesh = std::move(m.mesh);
     r.face_map = std::move(m.face_map);
     r.cell_map = std::move(cell_map);
+    r.wrapped = std::move(wrapped);
     return r;
 }
 

@@ -105,3 +105,30 @@ TEST(LayerExtrusion, FacesWithoutLayeredPointsStayAsTheyAre) {
     EXPECT_EQ(r.mesh.n_faces(), m.n_faces());
     expect_valid(r.mesh);
 }
+
+TEST(LayerExtrusion, CellsBesideTheLayersWrapRoundTheirEnd) {
+    // Layers under the right half only (x > 1), with a point at their end (x = 1, y = 0.5) lifted
+    // too: the two faces beside it are not extruded, keep to the wall and their cells wrap round.
+    auto [m, x] = lifted([](const Vec3& p) { return p[0] > 1 - 1e-12 && std::abs(p[1] - 0.5) < 1e-12 ? 2 : 0; }, 0.2, 1.0);
+    std::vector<label> right;
+    for (const label f : x.faces) {
+        if (m.face_centres()[static_cast<std::size_t>(f)][0] > 1) right.push_back(f);
+    }
+    x.faces = right;
+    x.wrap_patches.assign(m.patches().size(), 0);
+    x.wrap_patches[static_cast<std::size_t>(m.find_patch("bottom"))] = 1;
+    const LayeredMesh r = add_layers(m, x);
+    EXPECT_EQ(r.mesh.n_cells(), 16 + 4 * 2);
+    EXPECT_EQ(r.wrapped.size(), 2U);
+    expect_closed_cells(r.mesh);
+    EXPECT_NEAR(total_volume(r.mesh), 2.0, 1e-12);
+    for (const scalar v : r.mesh.cell_volumes()) EXPECT_GT(v, 0);
+    // The wall is still the plane z = 0, all of it in the bottom patch.
+    const Patch& bottom = r.mesh.patches()[static_cast<std::size_t>(r.mesh.find_patch("bottom"))];
+    scalar area = 0;
+    for (label f = bottom.start; f < bottom.start + bottom.size; ++f) {
+        area += r.mesh.face_mag_areas()[static_cast<std::size_t>(f)];
+        for (const label p : r.mesh.face(f)) EXPECT_NEAR(r.mesh.points()[static_cast<std::size_t>(p)][2], 0.0, 1e-15);
+    }
+    EXPECT_NEAR(area, 2.0, 1e-12);
+}
