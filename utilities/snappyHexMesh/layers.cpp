@@ -17,6 +17,8 @@ namespace froude::snappy {
 namespace {
 
 constexpr scalar kHuge = std::numeric_limits<scalar>::max();
+/// How far from the wall the shrinking moves the mesh, in layer thicknesses.
+constexpr scalar kShrinkReach = 10;
 
 scalar cos_deg(scalar deg) { return std::cos(deg * std::numbers::pi / 180); }
 
@@ -174,8 +176,9 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
     }
     const std::vector<scalar> requested(total);
 
-    // Where layers cannot grow.
-    std::vector<char> stopped(nl, 0);
+    // Where layers cannot grow (stopped), and where they start from zero thickness (pinned: sharp
+    // patch edges, warped faces), to get what the thickness smoothing gives them from round about.
+    std::vector<char> stopped(nl, 0), pinned(nl, 0);
     const std::vector<char> layer_patch = layer_flags(mesh, spec);
     {
         // Patch edges by the layer faces using them: more than two, or a point whose rim edges
@@ -197,7 +200,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
                 stopped[a] = stopped[b] = 1;
                 ++non_manifold;
             } else if (dot(lp.face_normal[static_cast<std::size_t>(faces[0])], lp.face_normal[static_cast<std::size_t>(faces[1])]) < feature_cos) {
-                stopped[a] = stopped[b] = 1;
+                pinned[a] = pinned[b] = 1;
                 ++feature_edges;
             }
         }
@@ -206,7 +209,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         }
         log << "Set displacement to zero on " << non_manifold << " edges of more than two patch faces and at " << pinched
             << " points where the patch's rim meets itself\n";
-        log << "Handling feature edges (angle < " << c.feature_angle << ") ...\nSet displacement to zero for points on " << feature_edges << " feature edges\n";
+        log << "Handling feature edges (angle < " << c.feature_angle << ") ...\nSet displacement to zero for points on " << feature_edges << " feature edges (before thickness smoothing)\n";
     }
     // Warped faces: their points' spread along the face normal above maxFaceThicknessRatio times
     // the face's size.
@@ -223,7 +226,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             }
             if (hi - lo > c.max_face_thickness_ratio * std::sqrt(mesh.face_mag_areas()[static_cast<std::size_t>(f)])) {
                 ++warped;
-                for (const label q : mesh.face(f)) stopped[static_cast<std::size_t>(lp.local[static_cast<std::size_t>(q)])] = 1;
+                for (const label q : mesh.face(f)) pinned[static_cast<std::size_t>(lp.local[static_cast<std::size_t>(q)])] = 1;
             }
         }
         log << "Set displacement to zero on " << warped << " warped faces\n";
@@ -464,7 +467,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         std::vector<scalar> t(nl);
         for (int pass = 0; pass < 2; ++pass) {
             settle();
-            for (std::size_t i = 0; i < nl; ++i) t[i] = stopped[i] ? 0 : total[i];
+            for (std::size_t i = 0; i < nl; ++i) t[i] = stopped[i] || pinned[i] ? 0 : total[i];
             for (int it = 0; it < c.n_smooth_thickness; ++it) {
                 std::vector<scalar> next(t);
                 for (std::size_t i = 0; i < nl; ++i) {
@@ -472,7 +475,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
                     if (n == 0 || stopped[i]) continue;
                     scalar sum = 0;
                     for (label k = lp.pe_offsets[i]; k < lp.pe_offsets[i + 1]; ++k) sum += t[static_cast<std::size_t>(lp.pe[static_cast<std::size_t>(k)])];
-                    next[i] = std::min(t[i], 0.5 * (t[i] + sum / static_cast<scalar>(n)));
+                    next[i] = std::min(total[i], 0.5 * (t[i] + sum / static_cast<scalar>(n)));
                 }
                 t = std::move(next);
             }
@@ -496,8 +499,12 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             }
             disp[q] = Vec3{};
             if (nearest[q] < 0 || fixed[q] || d_medial[q] == kHuge) continue;
-            const scalar w = d_medial[q] / (d_wall[q] + d_medial[q]);
-            const Vec3 d = w * wall_disp[static_cast<std::size_t>(lp.local[static_cast<std::size_t>(nearest[q])])];
+            // Towards zero at the medial axis, and within kShrinkReach thicknesses of the wall:
+            // the mesh further out (where refinement leaves faces near the limits) stays.
+            const std::size_t src = static_cast<std::size_t>(lp.local[static_cast<std::size_t>(nearest[q])]);
+            const scalar reach = kShrinkReach * t[src];
+            const scalar w = std::min(d_medial[q] / (d_wall[q] + d_medial[q]), reach > 0 ? std::max(0.0, 1 - d_wall[q] / reach) : 0.0);
+            const Vec3 d = w * wall_disp[src];
             disp[q] = constraint[q].apply(d);
         }
         for (int it = 0; it < c.n_smooth_normals; ++it) {
@@ -554,7 +561,6 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             check_cell(static_cast<std::size_t>(cell));
         }
         const FacesInError errors = faces_in_error(result.mesh, limits, &check);
-        log << "Checking mesh with layer ...\nChecking faces in error :\n" << format_faces_in_error(errors, limits);
         // The layer faces under failing cells stop extruding.
         std::vector<char> remove(lp.faces.size(), 0);
         std::unordered_map<label, std::size_t> layer_index;
