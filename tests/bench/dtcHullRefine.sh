@@ -3,8 +3,8 @@
 # (tests/validation/dtcHullMesh/case: blockMesh, then six topoSet + refineMesh -overwrite passes;
 # 134,064 -> 968,112 cells), one core each, both in their own copy of the case. Prints wall time
 # and the peak RSS of the largest step for each, and the ratio. Then surfaceFeatureExtract and
-# snappyHexMesh -overwrite with the tutorial's dictionary but addLayers off (castellation and
-# snapping: what Froude has so far), timed the same way. Needs OpenFOAM and its examples
+# snappyHexMesh -overwrite with the tutorial's dictionary unmodified (castellation, snapping and
+# layers), timed the same way. Needs OpenFOAM and its examples
 # (scripts/install-deps --openfoam).
 #   tests/bench/dtcHullRefine.sh [work dir]
 set -euo pipefail
@@ -30,7 +30,7 @@ pipeline() {
         cat t.* | awk '{w += $1; if ($2 > m) m = $2} END {printf "%.1f %.0f\n", w, m / 1024}'
     )
 }
-# snappy <dir> <prefix...>: surfaceFeatureExtract and snappyHexMesh (no layers) in a refined case.
+# snappy <dir> <prefix...>: surfaceFeatureExtract and snappyHexMesh in a refined case.
 snappy() {
     local dir=$1
     shift
@@ -38,7 +38,7 @@ snappy() {
         cd "$dir"
         mkdir -p constant/triSurface
         cp /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scaled.stl.gz constant/triSurface/
-        zcat system/snappyHexMeshDict.gz | sed 's/^addLayers  *true;/addLayers false;/' > system/snappyHexMeshDict
+        zcat system/snappyHexMeshDict.gz > system/snappyHexMeshDict
         rm system/snappyHexMeshDict.gz
         /usr/bin/time -f "%e %M" -o s.1 "$@" surfaceFeatureExtract > log.surfaceFeatureExtract 2>&1
         /usr/bin/time -f "%e %M" -o s.2 "$@" snappyHexMesh -overwrite > log.snappyHexMesh 2>&1
@@ -53,6 +53,6 @@ echo "Froude         blockMesh + 6 x (topoSet, refineMesh): ${fr_wall} s, peak $
 awk -v f="$fr_wall" -v o="$of_wall" -v fm="$fr_rss" -v om="$of_rss" 'BEGIN {printf "ratio Froude/OpenFOAM: time %.2f, peak memory %.2f\n", f / o, fm / om}'
 read -r of_swall of_srss < <(snappy "$work/openfoam" bash -c 'set +u; source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1; exec "$@"' openfoam)
 read -r fr_swall fr_srss < <(snappy "$work/froude" "$froude")
-echo "OpenFOAM v1912 surfaceFeatureExtract + snappyHexMesh (castellate, snap): ${of_swall} s, peak ${of_srss} MB"
-echo "Froude         surfaceFeatureExtract + snappyHexMesh (castellate, snap): ${fr_swall} s, peak ${fr_srss} MB"
+echo "OpenFOAM v1912 surfaceFeatureExtract + snappyHexMesh (castellate, snap, layers): ${of_swall} s, peak ${of_srss} MB"
+echo "Froude         surfaceFeatureExtract + snappyHexMesh (castellate, snap, layers): ${fr_swall} s, peak ${fr_srss} MB"
 awk -v f="$fr_swall" -v o="$of_swall" -v fm="$fr_srss" -v om="$of_srss" 'BEGIN {printf "ratio Froude/OpenFOAM (snappyHexMesh stage): time %.2f, peak memory %.2f\n", f / o, fm / om}'

@@ -306,4 +306,8 @@ if(EXISTS /usr/share/doc/openfoam-examples/examples/resources/geometry/DTC-scale
     add_test(NAME validation_dtcHull_snap
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dtcHullMesh/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/dtcHull-snap snap)
     set_tests_properties(validation_dtcHull_snap PROPERTIES LABELS "validation-full" TIMEOUT 1800)
+    # ... and the tutorial's meshing unmodified, layers included: cells, layer coverage and quality (coverage not met yet).
+    add_test(NAME validation_dtcHull_layers
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dtcHullMesh/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/dtcHull-layers layers)
+    set_tests_properties(validation_dtcHull_layers PROPERTIES LABELS "validation-full" TIMEOUT 2400)
 endif()

@@ -5,8 +5,9 @@
 // smoothing (nSolveIter sweeps over the edges); the mesh moves with the meshQualityControls
 // checked, the displacement scaled by errorReduction where faces fail (nRelaxIter times, then to
 // zero there), as OpenFOAM's motion smoother does. Repeated nFeatureSnapIter times when features
-// are given (once otherwise). Not yet: the patch pre-smoothing (nSmoothPatch), attraction to
-// feature edges and points, merging of the patch faces snapping makes coplanar.
+// are given (once otherwise), after nSmoothPatch patch smoothing sweeps and with explicit
+// attraction to feature edges and points; at the end a cell's faces on a surface patch within
+// planarAngle are merged and points left on straight edges removed (mesh_motion.hpp).
 #include <ostream>
 
 #include "froude/core/mesh/motion_quality.hpp"

@@ -10,7 +10,12 @@
 # castellated cell count, the wetted area below z = 0.244 m within 0.5 % of the surface's, max
 # non-orthogonality not above 69.96 and no face skewness above 4 (validation-full: the skewness
 # target is not met yet, see docs/VALIDATION.md).
-#   run.sh <froude command> <scratch dir> [castellate|snap]
+# With `layers`, the tutorial's snappyHexMeshDict unmodified (layers on the hull) against the
+# issue's targets: cells within 10 % of OpenFOAM's 845,539, hull layer coverage not below
+# OpenFOAM's (2.87 of 3 layers, 95.6 % of the thickness), checkMesh passing with max
+# non-orthogonality <= 69.96 and skewness <= 4, the wetted area within 0.5 % (validation-full:
+# the coverage and skewness targets are not met yet, see docs/VALIDATION.md).
+#   run.sh <froude command> <scratch dir> [castellate|snap|layers]
 set -euo pipefail
 froude=$1 work=$2 stage=${3:-refine}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -37,6 +42,30 @@ if [ "$stage" = castellate ]; then
     "$froude" checkMesh > log.checkMesh.castellated
     "$py" "$here/compare_castellated.py" compare log.checkMesh.castellated constant/polyMesh/points "$here/reference/openfoam-v1912-castellated.csv"
     exit 0
+fi
+if [ "$stage" = layers ]; then
+    zcat system/snappyHexMeshDict.gz > system/snappyHexMeshDict
+    "$froude" snappyHexMesh -overwrite > log.snappyHexMesh
+    "$froude" checkMesh > log.checkMesh.layers || true   # its verdict is one of the checks below
+    status=0
+    "$py" "$here/wetted_area.py" constant/polyMesh hull constant/triSurface/DTC-scaled.stl.gz 0.244 0 --max-percent 0.5 || status=1
+    "$py" - log.checkMesh.layers log.snappyHexMesh <<'PY' || status=1
+import re, sys
+log, snappy = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+cells = int(re.search(r"^\s+cells:\s+(\d+)", log, re.M).group(1))
+ortho = float(re.search(r"non-orthogonality Max:\s+([-0-9.e+]+)", log).group(1))
+skew = float(re.search(r"Max skewness = ([-0-9.e+]+)", log).group(1))
+layers, metres, percent = (float(x) for x in re.findall(r"^hull\s+\d+\s+([0-9.]+)\s+([0-9.e+-]+)\s+([0-9.]+)\s*$", snappy, re.M)[-1])
+checks = [("cells within 10 % of 845,539", abs(cells / 845539 - 1) <= 0.10, cells), ("hull layers >= 2.87 of 3", layers >= 2.87, layers),
+          ("hull layer thickness >= 95.6 %", percent >= 95.6, percent), ("max non-orthogonality <= 69.96", ortho <= 69.96, ortho),
+          ("max skewness <= 4", skew <= 4, skew)]
+for what, ok, value in checks:
+    print(f"layered {what:34s} {value:>10}  {'ok' if ok else 'NOT MET'}")
+if not all(ok for _, ok, _ in checks):
+    sys.exit("FAIL: the layered DTCHull mesh misses a target")
+print("PASS: the layered DTCHull mesh meets the targets")
+PY
+    exit $status
 fi
 zcat system/snappyHexMeshDict.gz | sed 's/^addLayers  *true;/addLayers false;/' > system/snappyHexMeshDict.snapped
 "$froude" snappyHexMesh -dict system/snappyHexMeshDict.snapped -overwrite > log.snappyHexMesh
