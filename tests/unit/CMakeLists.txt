@@ -58,6 +58,8 @@ add_executable(test_snappy ${FROUDE_SNAPPY_TESTS}
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/snapping.cpp
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/mesh_motion.cpp
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/layers.cpp
+    ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/layer_patch.cpp
+    ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/layer_shrink.cpp
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/level0_edge.cpp
     ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh/snappy_settings.cpp)
 target_include_directories(test_snappy PRIVATE ${PROJECT_SOURCE_DIR}/utilities/snappyHexMesh core)
