@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <iomanip>
-#include <unordered_map>
 
 #include "froude/core/mesh/layer_extrusion.hpp"
 #include "froude/core/mesh/motion_quality.hpp"
@@ -126,14 +125,12 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         log << "Checking mesh with layer ...\nChecking faces in error :\n" << format_faces_in_error(errors, limits);
         // The layer faces under failing cells stop extruding.
         std::vector<char> remove(lp.faces.size(), 0);
-        std::unordered_map<label, std::size_t> layer_index;
-        for (std::size_t i = 0; i < lp.faces.size(); ++i) layer_index.emplace(lp.faces[i], i);
         label removed = 0;
         auto stop_under = [&](label cell) {
             label f = result.layer_face[static_cast<std::size_t>(cell)];
             if (f < 0 && cell < mesh.n_cells()) f = wrapped_face_of[static_cast<std::size_t>(cell)];
             if (f < 0) return;
-            const std::size_t i = layer_index.at(f);
+            const std::size_t i = static_cast<std::size_t>(lp.face_index[static_cast<std::size_t>(f)]);
             if (remove[i]) return;
             remove[i] = 1;
             ++removed;
