@@ -294,33 +294,50 @@ void settle_extrusion(const PolyMesh& mesh, const LayerPatch& lp, std::vector<ch
 
 std::vector<scalar> taper_thickness(const PolyMesh& mesh, const LayerPatch& lp, PointExtrusion& x, int n_smooth, std::vector<char>& extrudes) {
     const std::size_t nl = lp.points.size();
-    // Thickness: none where layers stop, tapering towards there over the patch
-    // (nSmoothThickness sweeps, never growing); too thin to extrude is stopped too.
-    std::vector<scalar> t(nl);
-    for (int pass = 0; pass < 2; ++pass) {
-        settle_extrusion(mesh, lp, x.stopped, extrudes);
-        for (std::size_t i = 0; i < nl; ++i) t[i] = x.stopped[i] || x.pinned[i] ? 0 : x.total[i];
-        for (int it = 0; it < n_smooth; ++it) {
-            std::vector<scalar> next(t);
-            for (std::size_t i = 0; i < nl; ++i) {
-                const label n = lp.pe_offsets[i + 1] - lp.pe_offsets[i];
-                if (n == 0 || x.stopped[i]) continue;
-                scalar sum = 0;
-                for (label k = lp.pe_offsets[i]; k < lp.pe_offsets[i + 1]; ++k) sum += t[static_cast<std::size_t>(lp.pe[static_cast<std::size_t>(k)])];
-                next[i] = std::min(x.total[i], 0.5 * (t[i] + sum / static_cast<scalar>(n)));
-            }
-            t = std::move(next);
-        }
-        for (std::size_t i = 0; i < nl; ++i) {
-            if (!x.stopped[i] && t[i] < x.min_thick[i]) x.stopped[i] = 1;
-        }
-    }
     settle_extrusion(mesh, lp, x.stopped, extrudes);
-    for (std::size_t i = 0; i < nl; ++i) {
-        if (x.stopped[i]) t[i] = 0;
+    // Zero where layers stop, tapering towards there over the patch; an extruding point keeps at
+    // least minThickness (so the taper itself stops nothing: layers end in a step that high).
+    std::vector<scalar> t(nl);
+    for (std::size_t i = 0; i < nl; ++i) t[i] = x.stopped[i] || x.pinned[i] ? 0 : x.total[i];
+    for (int it = 0; it < n_smooth; ++it) {
+        std::vector<scalar> next(t);
+        for (std::size_t i = 0; i < nl; ++i) {
+            const label n = lp.pe_offsets[i + 1] - lp.pe_offsets[i];
+            if (n == 0 || x.stopped[i]) continue;
+            scalar sum = 0;
+            for (label k = lp.pe_offsets[i]; k < lp.pe_offsets[i + 1]; ++k) sum += t[static_cast<std::size_t>(lp.pe[static_cast<std::size_t>(k)])];
+            next[i] = std::min(x.total[i], 0.5 * (t[i] + sum / static_cast<scalar>(n)));
+        }
+        t = std::move(next);
     }
-
+    for (std::size_t i = 0; i < nl; ++i) t[i] = x.stopped[i] ? 0 : std::min(x.total[i], std::max(t[i], x.min_thick[i]));
     return t;
+}
+
+std::vector<Vec3> end_directions(const PolyMesh& mesh, const LayerPatch& lp, const PointNeighbours& nbrs, std::span<const Vec3> P0,
+                                 const std::vector<Vec3>& dir, const std::vector<char>& stopped, const std::vector<char>& extrudes) {
+    std::vector<Vec3> out(dir);
+    std::vector<char> end(lp.points.size(), 0);
+    for (std::size_t f = 0; f < lp.faces.size(); ++f) {
+        if (extrudes[f]) continue;
+        for (const label q : mesh.face(lp.faces[f])) {
+            const std::size_t i = static_cast<std::size_t>(lp.local[static_cast<std::size_t>(q)]);
+            if (!stopped[i]) end[i] = 1;
+        }
+    }
+    const scalar min_cos = cos_deg(60);
+    for (std::size_t i = 0; i < end.size(); ++i) {
+        if (!end[i]) continue;
+        const std::size_t p = static_cast<std::size_t>(lp.points[i]);
+        scalar best = min_cos;
+        for (const label r : nbrs.of(p)) {
+            if (lp.local[static_cast<std::size_t>(r)] >= 0) continue;  // along the wall
+            const Vec3 e = P0[static_cast<std::size_t>(r)] - P0[p];
+            const scalar c = dot(e, dir[i]) / mag(e);
+            if (c > best) best = c, out[i] = e / mag(e);
+        }
+    }
+    return out;
 }
 
 }  // namespace froude::snappy

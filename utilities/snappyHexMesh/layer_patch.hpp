@@ -5,9 +5,11 @@
 // extrudes: the layers and thickness its patch asks for, its direction, whether it may extrude
 // at all (stopped: it may not) and whether it starts from zero thickness (pinned).
 #include <ostream>
+#include <span>
 #include <vector>
 
 #include "froude/core/mesh/poly_mesh.hpp"
+#include "mesh_motion.hpp"
 #include "snappy_settings.hpp"
 
 namespace froude::snappy {
@@ -53,9 +55,15 @@ PointExtrusion plan_extrusion(const PolyMesh& mesh, const LayerPatch& lp, const 
 /// rim, where layers slide) stops too; until nothing changes. `extrudes`: one flag per layer face.
 void settle_extrusion(const PolyMesh& mesh, const LayerPatch& lp, std::vector<char>& stopped, std::vector<char>& extrudes);
 
-/// Each point's thickness this iteration: zero where stopped, the plan's elsewhere, smoothed over
-/// the patch n_smooth times (pinned points start at zero, nothing above the plan); points left
-/// thinner than minThickness stop (the extrusion settled again).
+/// Each point's thickness this iteration (the extrusion settled first): zero where stopped, the
+/// plan's elsewhere, smoothed over the patch n_smooth times (pinned points start at zero, nothing
+/// above the plan), and for an extruding point not below minThickness.
 std::vector<scalar> taper_thickness(const PolyMesh& mesh, const LayerPatch& lp, PointExtrusion& x, int n_smooth, std::vector<char>& extrudes);
+
+/// The extrusion directions with, where layers end (points of both an extruded and a wrapping
+/// face), the direction of the mesh edge leaving the wall there if it is within 60 degrees of
+/// the normal: the columns then follow the edge, and the wrapping cells' faces stay flat.
+std::vector<Vec3> end_directions(const PolyMesh& mesh, const LayerPatch& lp, const PointNeighbours& nbrs, std::span<const Vec3> P0,
+                                 const std::vector<Vec3>& dir, const std::vector<char>& stopped, const std::vector<char>& extrudes);
 
 }  // namespace froude::snappy

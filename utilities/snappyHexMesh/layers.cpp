@@ -76,8 +76,9 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         log << "Layer addition iteration " << iter << "\n--------------------------\n";
         const std::vector<scalar> t = taper_thickness(mesh, lp, plan, c.n_smooth_thickness, extrudes);
         // The wall moves by the thickness along the direction, the mesh round it with it.
+        const std::vector<Vec3> dir_now = end_directions(mesh, lp, fronts.nbrs, P0, dir, stopped, extrudes);
         std::vector<Vec3> wall_disp(nl);
-        for (std::size_t i = 0; i < nl; ++i) wall_disp[i] = stopped[i] ? Vec3{} : t[i] * dir[i];
+        for (std::size_t i = 0; i < nl; ++i) wall_disp[i] = stopped[i] ? Vec3{} : t[i] * dir_now[i];
         const std::vector<Vec3> disp = shrink_displacement(lp, fronts, wall_disp, t, c.n_smooth_normals);
         move_with_quality(mesh, P0, disp, fronts.nbrs, limits, c.n_relax_iter, initial.faces, log);
         // Layers where the points moved far enough.
@@ -85,7 +86,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         label thin = 0;
         for (std::size_t i = 0; i < nl; ++i) {
             const std::size_t q = static_cast<std::size_t>(lp.points[i]);
-            if (!stopped[i] && dot(P[q] - P0[q], dir[i]) < plan.min_thick[i]) {
+            if (!stopped[i] && dot(P[q] - P0[q], dir_now[i]) < plan.min_thick[i]) {
                 ++thin;  // the quality checks held it back: no layers there next time
                 stopped[i] = 1;
             }
