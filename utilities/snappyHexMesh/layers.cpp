@@ -107,6 +107,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
             x.point_layers[q] = plan.n_req[i];
             x.expansion[q] = plan.ratio[i];
         }
+        result = LayeredMesh{};  // the last try's mesh goes before the next is built (peak memory)
         result = froude::add_layers(mesh, x);
         // Check the new cells' faces.
         std::vector<char> check(static_cast<std::size_t>(result.mesh.n_faces()), 0);

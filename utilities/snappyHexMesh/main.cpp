@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
             std::cout << "\nCastellated mesh\n----------------\n\n";
             froude::snappy::CastellationReport report;
             result = froude::snappy::castellate(mesh, settings, std::cout, report);
+            mesh = froude::PolyMesh{};  // the background mesh is not needed any more (peak memory)
             std::cout << "Castellated mesh in = " << seconds() << " s\n\n";
         } else {
             result = std::move(mesh);
