@@ -49,39 +49,11 @@ if [ "$stage" = layers ]; then
     "$froude" checkMesh > log.checkMesh.layers || true   # its verdict is one of the checks below
     status=0
     "$py" "$here/wetted_area.py" constant/polyMesh hull constant/triSurface/DTC-scaled.stl.gz 0.244 0 --max-percent 0.5 || status=1
-    "$py" - log.checkMesh.layers log.snappyHexMesh <<'PY' || status=1
-import re, sys
-log, snappy = open(sys.argv[1]).read(), open(sys.argv[2]).read()
-cells = int(re.search(r"^\s+cells:\s+(\d+)", log, re.M).group(1))
-ortho = float(re.search(r"non-orthogonality Max:\s+([-0-9.e+]+)", log).group(1))
-skew = float(re.search(r"Max skewness = ([-0-9.e+]+)", log).group(1))
-layers, metres, percent = (float(x) for x in re.findall(r"^hull\s+\d+\s+([0-9.]+)\s+([0-9.e+-]+)\s+([0-9.]+)\s*$", snappy, re.M)[-1])
-checks = [("cells within 10 % of 845,539", abs(cells / 845539 - 1) <= 0.10, cells), ("hull layers >= 2.87 of 3", layers >= 2.87, layers),
-          ("hull layer thickness >= 95.6 %", percent >= 95.6, percent), ("max non-orthogonality <= 69.96", ortho <= 69.96, ortho),
-          ("max skewness <= 4", skew <= 4, skew)]
-for what, ok, value in checks:
-    print(f"layered {what:34s} {value:>10}  {'ok' if ok else 'NOT MET'}")
-if not all(ok for _, ok, _ in checks):
-    sys.exit("FAIL: the layered DTCHull mesh misses a target")
-print("PASS: the layered DTCHull mesh meets the targets")
-PY
+    "$py" "$here/targets.py" layers log.checkMesh.layers log.snappyHexMesh || status=1
     exit $status
 fi
 zcat system/snappyHexMeshDict.gz | sed 's/^addLayers  *true;/addLayers false;/' > system/snappyHexMeshDict.snapped
 "$froude" snappyHexMesh -dict system/snappyHexMeshDict.snapped -overwrite > log.snappyHexMesh
 "$froude" checkMesh > log.checkMesh.snapped || true   # its verdict is one of the checks below
 "$py" "$here/wetted_area.py" constant/polyMesh hull constant/triSurface/DTC-scaled.stl.gz 0.244 0 --max-percent 0.5
-"$py" - log.checkMesh.snapped <<'PY'
-import re, sys
-log = open(sys.argv[1]).read()
-cells = int(re.search(r"^\s+cells:\s+(\d+)", log, re.M).group(1))
-ortho = float(re.search(r"non-orthogonality Max:\s+([-0-9.e+]+)", log).group(1))
-skew = float(re.search(r"Max skewness = ([-0-9.e+]+)", log).group(1))
-checks = [("cells (the castellated mesh's)", cells == 766876, cells), ("max non-orthogonality <= 69.96", ortho <= 69.96, ortho),
-          ("max skewness <= 4", skew <= 4, skew)]
-for what, ok, value in checks:
-    print(f"snapped {what:34s} {value:>10}  {'ok' if ok else 'NOT MET'}")
-if not all(ok for _, ok, _ in checks):
-    sys.exit("FAIL: the snapped DTCHull mesh misses a target")
-print("PASS: the snapped DTCHull mesh meets the targets")
-PY
+"$py" "$here/targets.py" snapped log.checkMesh.snapped
