@@ -6,6 +6,7 @@
 #include <numbers>
 #include <unordered_map>
 
+#include "froude/core/mesh/boundary_edge_faces.hpp"
 #include "mesh_motion.hpp"
 
 namespace froude::snappy {
@@ -88,18 +89,7 @@ LayerPatch make_layer_patch(const PolyMesh& mesh, const std::vector<char>& layer
     // The boundary face across each edge of each layer face.
     lp.across_offsets.assign(1, 0);
     {
-        std::unordered_map<std::uint64_t, std::vector<label>> edge_faces;
-        for (const label f : lp.faces) {
-            const auto pts = mesh.face(f);
-            for (std::size_t j = 0; j < pts.size(); ++j) edge_faces.try_emplace(edge_key(pts[j], pts[(j + 1) % pts.size()]));
-        }
-        for (label f = mesh.n_internal_faces(); f < mesh.n_faces(); ++f) {
-            const auto pts = mesh.face(f);
-            for (std::size_t j = 0; j < pts.size(); ++j) {
-                const auto it = edge_faces.find(edge_key(pts[j], pts[(j + 1) % pts.size()]));
-                if (it != edge_faces.end()) it->second.push_back(f);
-            }
-        }
+        const auto edge_faces = boundary_faces_on_edges(mesh, lp.faces);
         for (const label f : lp.faces) {
             const auto pts = mesh.face(f);
             for (std::size_t j = 0; j < pts.size(); ++j) {

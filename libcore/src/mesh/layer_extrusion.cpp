@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "froude/core/mesh/boundary_edge_faces.hpp"
 #include "froude/core/mesh/mesh_assembly.hpp"
 #include "froude/core/util/error.hpp"
 
@@ -81,20 +82,11 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
         }
     }
     // The boundary faces on each edge of the extruded and wrapping faces.
-    std::unordered_map<std::uint64_t, std::vector<label>> edge_faces;
+    std::vector<label> edged;
     for (label f = mesh.n_internal_faces(); f < mesh.n_faces(); ++f) {
-        if (face_layers[static_cast<std::size_t>(f)] == 0 && !wraps[static_cast<std::size_t>(f)]) continue;
-        const auto pts = mesh.face(f);
-        for (std::size_t i = 0; i < pts.size(); ++i) edge_faces.try_emplace(edge_key(pts[i], pts[(i + 1) % pts.size()]));
+        if (face_layers[static_cast<std::size_t>(f)] > 0 || wraps[static_cast<std::size_t>(f)]) edged.push_back(f);
     }
-    for (label f = mesh.n_internal_faces(); f < mesh.n_faces(); ++f) {
-        const auto pts = mesh.face(f);
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            const auto it = edge_faces.find(edge_key(pts[i], pts[(i + 1) % pts.size()]));
-            if (it != edge_faces.end()) it->second.push_back(f);
-        }
-    }
-
+    const auto edge_faces = boundary_faces_on_edges(mesh, edged);
     auto other_face = [&](label f, label a, label b) {
         const auto& across = edge_faces.at(edge_key(a, b));
         FROUDE_REQUIRE(across.size() == 2, "an edge of an extruded or wrapping face is shared by two boundary faces");
