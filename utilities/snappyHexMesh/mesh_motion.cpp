@@ -23,7 +23,7 @@ PointNeighbours::PointNeighbours(const PolyMesh& mesh) {
     }
 }
 
-Vec3 Constraint::apply(Vec3 d) const {
+Vec3 Constraint::project(Vec3 d) const {
     if (n >= 3) return Vec3{};
     for (int i = 0; i < n; ++i) d -= dot(d, normal[static_cast<std::size_t>(i)]) * normal[static_cast<std::size_t>(i)];
     return d;

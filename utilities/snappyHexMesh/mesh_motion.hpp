@@ -28,8 +28,11 @@ struct PointNeighbours {
 struct Constraint {
     int n = 0;  ///< number of normals removed (3: fixed)
     std::array<Vec3, 2> normal{};
-    Vec3 apply(Vec3 d) const;
+    Vec3 apply(const Vec3& d) const { return n == 0 ? d : project(d); }
     void add(const Vec3& nrm);  ///< a plane the point must stay in
+
+private:
+    Vec3 project(Vec3 d) const;
 };
 
 /// Patches whose points slide in them (symmetryPlane, symmetry, empty, wedge).

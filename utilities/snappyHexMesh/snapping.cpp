@@ -215,6 +215,7 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
         std::vector<Vec3> next(disp);
         std::vector<label> swept;
         for (int sweep = 0; sweep < c.n_solve_iter && !front.empty(); ++sweep) {
+            const std::size_t fresh = swept.size();  // the points this sweep reaches first
             swept.insert(swept.end(), front.begin(), front.end());
             front.clear();
             for (const label qq : swept) {
@@ -225,8 +226,9 @@ void snap(PolyMesh& mesh, const Settings& s, const std::vector<label>& surface_p
             }
             for (const label qq : swept) disp[static_cast<std::size_t>(qq)] = next[static_cast<std::size_t>(qq)];
             if (sweep + 1 < c.n_solve_iter) {
+                // Only the points first reached now can have neighbours not yet active.
                 const std::size_t n_swept = swept.size();
-                for (std::size_t i = 0; i < n_swept; ++i) activate_neighbours(static_cast<std::size_t>(swept[i]));
+                for (std::size_t i = fresh; i < n_swept; ++i) activate_neighbours(static_cast<std::size_t>(swept[i]));
             }
         }
         const MoveResult moved = move_with_quality(mesh, base, disp, nbrs, s.quality, c.n_relax_iter, initial_errors, log);
