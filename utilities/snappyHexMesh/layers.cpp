@@ -25,7 +25,7 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         });
         if (!used) log << "warning: addLayersControls/layers/" << key << " matches no patch of the mesh\n";
     }
-    log << "Layer thickness specified as " << c.specification << ".\n";
+    if (!c.specification.empty()) log << "Layer thickness specified as " << c.specification << ".\n";
     simplify_patches(mesh, layer_flags(mesh, spec), c.feature_angle, 90, s.quality, log);
     log << "\n";
     const std::size_t np = static_cast<std::size_t>(mesh.n_points());

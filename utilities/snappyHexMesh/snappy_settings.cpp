@@ -234,7 +234,10 @@ Settings read_settings(const Dict& dict, const std::filesystem::path& dir) {
         c.n_smooth_thickness = d->get<int>("nSmoothThickness");
         c.max_face_thickness_ratio = d->get<scalar>("maxFaceThicknessRatio");
         c.max_thickness_to_medial_ratio = d->get<scalar>("maxThicknessToMedialRatio");
-        c.min_medial_axis_angle = d->get<scalar>("minMedialAxisAngle");
+        // minMedianAxisAngle: the name before OpenFOAM v1712, still read there.
+        const Entry* medial = d->find("minMedialAxisAngle");
+        if (!medial) medial = d->find("minMedianAxisAngle");
+        c.min_medial_axis_angle = (medial ? *medial : d->at("minMedialAxisAngle")).get<scalar>();
         c.n_layer_iter = d->get<int>("nLayerIter");
         c.n_relaxed_iter = d->get_or<int>("nRelaxedIter", c.n_layer_iter);
         if (const Entry* e = d->find("nBufferCellsNoExtrude"); e && e->get<int>() != 0) {

@@ -26,13 +26,13 @@ const std::string kControls =
     " nGrow 0; featureAngle 60; nRelaxIter 5; nSmoothSurfaceNormals 1; nSmoothNormals 3; nSmoothThickness 10; maxFaceThicknessRatio 0.5;"
     " maxThicknessToMedialRatio 0.3; minMedialAxisAngle 90; nBufferCellsNoExtrude 0; nLayerIter 50;";
 
-/// snappyHexMeshDict for the half ball (centre on the plane y = 0) with `layers` in addLayersControls.
-Dict half_ball_dict(const std::string& layers) {
+/// snappyHexMeshDict for the half ball (centre on the plane y = 0) with `layers` and `controls` in addLayersControls.
+Dict half_ball_dict(const std::string& layers, const std::string& controls = kControls) {
     return parse_dictionary("castellatedMesh true; snap true; addLayers true;\n"
                             "geometry { ball { type searchableSphere; centre (0.5 0 0.5); radius 0.25; } }\n"
                             "castellatedMeshControls { maxGlobalCells 1000000; locationInMesh (0.05 0.3 0.05); refinementSurfaces { ball { level (0 0); } } }\n"
                             "snapControls { nSmoothPatch 3; tolerance 2.0; nSolveIter 30; nRelaxIter 5; }\n"
-                            "addLayersControls { relativeSizes true; " + layers + kControls + " }\n" + kQuality,
+                            "addLayersControls { relativeSizes true; " + layers + controls + " }\n" + kQuality,
                             "snappyHexMeshDict");
 }
 
@@ -88,6 +88,11 @@ TEST(Layers, ThicknessFromAnyTwoOfFirstFinalOverallAndExpansion) {
         EXPECT_NEAR(l.total_thickness, 7, 1e-9) << keys;
     }
     EXPECT_EQ(snappy::layer_spec(snappy::LayerControls{}, "ball").n_layers, 0) << "no layers dictionary: no layers";
+    // The medial-axis angle under its pre-v1712 name too.
+    std::string controls = kControls;
+    controls.replace(controls.find("minMedialAxisAngle 90;"), 22, "minMedianAxisAngle 45;");
+    const Dict old_name = half_ball_dict("layers { ball { nSurfaceLayers 3; finalLayerThickness 0.5; expansionRatio 1.2; } } minThickness 0.1;", controls);
+    EXPECT_DOUBLE_EQ(snappy::read_settings(old_name, ".").layer_controls.min_medial_axis_angle, 45);
 }
 
 TEST(Layers, BadLayerInputIsAnErrorAtItsKey) {
