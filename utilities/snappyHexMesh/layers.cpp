@@ -26,10 +26,10 @@ void add_layers(PolyMesh& mesh, const Settings& s, scalar cell_size, std::ostrea
         if (!used) log << "warning: addLayersControls/layers/" << key << " matches no patch of the mesh\n";
     }
     if (!c.specification.empty()) log << "Layer thickness specified as " << c.specification << ".\n";
-    simplify_patches(mesh, layer_flags(mesh, spec), c.feature_angle, 90, s.quality, log);
+    const std::vector<char> layer_patch = layer_flags(mesh, spec);
+    simplify_patches(mesh, layer_patch, c.feature_angle, 90, s.quality, log);
     log << "\n";
     const std::size_t np = static_cast<std::size_t>(mesh.n_points());
-    const std::vector<char> layer_patch = layer_flags(mesh, spec);
     const LayerPatch lp = make_layer_patch(mesh, layer_patch);
     const std::size_t nl = lp.points.size();
     const scalar scale = c.relative_sizes ? cell_size : 1;

@@ -373,7 +373,7 @@ private:
         const label o = mesh_.owner()[static_cast<std::size_t>(f)];
         const bool internal = f < mesh_.n_internal_faces();
         const label n = internal ? mesh_.neighbour()[static_cast<std::size_t>(f)] : -1;
-        const label patch = internal ? -1 : patch_of(f);
+        const label patch = internal ? -1 : boundary_patch(mesh_, f);
         const label ho = hex_of_[static_cast<std::size_t>(o)], hn = n >= 0 ? hex_of_[static_cast<std::size_t>(n)] : -1;
         if (ho < 0 && hn < 0) {
             emit(ring(f), base_[static_cast<std::size_t>(o)], n >= 0 ? base_[static_cast<std::size_t>(n)] : -1, patch, f);
@@ -475,15 +475,6 @@ private:
                 }
             }
         }
-    }
-
-    label patch_of(label f) const {
-        const auto& patches = mesh_.patches();
-        for (std::size_t p = 0; p < patches.size(); ++p) {
-            if (f >= patches[p].start && f < patches[p].start + patches[p].size) return static_cast<label>(p);
-        }
-        FROUDE_REQUIRE(false, "every boundary face belongs to a patch");
-        return -1;
     }
 
     HexRefinement assemble() {

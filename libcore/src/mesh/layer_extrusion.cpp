@@ -16,19 +16,6 @@ scalar layer_fraction(int k, int n, scalar r) {
     return (std::pow(r, k) - 1) / (std::pow(r, n) - 1);
 }
 
-namespace {
-
-label patch_of(const PolyMesh& mesh, label f) {
-    const auto& patches = mesh.patches();
-    for (std::size_t p = 0; p < patches.size(); ++p) {
-        if (f >= patches[p].start && f < patches[p].start + patches[p].size) return static_cast<label>(p);
-    }
-    FROUDE_REQUIRE(false, "every boundary face belongs to a patch");
-    return -1;
-}
-
-}  // namespace
-
 LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
     const std::size_t np = static_cast<std::size_t>(mesh.n_points());
     FROUDE_REQUIRE(x.point_layers.size() == np && x.wall.size() == np && x.expansion.size() == np, "one layer count, wall point and expansion ratio per point");
@@ -116,12 +103,12 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
         if (wraps[static_cast<std::size_t>(f)]) {
             pts.clear();
             for (const label p : face) pts.push_back(level(p, 0));
-            out.add_face(pts, own, -1, patch_of(mesh, f), f);
+            out.add_face(pts, own, -1, boundary_patch(mesh, f), f);
             continue;
         }
         const bool touches = !column_edges.empty() && std::any_of(face.begin(), face.end(), layered);
         if (!touches) {
-            out.add_face(face, own, internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : patch_of(mesh, f), f);
+            out.add_face(face, own, internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : boundary_patch(mesh, f), f);
             continue;
         }
         // Down the column of a, along the wall, up the column of b, for each column edge (a, b).
@@ -133,7 +120,7 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
             for (int k = x.point_layers[static_cast<std::size_t>(a)] - 1; k >= 0; --k) pts.push_back(level(a, k));
             for (int k = 0; k < x.point_layers[static_cast<std::size_t>(b)]; ++k) pts.push_back(level(b, k));
         }
-        out.add_face(pts, own, internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : patch_of(mesh, f), f);
+        out.add_face(pts, own, internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : boundary_patch(mesh, f), f);
     }
     LayeredMesh r;
     std::vector<label> cell_map(static_cast<std::size_t>(n_cells));
@@ -145,7 +132,7 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
         if (n == 0) continue;
         const auto face = mesh.face(f);
         const label own = mesh.owner()[static_cast<std::size_t>(f)];
-        const label patch = patch_of(mesh, f);
+        const label patch = boundary_patch(mesh, f);
         const label c1 = first_cell[static_cast<std::size_t>(f)];  // layer k is cell c1 + k - 1
         for (int k = 1; k <= n; ++k) {
             cell_map[static_cast<std::size_t>(c1 + k - 1)] = own;
@@ -184,7 +171,7 @@ LayeredMesh add_layers(const PolyMesh& mesh, const LayerExtrusion& x) {
                 } else if (wraps[static_cast<std::size_t>(g)]) {
                     out.add_face(pts, c1 + k - 1, mesh.owner()[static_cast<std::size_t>(g)], -1, -1);  // the wrapping cell
                 } else {
-                    out.add_face(pts, c1 + k - 1, -1, patch_of(mesh, g), -1);
+                    out.add_face(pts, c1 + k - 1, -1, boundary_patch(mesh, g), -1);
                 }
             }
         }

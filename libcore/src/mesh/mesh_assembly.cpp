@@ -7,6 +7,15 @@
 
 namespace froude {
 
+label boundary_patch(const PolyMesh& mesh, label f) {
+    const auto& patches = mesh.patches();
+    for (std::size_t p = 0; p < patches.size(); ++p) {
+        if (f >= patches[p].start && f < patches[p].start + patches[p].size) return static_cast<label>(p);
+    }
+    FROUDE_REQUIRE(false, "every boundary face belongs to a patch");
+    return -1;
+}
+
 void MeshAssembly::add_face(std::span<const label> points, label owner, label neighbour, label patch, label origin) {
     FROUDE_REQUIRE(neighbour >= 0 || patch >= 0, "a boundary face has a patch");
     faces_.push_back({owner, neighbour, patch, origin, static_cast<label>(points_.size()), static_cast<label>(points.size())});

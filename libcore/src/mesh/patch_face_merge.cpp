@@ -11,14 +11,6 @@ namespace froude {
 
 namespace {
 
-label patch_of(const PolyMesh& mesh, label f) {
-    const auto& patches = mesh.patches();
-    for (std::size_t p = 0; p < patches.size(); ++p) {
-        if (f >= patches[p].start && f < patches[p].start + patches[p].size) return static_cast<label>(p);
-    }
-    return -1;
-}
-
 /// The mesh with some faces' point lists replaced and some faces dropped; points no face uses
 /// any more are removed (labels compacted, point zones follow).
 PolyMesh rebuild(const PolyMesh& mesh, const std::unordered_map<label, std::vector<label>>& replace, const std::vector<char>& drop) {
@@ -44,7 +36,7 @@ PolyMesh rebuild(const PolyMesh& mesh, const std::unordered_map<label, std::vect
         pts.clear();
         for (const label p : points_of(f)) pts.push_back(new_label[static_cast<std::size_t>(p)]);
         const bool internal = f < mesh.n_internal_faces();
-        out.add_face(pts, mesh.owner()[static_cast<std::size_t>(f)], internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : patch_of(mesh, f), f);
+        out.add_face(pts, mesh.owner()[static_cast<std::size_t>(f)], internal ? mesh.neighbour()[static_cast<std::size_t>(f)] : -1, internal ? -1 : boundary_patch(mesh, f), f);
     }
     std::vector<label> cell_map(static_cast<std::size_t>(mesh.n_cells()));
     std::iota(cell_map.begin(), cell_map.end(), label{0});
@@ -59,21 +51,23 @@ PolyMesh rebuild(const PolyMesh& mesh, const std::unordered_map<label, std::vect
     return r;
 }
 
-/// Faces of `after` failing `limits` that did not fail in `before` (same cells; faces matched
-/// through the cells they belong to): the cells of such faces.
-std::vector<label> cells_with_new_errors(const PolyMesh& before, const PolyMesh& after, const MotionQualityLimits& limits) {
-    auto bad_cells = [&](const PolyMesh& m) {
-        std::vector<char> bad(static_cast<std::size_t>(m.n_cells()), 0);
-        for (const label f : faces_in_error(m, limits).faces) {
-            bad[static_cast<std::size_t>(m.owner()[static_cast<std::size_t>(f)])] = 1;
-            if (f < m.n_internal_faces()) bad[static_cast<std::size_t>(m.neighbour()[static_cast<std::size_t>(f)])] = 1;
-        }
-        return bad;
-    };
-    const std::vector<char> b0 = bad_cells(before), b1 = bad_cells(after);
+/// The cells on either side of a face of `m` failing `limits`, one flag per cell.
+std::vector<char> cells_in_error(const PolyMesh& m, const MotionQualityLimits& limits) {
+    std::vector<char> bad(static_cast<std::size_t>(m.n_cells()), 0);
+    for (const label f : faces_in_error(m, limits).faces) {
+        bad[static_cast<std::size_t>(m.owner()[static_cast<std::size_t>(f)])] = 1;
+        if (f < m.n_internal_faces()) bad[static_cast<std::size_t>(m.neighbour()[static_cast<std::size_t>(f)])] = 1;
+    }
+    return bad;
+}
+
+/// The cells of `after` with a failing face that were free of one before (`before`: cells_in_error
+/// of the mesh `after` was made from, same cells).
+std::vector<label> cells_with_new_errors(const std::vector<char>& before, const PolyMesh& after, const MotionQualityLimits& limits) {
+    const std::vector<char> now = cells_in_error(after, limits);
     std::vector<label> cells;
-    for (std::size_t c = 0; c < b1.size(); ++c) {
-        if (b1[c] && !b0[c]) cells.push_back(static_cast<label>(c));
+    for (std::size_t c = 0; c < now.size(); ++c) {
+        if (now[c] && !before[c]) cells.push_back(static_cast<label>(c));
     }
     return cells;
 }
@@ -149,7 +143,7 @@ PolyMesh merge_patch_faces(const PolyMesh& mesh, const std::vector<char>& patche
         };
         for (std::size_t i = 0; i < faces.size(); ++i) {
             for (std::size_t j = i + 1; j < faces.size(); ++j) {
-                if (patch_of(mesh, faces[i]) != patch_of(mesh, faces[j]) || dot(normal(faces[i]), normal(faces[j])) < feature_cos) continue;
+                if (boundary_patch(mesh, faces[i]) != boundary_patch(mesh, faces[j]) || dot(normal(faces[i]), normal(faces[j])) < feature_cos) continue;
                 const auto a = mesh.face(faces[i]), b = mesh.face(faces[j]);
                 bool share = false;
                 for (std::size_t k = 0; k < a.size() && !share; ++k) {
@@ -175,6 +169,7 @@ PolyMesh merge_patch_faces(const PolyMesh& mesh, const std::vector<char>& patche
     std::sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) { return a.faces.front() < b.faces.front(); });
     // Merge, then undo the groups of cells that fail the quality limits (a few rounds).
     std::vector<char> use(groups.size(), 1);
+    const std::vector<char> bad_before = cells_in_error(mesh, limits);
     for (int round = 0;; ++round) {
         std::unordered_map<label, std::vector<label>> replace;
         std::vector<char> drop(static_cast<std::size_t>(mesh.n_faces()), 0);
@@ -184,7 +179,7 @@ PolyMesh merge_patch_faces(const PolyMesh& mesh, const std::vector<char>& patche
             for (std::size_t k = 1; k < groups[g].faces.size(); ++k) drop[static_cast<std::size_t>(groups[g].faces[k])] = 1;
         }
         PolyMesh merged = rebuild(mesh, replace, drop);
-        const std::vector<label> bad = round < 3 ? cells_with_new_errors(mesh, merged, limits) : std::vector<label>{};
+        const std::vector<label> bad = round < 3 ? cells_with_new_errors(bad_before, merged, limits) : std::vector<label>{};
         label undone = 0;
         for (std::size_t g = 0; g < groups.size(); ++g) {
             if (use[g] && std::binary_search(bad.begin(), bad.end(), groups[g].cell)) use[g] = 0, ++undone;
@@ -229,6 +224,7 @@ PolyMesh remove_straight_edge_points(const PolyMesh& mesh, scalar min_cos, const
             for (const label p : pts) candidate[static_cast<std::size_t>(p)] = 0;
         }
     }
+    const std::vector<char> bad_before = cells_in_error(mesh, limits);
     for (int round = 0;; ++round) {
         std::unordered_map<label, std::vector<label>> replace;
         for (label f = 0; f < mesh.n_faces(); ++f) {
@@ -241,7 +237,7 @@ PolyMesh remove_straight_edge_points(const PolyMesh& mesh, scalar min_cos, const
             replace[f] = std::move(kept);
         }
         PolyMesh r = rebuild(mesh, replace, std::vector<char>(static_cast<std::size_t>(mesh.n_faces()), 0));
-        const std::vector<label> bad = round < 3 ? cells_with_new_errors(mesh, r, limits) : std::vector<label>{};
+        const std::vector<label> bad = round < 3 ? cells_with_new_errors(bad_before, r, limits) : std::vector<label>{};
         if (bad.empty()) {
             report.points_removed += mesh.n_points() - r.n_points();
             return r;

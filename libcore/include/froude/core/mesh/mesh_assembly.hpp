@@ -11,6 +11,9 @@
 
 namespace froude {
 
+/// The patch boundary face `f` of `mesh` is in (ContractError for an internal face).
+label boundary_patch(const PolyMesh& mesh, label f);
+
 class MeshAssembly {
 public:
     /// Adds a face: its points in order (the area vector points out of `owner`), the cells on
