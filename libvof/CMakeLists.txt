@@ -7,6 +7,6 @@ set_target_properties(froude_vof PROPERTIES OUTPUT_NAME froude_vof VERSION ${PRO
 target_include_directories(froude_vof PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(froude_vof PUBLIC froude::core PRIVATE froude_warnings)
+target_link_libraries(froude_vof PUBLIC froude::core PRIVATE Eigen3::Eigen froude_warnings)
 install(TARGETS froude_vof LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -243,6 +243,17 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     }
     report.seconds_weights = since(t0);
 
+    // 5. The cells that partition the domain: calculated, not under a calculated cell of a higher-priority grid.
+    coupling->owned.assign(nc, 0);
+    for (std::size_t c = 0; c < nc; ++c) {
+        if (type[c] != CellType::calculated) continue;
+        bool covered = false;
+        for (label k = grids_.zone(static_cast<label>(c)) + 1; k < nz && !covered; ++k) {
+            const auto d = locators[static_cast<std::size_t>(k)]->locate(C[c]);
+            covered = d && type[static_cast<std::size_t>(*d)] == CellType::calculated;
+        }
+        coupling->owned[c] = covered ? 0 : 1;
+    }
     coupling->zones.assign(grids_.zones().begin(), grids_.zones().end());
     report.receptors = static_cast<label>(receptors.size());
     report.uncovered = static_cast<label>(uncovered.size());

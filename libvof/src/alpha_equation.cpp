@@ -9,6 +9,7 @@
 #include "froude/core/fvm/fvm.hpp"
 #include "froude/core/io/writer.hpp"
 #include "froude/core/linear/cell_coupling.hpp"
+#include "froude/vof/receptor_fraction.hpp"
 
 namespace froude {
 
@@ -25,6 +26,7 @@ AlphaControls AlphaControls::from_dict(const Dict& d) {
     for (const char* key : {"icAlpha", "scAlpha"}) {
         if (d.get_or<scalar>(key, 0.0) != 0) d.at(key).fail("isotropic and shear compression are not available yet", std::string(key) + " 0");
     }
+    c.receptor_fractions = d.get_choice_or("receptorFractions", {"plane", "weights"}, "plane") == "plane" ? ReceptorFractions::plane : ReceptorFractions::weights;
     c.limiter = mules::Controls::from_dict(d);
     return c;
 }
@@ -65,11 +67,14 @@ VolField<scalar> linear_in_alpha(const std::string& name, const VolField<scalar>
 
 void AlphaEquation::interpolate_receptors(VolField<scalar>& alpha1, const BcContext& ctx) const {
     // Overset: the receptors' fractions from their donors (the fluxes into them were masked or
-    // balanced in their donors' grid), kept in [0, 1] where least-squares weights overshoot.
+    // balanced in their donors' grid): the weighted mean (receptors that donate settled first), then,
+    // by default, the plane reconstruction where the donors hold the interface; in [0, 1] where
+    // least-squares weights overshoot.
     const CellCoupling* c = fv_.cell_coupling();
     if (!c) return;
     auto a = alpha1.cells();
     froude::interpolate_receptors<scalar>(*c, a);
+    if (controls_.receptor_fractions == ReceptorFractions::plane) reconstruct_receptor_fractions(fv_.mesh(), *c, a);
     for (const label r : c->receptors) {
         scalar& v = a[static_cast<std::size_t>(r)];
         v = std::clamp(v, scalar{0}, scalar{1});

@@ -489,7 +489,7 @@ scalar TwoPhaseFlow::phase_volume() const {
     const CellCoupling* c = fv_.cell_coupling();
     scalar v = 0;
     for (std::size_t i = 0; i < V.size(); ++i) {
-        if (!c || c->calculated(static_cast<label>(i))) v += alpha1_.cells()[i] * V[i];
+        if (!c || (c->owned.empty() ? c->calculated(static_cast<label>(i)) : c->owned[i] != 0)) v += alpha1_.cells()[i] * V[i];
     }
     return fv_.comm().sum(v);
 }

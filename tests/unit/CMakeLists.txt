@@ -48,7 +48,7 @@ gtest_discover_tests(test_ship PROPERTIES LABELS "fast" DISCOVERY_TIMEOUT 60)
 # liboverset: connectivity on small blockMesh meshes.
 file(GLOB FROUDE_OVERSET_TESTS CONFIGURE_DEPENDS overset/test_*.cpp)
 add_executable(test_overset ${FROUDE_OVERSET_TESTS})
-target_link_libraries(test_overset PRIVATE froude::overset GTest::gtest_main froude_warnings)
+target_link_libraries(test_overset PRIVATE froude::overset froude::vof GTest::gtest_main froude_warnings)
 gtest_discover_tests(test_overset PROPERTIES LABELS "fast" DISCOVERY_TIMEOUT 60)
 
 # snappyHexMesh's phases (compiled from the utility's sources: they live with the executable).

@@ -56,7 +56,61 @@ void clip(const Tet& t, const HalfSpace& h, std::vector<Tet>& out) {
     }
 }
 
+/// Volume of the part of t with n . x <= d (the cases of `clip`, summed rather than kept).
+scalar clipped_tet_volume(const Tet& t, const HalfSpace& h) {
+    std::array<scalar, 4> s{};
+    int n_in = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+        s[i] = dot(h.normal, t[i]) - h.offset;
+        n_in += s[i] <= 0;
+    }
+    if (n_in == 0) return 0;
+    const scalar whole = tet_volume(t);
+    if (n_in == 4) return whole;
+    // The corner cut off by the plane is similar to t: a single point on its side keeps the
+    // fraction s_a^3 / prod (s_a - s_b) of the volume; two points on each side are the whole
+    // less the two corner tetrahedra's complements, written through either side's corners.
+    auto corner = [&](std::size_t a) {  // fraction of t in the corner at a cut by the plane
+        scalar f = 1;
+        for (std::size_t b = 0; b < 4; ++b) {
+            if (b != a) f *= s[a] / (s[a] - s[b]);
+        }
+        return f;
+    };
+    if (n_in == 1 || n_in == 3) {
+        const bool lone_inside = n_in == 1;
+        std::size_t a = 0;
+        while ((s[a] <= 0) != lone_inside) ++a;
+        const scalar f = corner(a);
+        return whole * (lone_inside ? f : 1 - f);
+    }
+    // Two and two (a, b inside; c, d outside): the wedge of `clip`, summed.
+    std::array<std::size_t, 2> in{}, out{};
+    for (std::size_t i = 0, ki = 0, ko = 0; i < 4; ++i) (s[i] <= 0 ? in[ki++] : out[ko++]) = i;
+    auto cut = [&](std::size_t a, std::size_t b) { return t[a] + (t[b] - t[a]) * (s[a] / (s[a] - s[b])); };
+    const Vec3 a = t[in[0]], b = t[in[1]];
+    const Vec3 ac = cut(in[0], out[0]), ad = cut(in[0], out[1]), bc = cut(in[1], out[0]), bd = cut(in[1], out[1]);
+    return tet_volume({a, ac, ad, b}) + tet_volume({ac, ad, b, bc}) + tet_volume({ad, b, bc, bd});
+}
+
 }  // namespace
+
+scalar clipped_volume(const PolyMesh& mesh, label cell, const HalfSpace& half) {
+    const auto offsets = mesh.cell_face_offsets();
+    const auto faces = mesh.cell_face_labels();
+    const Vec3 cc = mesh.cell_centres()[static_cast<std::size_t>(cell)];
+    const auto pts = mesh.points();
+    scalar v = 0;
+    for (label k = offsets[static_cast<std::size_t>(cell)]; k < offsets[static_cast<std::size_t>(cell) + 1]; ++k) {
+        const label f = faces[static_cast<std::size_t>(k)];
+        const Vec3 fc = mesh.face_centres()[static_cast<std::size_t>(f)];
+        const auto fp = mesh.face(f);
+        for (std::size_t i = 0; i < fp.size(); ++i) {
+            v += clipped_tet_volume({cc, fc, pts[static_cast<std::size_t>(fp[i])], pts[static_cast<std::size_t>(fp[(i + 1) % fp.size()])]}, half);
+        }
+    }
+    return v;
+}
 
 scalar clipped_volume(const PolyMesh& mesh, label cell, const std::vector<HalfSpace>& region) {
     const auto offsets = mesh.cell_face_offsets();

@@ -61,6 +61,16 @@ TEST(CellClipping, ObliquePlanesGiveTheSameVolumeOnAnyMesh) {
     EXPECT_NEAR(clipped_total(cube(5, 3.0), wedge), clipped_total(cube(1, 1.0), wedge), 1e-13);
 }
 
+TEST(CellClipping, OnePlaneWithoutAllocatingEqualsTheRegionForm) {
+    // The single-plane form (summed corner and wedge volumes) against the tetrahedra kept by the
+    // region form, cell by cell on a graded mesh, for planes cutting 0, 1, 2 or 3 corners of the tetrahedra.
+    const PolyMesh m = cube(4, 2.5);
+    for (const HalfSpace h : {HalfSpace{Vec3{1, 2, 0.5}, 1.2}, HalfSpace{Vec3{-0.3, 1, -1}, 0.1}, HalfSpace{Vec3{0, 0, 1}, 0.41},
+                              HalfSpace{Vec3{1, 1, 1}, 1.7}, HalfSpace{Vec3{1, 0, 0}, -1}}) {
+        for (label c = 0; c < m.n_cells(); ++c) EXPECT_NEAR(clipped_volume(m, c, h), clipped_volume(m, c, std::vector<HalfSpace>{h}), 1e-16);
+    }
+}
+
 TEST(CellSources, SelectByCentreAndBoxFractionsSumToTheBoxVolume) {
     const PolyMesh m = cube(5, 1.0);  // cell centres at 0.1, 0.3, ..., 0.9
     const auto box = source("boxToCell", "box (0 0 0) (0.4 1 0.35);");

@@ -12,13 +12,15 @@
 #               (solidBody motion, connectivity every step): the same criteria (the exact solution is
 #               still the water at rest);
 #   crossing    the rotated component with the free surface (0.4125 m) across it: the water volume
-#               over the calculated cells within 1 % after 2 s (interpolating a fraction across
-#               non-matching grids creates or destroys water: measured, see docs/VALIDATION.md);
+#               within 1 % after 2 s (interpolating a fraction across non-matching grids creates or
+#               destroys water: measured, see docs/VALIDATION.md);
 #   box         the component a ring round a fixed box that pierces the free surface (make_case.py box: a
 #               hull's grid in miniature; the box's wall cuts the hole): the water volume within 1 %;
 #   overlap     the crossing case with `priorityHoles no` (only walls cut holes, OpenFOAM's way): the
 #               background stays whole and conserves, the component's fringe takes the background's
-#               interface: the water volume (over calculated cells: both grids' in the overlap) within 1 %.
+#               interface: the water volume within 1 %.
+# The water volume is `vof`'s "Phase-1 volume" line: over the cells that partition the tank (calculated
+# cells not under a calculated cell of a higher-priority grid), so the overlap counts once.
 #   run.sh <froude command> <scratch dir> coincident|submerged|moving|crossing|overlap|box
 set -euo pipefail
 froude=$1 work=$2 kind=$3
@@ -64,7 +66,7 @@ import re, sys
 volumes = [float(m.group(1)) for m in re.finditer(r"^Phase-1 volume = (\S+) m\^3", open(sys.argv[1]).read(), re.M)]
 change = volumes[-1] / volumes[0] - 1
 tol = 0.01 if sys.argv[2] in ("crossing", "overlap", "box") else 1e-8
-print(f"water volume over the calculated cells: {volumes[0]:.8g} -> {volumes[-1]:.8g} m^3 after 2 s, change {change:.3g} (tolerance {tol:g})")
+print(f"water volume (the cells partitioning the tank): {volumes[0]:.8g} -> {volumes[-1]:.8g} m^3 after 2 s, change {change:.3g} (tolerance {tol:g})")
 sys.exit(0 if abs(change) <= tol else "FAIL")
 PY
 if [ "$kind" = crossing ] || [ "$kind" = overlap ] || [ "$kind" = box ]; then

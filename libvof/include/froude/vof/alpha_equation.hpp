@@ -12,7 +12,9 @@
 // itself is TwoPhaseFlow::solve_alpha's), cAlpha, MULESCorr, nLimiterIter and the limiter's keys
 // (mules.hpp), and the linear solver's for the predictor. ddt(alpha) Euler or CrankNicolson psi
 // (interFoam's off-centred flux phiCN = cn phi + (1 - cn) phi^n, cn = 1/(1 + psi); the momentum
-// equation's mass flux then takes phiCN, as interFoam's with Euler ddt(rho,U)).
+// equation's mass flux then takes phiCN, as interFoam's with Euler ddt(rho,U)). On overset meshes,
+// `receptorFractions plane | weights` (Froude's key, default plane) chooses how receptors take
+// their fractions after each MULES pass.
 #include <vector>
 
 #include "froude/core/output/log.hpp"
@@ -22,12 +24,17 @@
 
 namespace froude {
 
+/// How an overset receptor takes its fraction: from the plane its donors' interface defines
+/// (receptor_fraction.hpp; the default), or as the weighted mean of the donors' fractions.
+enum class ReceptorFractions { plane, weights };
+
 struct AlphaControls {
     int n_alpha_corr = 1;
     int n_alpha_subcycles = 1;
     scalar c_alpha = 0;
     bool mules_corr = false;
     mules::Controls limiter;
+    ReceptorFractions receptor_fractions = ReceptorFractions::plane;  ///< `receptorFractions plane | weights;` (overset)
     /// Reads the keys of the phase fraction's solver dictionary (InputError naming the key).
     static AlphaControls from_dict(const Dict& d);
 };

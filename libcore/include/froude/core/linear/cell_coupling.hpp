@@ -28,6 +28,10 @@ struct CellCoupling {
     /// Per receptor: 1 if it lies in the fringe round a hole (a fringe that encloses other grids,
     /// across which no net flux may pass), 0 if only at its grid's outer boundary.
     std::vector<char> hole_side;
+    /// Per cell: 1 where its volume counts once in a sum over the domain (a partition of unity to a
+    /// cell: calculated, and its centre not in a calculated cell of a higher-priority grid), so that
+    /// totals such as the water volume are not counted twice where grids overlap. Empty: not computed.
+    std::vector<char> owned;
     /// Cells live now that were holes at the previous update (a moving grid uncovered them), each
     /// with a donor stencil in the other grids as a receptor has (same layout): their values, and
     /// their old-time levels, are set from it once before the step's equations (fill_uncovered).

@@ -17,5 +17,8 @@ struct HalfSpace {
 
 /// Volume of cell `cell` inside all the half-spaces.
 scalar clipped_volume(const PolyMesh& mesh, label cell, const std::vector<HalfSpace>& region);
+/// Volume of cell `cell` on the inner side of one plane (the same decomposition, nothing allocated:
+/// for the many calls of a plane reconstruction).
+scalar clipped_volume(const PolyMesh& mesh, label cell, const HalfSpace& half);
 
 }  // namespace froude
