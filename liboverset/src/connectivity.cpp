@@ -244,6 +244,7 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
     report.seconds_weights = since(t0);
 
     // 5. The cells that partition the domain: calculated, not under a calculated cell of a higher-priority grid.
+    t0 = Clock::now();
     coupling->owned.assign(nc, 0);
     for (std::size_t c = 0; c < nc; ++c) {
         if (type[c] != CellType::calculated) continue;
@@ -254,6 +255,7 @@ std::shared_ptr<CellCoupling> Connectivity::update(ConnectivityReport& report) {
         }
         coupling->owned[c] = covered ? 0 : 1;
     }
+    report.seconds_donors += since(t0);
     coupling->zones.assign(grids_.zones().begin(), grids_.zones().end());
     report.receptors = static_cast<label>(receptors.size());
     report.uncovered = static_cast<label>(uncovered.size());

@@ -44,6 +44,7 @@ struct ConnectivityReport {
     label uncovered = 0;                ///< holes of the last update live now (a grid moved)
     label uncovered_without_donor = 0;  ///< of those, found no donor: their old values are kept
     scalar min_weight = 1;  ///< the smallest weight of all stencils (negative: leastSquares extrapolates)
+    /// Wall time of the steps; `donors` includes the cells' location for CellCoupling::owned.
     double seconds_holes = 0, seconds_donors = 0, seconds_weights = 0;
     std::vector<label> orphan_cells;
     /// "Overset: 1200 holes, 310 receptors, 0 orphans, min weight 0.031; hole cut 0.002 s, donors 0.001 s, weights 0.001 s"
