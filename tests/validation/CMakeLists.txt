@@ -107,10 +107,10 @@ add_test(NAME validation_cavity_schemes
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schemes/run.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/cavity-schemes)
 set_tests_properties(validation_cavity_schemes PROPERTIES LABELS "validation" TIMEOUT 300)
 
-# CrankNicolson 0.9 against pimpleFoam on the PIMPLE case, on demand (not met yet).
+# CrankNicolson 0.9 against pimpleFoam on the PIMPLE case (CrankNicolsonVariant OpenFOAM-v1912; 2 s).
 add_test(NAME validation_pimple_crank_nicolson
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pimple/crank_nicolson.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/pimple-cn)
-set_tests_properties(validation_pimple_crank_nicolson PROPERTIES LABELS "validation-full" TIMEOUT 300)
+set_tests_properties(validation_pimple_crank_nicolson PROPERTIES LABELS "validation" TIMEOUT 300)
 
 # probes and fieldMinMax against OpenFOAM's on the cavity.
 add_test(NAME validation_cavity_function_objects

@@ -169,11 +169,11 @@ std::vector<scalar> ddt_corr_crank_nicolson(const FvContext& fv, const CrankNico
     const PolyMesh& mesh = fv.mesh();
     const Time& time = fv.time();
     std::vector<scalar> corr(static_cast<std::size_t>(mesh.n_faces()), 0.0);
-    const std::string U_name = "ddt0(" + U.name() + ")", phi_name = "ddt0(" + phi.name() + ")";
+    const std::string U_name = "ddtCorrDdt0(" + U.name() + ")", phi_name = "ddtCorrDdt0(" + phi.name() + ")";
     const auto ddt0 = cn.old_derivative(U_name, time, detail::flat_old_level(U, 1), detail::flat_old_level(U, 2));
     const auto phi0 = phi.old_time(1);
     const auto phi00 = phi.n_old_times() >= 2 ? phi.old_time(2) : phi0;
-    const auto dphidt0 = cn.old_derivative(phi_name, time, phi0, phi00);
+    const auto dphidt0 = cn.old_derivative(phi_name, time, phi0, phi00, OldOldLevel::made_on_first_use);
     const scalar r = cn.coefficient(U_name, time) / time.delta_t(), psi = cn.psi();
     const auto U0 = U.old_time(1);
     auto d0 = [&](std::size_t k) { return Vec3(ddt0[3 * k], ddt0[3 * k + 1], ddt0[3 * k + 2]); };

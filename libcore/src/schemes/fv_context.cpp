@@ -158,6 +158,13 @@ const DdtScheme& FvContext::ddt_scheme(const std::string& key) const {
         TokenCursor spec(e.tokens(), e);
         auto s = make_ddt(ddt_, spec);
         spec.expect_end();
+        if (auto* cn = dynamic_cast<CrankNicolson*>(s.get())) {
+            // Froude's key beside the schemes: which CrankNicolson (ddt_scheme.hpp).
+            if (const Dict* d = schemes_.dict().sub_or_null("ddtSchemes"); d && d->find("CrankNicolsonVariant")) {
+                const std::string v = d->get_choice("CrankNicolsonVariant", {"consistent", "OpenFOAM-v1912"});
+                cn->set_variant(v == "consistent" ? CrankNicolsonVariant::consistent : CrankNicolsonVariant::openfoam_v1912);
+            }
+        }
         return s;
     });
 }

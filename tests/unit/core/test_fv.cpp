@@ -331,6 +331,34 @@ TEST(Ddt, CrankNicolsonEulerFirstThenOffCentredWithTheKeptDerivative) {
     EXPECT_NE(e.find("between 0 (Euler) and 1"), std::string::npos) << e;
 }
 
+TEST(Ddt, CrankNicolsonOpenFOAMv1912VariantUpdatesAtEveryUse) {
+    // `CrankNicolsonVariant OpenFOAM-v1912;`: from the second step the recurrence runs at every
+    // call, and a flux's first update sees no old-old level (zero, less psi times the zero start).
+    Discretisation s(square(2), "ddtSchemes { default CrankNicolson 0.9; CrankNicolsonVariant OpenFOAM-v1912; }");
+    const auto* cn = dynamic_cast<const CrankNicolson*>(&s.fv.ddt_scheme("ddt(T)"));
+    ASSERT_NE(cn, nullptr);
+    EXPECT_EQ(cn->variant(), CrankNicolsonVariant::openfoam_v1912);
+    const double dt = 0.1, psi = 0.9;
+    auto value = [&](int n) { return std::vector<scalar>{n * n * dt * dt}; };
+    s.time.advance();  // step 1: created, not updated however often asked for
+    EXPECT_DOUBLE_EQ(cn->old_derivative("q", s.time, value(0), value(0))[0], 0.0);
+    EXPECT_DOUBLE_EQ(cn->old_derivative("q", s.time, value(5), value(0))[0], 0.0);
+    EXPECT_DOUBLE_EQ(cn->old_derivative("flux", s.time, value(0), value(0), OldOldLevel::made_on_first_use)[0], 0.0);
+    s.time.advance();  // step 2
+    double expected = (value(1)[0] - value(0)[0]) / dt;
+    EXPECT_NEAR(cn->old_derivative("q", s.time, value(1), value(0))[0], expected, 1e-14);
+    expected = (value(1)[0] - value(0)[0]) / dt - psi * expected;  // the same step, asked again
+    EXPECT_NEAR(cn->old_derivative("q", s.time, value(1), value(0))[0], expected, 1e-14);
+    EXPECT_DOUBLE_EQ(cn->old_derivative("flux", s.time, value(1), value(0), OldOldLevel::made_on_first_use)[0], 0.0);
+    s.time.advance();  // step 3: the flux's old-old level exists now
+    EXPECT_NEAR(cn->old_derivative("flux", s.time, value(2), value(1), OldOldLevel::made_on_first_use)[0], (1 + psi) / dt * (value(2)[0] - value(1)[0]), 1e-14);
+    const std::string e = error_of([] {
+        Discretisation bad(square(2), "ddtSchemes { default CrankNicolson 0.9; CrankNicolsonVariant v1912; }");
+        bad.fv.ddt_scheme("ddt(T)");
+    });
+    EXPECT_NE(e.find("OpenFOAM-v1912"), std::string::npos) << e;
+}
+
 TEST(FvMatrix, H1IsMinusTheOffDiagonalRowSumPerVolume) {
     Discretisation s(square(3));
     auto T = linear_field(s.mesh, Vec3(1, 2, 0), 0.5);

@@ -58,12 +58,14 @@ scalar CrankNicolson::coefficient(const std::string& name, const Time& time) con
 }
 
 std::span<const scalar> CrankNicolson::old_derivative(const std::string& name, const Time& time, std::span<const scalar> old,
-                                                      std::span<const scalar> old_old) const {
+                                                      std::span<const scalar> old_old, OldOldLevel level) const {
     Derivative& d = derivative(name, time, old.size());
-    if (d.updated_index != time.index()) {
+    const bool v1912 = variant_ == CrankNicolsonVariant::openfoam_v1912;
+    if (d.updated_index != time.index() || (v1912 && time.index() > d.start_index)) {
         d.updated_index = time.index();
         const scalar r0 = (time.index() > d.start_index + 1 ? 1 + psi_ : 1) / time.delta_t0();
-        for (std::size_t i = 0; i < old.size(); ++i) d.values[i] = r0 * (old[i] - old_old[i]) - psi_ * d.values[i];
+        const bool copied = v1912 && level == OldOldLevel::made_on_first_use && time.index() == d.start_index + 1;
+        for (std::size_t i = 0; i < old.size(); ++i) d.values[i] = (copied ? 0.0 : r0 * (old[i] - old_old[i])) - psi_ * d.values[i];
     }
     return d.values;
 }

@@ -24,6 +24,8 @@ public:
     /// and the keys present when there is neither an entry nor a usable default.
     const Entry& lookup(SchemeSection section, const std::string& key) const;
 
+    /// The dictionary as read (for keys beside the schemes, such as ddtSchemes' CrankNicolsonVariant).
+    const Dict& dict() const { return dict_; }
     /// Every (section, key) looked up so far, in first-use order.
     const std::vector<std::pair<SchemeSection, std::string>>& requested() const { return requested_; }
     /// "divSchemes  div(phi,U)  Gauss linear" lines for -listSchemes.

@@ -34,9 +34,26 @@ public:
 /// first step is Euler (r = 1/dt, ddt0 = 0) and its second takes r0 = 1/dt0, as OpenFOAM's
 /// startTimeIndex logic. ddt0 is kept here per quantity, by OpenFOAM's name ("ddt0(U)"): a field's
 /// cell values then its boundary values, or a flux's face values, flattened to scalars.
+///
+/// OpenFOAM v1912 differs in two ways, both found by matching pimpleFoam step by step, and followed
+/// when ddtSchemes says `CrankNicolsonVariant OpenFOAM-v1912;` (the default, `consistent`, is the
+/// scheme as written above):
+///   - its ddt0 is updated at every use after the quantity's first step, not once per step (its
+///     `evaluate` never marks the field as updated): the recurrence runs again in a second outer
+///     corrector's momentum equation and in each pressure corrector's ddtCorr, and with psi = 1 it
+///     then flips back and forth;
+///   - a flux's ddt0 is zero on its first update (the old-old flux does not exist yet, and OpenFOAM
+///     makes it as a copy of the old one when first asked for); a cell field's old-old level does.
+enum class CrankNicolsonVariant { consistent, openfoam_v1912 };
+
+/// Which old-old level an update of ddt0 sees (OpenFOAM v1912's flux: a copy of the old level on its first update).
+enum class OldOldLevel { stored, made_on_first_use };
+
 class CrankNicolson final : public DdtScheme {
 public:
     explicit CrankNicolson(scalar psi) : psi_(psi) {}
+    void set_variant(CrankNicolsonVariant v) { variant_ = v; }
+    CrankNicolsonVariant variant() const { return variant_; }
     /// (c0, c1, c2) as if no quantity had been seen: a quantity's own are coefficient(name) below.
     std::array<scalar, 3> coefficients(const Time& time, int n_old) const override;
     int n_old_times() const override { return 2; }
@@ -46,7 +63,7 @@ public:
     scalar coefficient(const std::string& name, const Time& time) const;
     /// ddt0 of `name`, updated for the current step from the old and old-old values (same layout).
     std::span<const scalar> old_derivative(const std::string& name, const Time& time, std::span<const scalar> old,
-                                           std::span<const scalar> old_old) const;
+                                           std::span<const scalar> old_old, OldOldLevel level = OldOldLevel::stored) const;
 
     /// The kept derivatives, for the restart file, and their restoration: a restored quantity
     /// continues with 1 + psi at once (OpenFOAM's ddt0 read from a time directory).
@@ -61,6 +78,7 @@ private:
     };
     Derivative& derivative(const std::string& name, const Time& time, std::size_t size) const;
     scalar psi_;
+    CrankNicolsonVariant variant_ = CrankNicolsonVariant::consistent;
     mutable std::map<std::string, Derivative> derivatives_;
 };
 
