@@ -73,6 +73,11 @@ add_test(NAME flow_turbulence_input_errors
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/turbulence_errors.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/turbulence-errors)
 set_tests_properties(flow_turbulence_input_errors PROPERTIES LABELS "regression" TIMEOUT 300)
 
+# refineMesh's patchLocal coordinate system on a quarter annulus (OpenFOAM's counts), and its bad input.
+add_test(NAME refine_mesh_patch_local
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refine_mesh_patch_local.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/refine-mesh-patch-local)
+set_tests_properties(refine_mesh_patch_local PROPERTIES LABELS "regression" TIMEOUT 120)
+
 # Exact restart of turbulent SIMPLE runs (pitzDaily, kEpsilon and kOmegaSST).
 add_test(NAME flow_restart_turbulence
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart_turbulence.sh $<TARGET_FILE:froude> ${CMAKE_CURRENT_BINARY_DIR}/restart-turbulence)

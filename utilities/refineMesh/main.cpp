@@ -9,10 +9,12 @@
 // next time directory, or over constant/polyMesh with -overwrite; the cell and face sets of
 // constant/polyMesh/sets follow the cells and faces they held, and the split cells are written as
 // the cellSet refinedCells. Fields are not mapped.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <memory>
 
 #include "froude/core/io/file_io.hpp"
 #include "froude/core/io/run_context.hpp"
@@ -88,6 +90,44 @@ void map_sets(const fs::path& dir, const fs::path& out, const HexRefinement& r, 
 
 }  // namespace
 
+/// patchLocal: per cell, `normal` from the patch's face normals carried to the cells, tan1 the
+/// given vector made normal to it, tan2 = normal x tan1 (OpenFOAM's patchLocalCoeffs { patch; tan1; }).
+froude::CellDirections local_directions(const froude::PolyMesh& mesh, const froude::Dict& pl, const std::vector<std::string>& words) {
+    const std::string name = pl.get<std::string>("patch");
+    const froude::label patch = mesh.find_patch(name);
+    if (patch < 0) {
+        std::string names;
+        for (const froude::Patch& p : mesh.patches()) names += (names.empty() ? "" : " ") + p.name;
+        pl.at("patch").fail("there is no patch '" + name + "'", "one of: " + names);
+    }
+    const froude::Vec3 tan1 = pl.get<froude::Vec3>("tan1");
+    if (!(froude::mag(tan1) > 0)) pl.at("tan1").fail("a zero vector", "a direction along the patch, e.g. (1 0 0)");
+    auto normals = std::make_shared<std::vector<froude::Vec3>>(froude::patch_normals_of_cells(mesh, patch));
+    std::cout << "Local coordinate system from the normals of patch " << name << "\n     tan1   : " << froude::format_vector(tan1) << "\n";
+    const froude::Patch& p = mesh.patches()[static_cast<std::size_t>(patch)];
+    if (p.size > 0) {
+        const froude::Vec3 s = mesh.face_areas()[static_cast<std::size_t>(p.start)];
+        std::cout << "Calculated local coords for " << froude::format_vector(s / froude::mag(s)) << "\n";
+    }
+    std::cout << "\n";
+    const bool tangents = std::find(words.begin(), words.end(), "normal") == words.end() || words.size() > 1;
+    const froude::Entry& tan1_entry = pl.at("tan1");
+    const froude::Entry& patch_entry = pl.at("patch");
+    return [=, &mesh, &tan1_entry, &patch_entry](froude::label c) {
+        const froude::Vec3 n = (*normals)[static_cast<std::size_t>(c)];
+        const froude::Vec3 x = mesh.cell_centres()[static_cast<std::size_t>(c)];
+        if (!(froude::mag(n) > 0)) patch_entry.fail("cell " + std::to_string(c) + " at " + froude::format_vector(x) + " is not connected to patch " + name, "a patch of the cells' own region");
+        froude::Vec3 t1 = tan1 - n * froude::dot(tan1, n);
+        if (tangents && !(froude::mag(t1) > 1e-6 * froude::mag(tan1))) {
+            tan1_entry.fail("tan1 is along the patch normal at cell " + std::to_string(c) + " " + froude::format_vector(x), "a tan1 along the patch");
+        }
+        if (froude::mag(t1) > 0) t1 = t1 / froude::mag(t1);
+        std::vector<froude::Vec3> out;
+        for (const std::string& w : words) out.push_back(w == "normal" ? n : w == "tan1" ? t1 : froude::cross(n, t1));
+        return out;
+    };
+}
+
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
         auto ctx = froude::RunContext::from_command_line(
@@ -107,6 +147,7 @@ int main(int argc, char** argv) {
         const bool have_dict = run.has_file(dict_path);
         std::vector<froude::label> cells;
         std::vector<froude::Vec3> directions;
+        froude::CellDirections local;  // patchLocal: each cell's own
         std::string set_name;
         if (!have_dict) {
             if (ctx.args().value("dict")) froude::throw_file_error((run.root() / dict_path).string(), "the refineMeshDict does not exist");
@@ -116,24 +157,26 @@ int main(int argc, char** argv) {
             std::cout << "Refining according to \"" << dict_path << "\"\n\n";
             const froude::Dict& d = run.dict(dict_path);
             const std::string system = d.get_choice_or("coordinateSystem", {"global", "patchLocal"}, "global");
+            const std::vector<std::string> words = d.get<std::vector<std::string>>("directions");
+            for (const std::string& w : words) {
+                if (w != "tan1" && w != "tan2" && w != "normal") d.at("directions").fail("unknown direction '" + w + "'", "tan1, tan2 or normal");
+            }
+            if (words.empty()) d.at("directions").fail("no direction to split in", "directions (tan1 tan2 normal); or a subset");
             if (system == "patchLocal") {
-                d.at("coordinateSystem").fail("coordinateSystem patchLocal is not implemented in Froude yet", "coordinateSystem global;");
+                local = local_directions(mesh, d.sub("patchLocalCoeffs"), words);
+                if (const froude::Entry* e = d.find("globalCoeffs"); e && e->is_dict()) e->dict().mark_all_read();
+            } else {
+                const froude::Dict& g = d.sub("globalCoeffs");
+                const froude::Vec3 tan1 = g.get<froude::Vec3>("tan1"), tan2 = g.get<froude::Vec3>("tan2");
+                const froude::Vec3 normal = froude::cross(tan1, tan2);
+                if (!(froude::mag(normal) > 1e-12 * froude::mag(tan1) * froude::mag(tan2))) g.at("tan2").fail("tan1 and tan2 are parallel", "two non-parallel directions");
+                std::cout << "Global Coordinate system:\n     normal : " << froude::format_vector(normal / froude::mag(normal)) << "\n     tan1   : " << froude::format_vector(tan1)
+                          << "\n     tan2   : " << froude::format_vector(tan2) << "\n\n";
+                for (const std::string& w : words) directions.push_back(w == "tan1" ? tan1 : w == "tan2" ? tan2 : normal);
+                if (const froude::Entry* e = d.find("patchLocalCoeffs"); e && e->is_dict()) e->dict().mark_all_read();
             }
-            const froude::Dict& g = d.sub("globalCoeffs");
-            const froude::Vec3 tan1 = g.get<froude::Vec3>("tan1"), tan2 = g.get<froude::Vec3>("tan2");
-            const froude::Vec3 normal = froude::cross(tan1, tan2);
-            if (!(froude::mag(normal) > 1e-12 * froude::mag(tan1) * froude::mag(tan2))) g.at("tan2").fail("tan1 and tan2 are parallel", "two non-parallel directions");
-            std::cout << "Global Coordinate system:\n     normal : " << froude::format_vector(normal / froude::mag(normal)) << "\n     tan1   : " << froude::format_vector(tan1)
-                      << "\n     tan2   : " << froude::format_vector(tan2) << "\n\n";
-            for (const std::string& w : d.get<std::vector<std::string>>("directions")) {
-                if (w == "tan1") directions.push_back(tan1);
-                else if (w == "tan2") directions.push_back(tan2);
-                else if (w == "normal") directions.push_back(normal);
-                else d.at("directions").fail("unknown direction '" + w + "'", "tan1, tan2 or normal");
-            }
-            if (directions.empty()) d.at("directions").fail("no direction to split in", "directions (tan1 tan2 normal); or a subset");
             // Keys of OpenFOAM's refineMesh that change nothing here.
-            for (const char* k : {"useHexTopology", "geometricCut", "writeMesh", "patchLocalCoeffs"}) {
+            for (const char* k : {"useHexTopology", "geometricCut", "writeMesh"}) {
                 if (const froude::Entry* e = d.find(k)) {
                     e->mark_read();
                     if (e->is_dict()) e->dict().mark_all_read();
@@ -157,9 +200,13 @@ int main(int argc, char** argv) {
         const froude::MeshOutput output = froude::mesh_output(run, !ctx.args().has("overwrite"), "refineMesh");
         ctx.check_inputs();
 
+        // patchLocal's per-cell directions checked here, so that their errors name the dictionary.
+        if (local) {
+            for (const froude::label c : cells) (void)local(c);
+        }
         froude::HexRefinement r;
         try {
-            r = froude::refine_hex_cells(mesh, cells, directions);
+            r = local ? froude::refine_hex_cells(mesh, cells, local) : froude::refine_hex_cells(mesh, cells, directions);
         } catch (const froude::InputError& e) {
             froude::InputErrorInfo info = e.info();
             info.pos.file = set_name.empty() ? (run.root() / dict_path).string() : (mesh_dir / "sets" / set_name).string();

@@ -61,8 +61,7 @@ struct FaceSplit {
 
 class Refiner {
 public:
-    Refiner(const PolyMesh& mesh, std::span<const label> cells, std::span<const Vec3> directions) : mesh_(mesh) {
-        FROUDE_REQUIRE(!directions.empty() && directions.size() <= 3, "one to three directions");
+    Refiner(const PolyMesh& mesh, std::span<const label> cells, const CellDirections& directions_of) : mesh_(mesh) {
         hex_of_.assign(static_cast<std::size_t>(mesh.n_cells()), -1);
         std::vector<label> sorted(cells.begin(), cells.end());
         std::sort(sorted.begin(), sorted.end());
@@ -70,6 +69,8 @@ public:
         for (const label c : sorted) {
             FROUDE_REQUIRE(c >= 0 && c < mesh.n_cells(), "cell label in range");
             hex_of_[static_cast<std::size_t>(c)] = static_cast<label>(hexes_.size());
+            const std::vector<Vec3> directions = directions_of(c);
+            FROUDE_REQUIRE(!directions.empty() && directions.size() <= 3, "one to three directions");
             hexes_.push_back(make_hex(c, directions));
         }
         check_coupled();
@@ -503,7 +504,49 @@ private:
 }  // namespace
 
 HexRefinement refine_hex_cells(const PolyMesh& mesh, std::span<const label> cells, std::span<const Vec3> directions) {
+    const std::vector<Vec3> same(directions.begin(), directions.end());
+    return Refiner(mesh, cells, [&](label) { return same; }).run();
+}
+
+HexRefinement refine_hex_cells(const PolyMesh& mesh, std::span<const label> cells, const CellDirections& directions) {
     return Refiner(mesh, cells, directions).run();
+}
+
+std::vector<Vec3> patch_normals_of_cells(const PolyMesh& mesh, label patch) {
+    // A wave from the patch's faces through the cells' faces: each cell takes the unit normal of
+    // the patch face whose wave reached it first (breadth-first, in face order within a front).
+    const auto n_cells = static_cast<std::size_t>(mesh.n_cells());
+    std::vector<Vec3> normal(n_cells, Vec3{0, 0, 0});
+    std::vector<char> set(n_cells, 0);
+    std::vector<label> front, next;
+    const Patch& p = mesh.patches()[static_cast<std::size_t>(patch)];
+    for (label f = p.start; f < p.start + p.size; ++f) {
+        const auto c = static_cast<std::size_t>(mesh.owner()[static_cast<std::size_t>(f)]);
+        if (set[c]) continue;
+        const Vec3 s = mesh.face_areas()[static_cast<std::size_t>(f)];
+        normal[c] = s / mag(s);
+        set[c] = 1;
+        front.push_back(static_cast<label>(c));
+    }
+    const auto offsets = mesh.cell_face_offsets();
+    const auto faces = mesh.cell_face_labels();
+    while (!front.empty()) {
+        next.clear();
+        for (const label c : front) {
+            for (label k = offsets[static_cast<std::size_t>(c)]; k < offsets[static_cast<std::size_t>(c) + 1]; ++k) {
+                const label f = faces[static_cast<std::size_t>(k)];
+                if (f >= mesh.n_internal_faces()) continue;
+                const label o = mesh.owner()[static_cast<std::size_t>(f)];
+                const auto other = static_cast<std::size_t>(o == c ? mesh.neighbour()[static_cast<std::size_t>(f)] : o);
+                if (set[other]) continue;
+                set[other] = 1;
+                normal[other] = normal[static_cast<std::size_t>(c)];
+                next.push_back(static_cast<label>(other));
+            }
+        }
+        front.swap(next);
+    }
+    return normal;
 }
 
 }  // namespace froude

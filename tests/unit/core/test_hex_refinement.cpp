@@ -1,6 +1,7 @@
 // Splitting hexahedra (refineMesh's engine) and topoSet's actions on sets and zones.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -131,6 +132,43 @@ struct TopoSetCase {
 };
 
 }  // namespace
+
+TEST(HexRefinement, PatchLocalNormalsFollowACurvedWall) {
+    // A quarter annulus (r 1 to 3, 6 radial x 10 circumferential x 2 cells) split in the normal
+    // direction of its inner wall (refineMesh's patchLocal): each cell's normal is radial, and every
+    // cell is halved radially, 120 -> 240 hexahedra and 429 points, as OpenFOAM v1912's refineMesh
+    // gives on this mesh (its geometricCut places the new points off the edge midpoints; the counts
+    // and the topology are the same, also for (tan2) 441 points and (tan1 tan2 normal) 960 cells, 1365 points).
+    const PolyMesh m = block_mesh(parse_dictionary(R"(
+vertices ( (1 0 0) (3 0 0) (0 3 0) (0 1 0) (1 0 0.2) (3 0 0.2) (0 3 0.2) (0 1 0.2) );
+blocks ( hex (0 1 2 3 4 5 6 7) (6 10 2) simpleGrading (1 1 1) );
+edges ( arc 1 2 (2.1213203 2.1213203 0) arc 0 3 (0.70710678 0.70710678 0) arc 5 6 (2.1213203 2.1213203 0.2) arc 4 7 (0.70710678 0.70710678 0.2) );
+boundary ( inner { type wall; faces ((0 4 7 3)); } outer { type patch; faces ((1 2 6 5)); }
+  sides { type patch; faces ((0 1 5 4) (3 7 6 2)); } frontBack { type patch; faces ((0 3 2 1) (4 5 6 7)); } );
+)", "blockMeshDict"));
+    const std::vector<Vec3> n = patch_normals_of_cells(m, m.find_patch("inner"));
+    for (label c = 0; c < m.n_cells(); ++c) {
+        const Vec3 x = m.cell_centres()[static_cast<std::size_t>(c)];
+        const Vec3 radial = Vec3{x[0], x[1], 0} / mag(Vec3{x[0], x[1], 0});
+        EXPECT_NEAR(std::abs(dot(n[static_cast<std::size_t>(c)], radial)), 1.0, 1e-9) << "cell " << c;
+    }
+    std::vector<label> all(static_cast<std::size_t>(m.n_cells()));
+    for (label c = 0; c < m.n_cells(); ++c) all[static_cast<std::size_t>(c)] = c;
+    const HexRefinement r = refine_hex_cells(m, all, [&](label c) { return std::vector<Vec3>{n[static_cast<std::size_t>(c)]}; });
+    EXPECT_EQ(r.mesh.n_cells(), 240);
+    EXPECT_EQ(r.mesh.n_points(), 429);
+    expect_valid(r.mesh);
+    EXPECT_NEAR(total_volume(r.mesh), total_volume(m), 1e-12);
+    // The two halves of a cell lie at the same angle, at different radii.
+    std::vector<std::vector<label>> children(static_cast<std::size_t>(m.n_cells()));
+    for (label c = 0; c < r.mesh.n_cells(); ++c) children[static_cast<std::size_t>(r.cell_map[static_cast<std::size_t>(c)])].push_back(c);
+    for (const auto& ch : children) {
+        ASSERT_EQ(ch.size(), 2u);
+        const Vec3 a = r.mesh.cell_centres()[static_cast<std::size_t>(ch[0])], b = r.mesh.cell_centres()[static_cast<std::size_t>(ch[1])];
+        EXPECT_NEAR(std::atan2(a[1], a[0]), std::atan2(b[1], b[0]), 1e-9);
+        EXPECT_GT(std::abs(std::hypot(a[0], a[1]) - std::hypot(b[0], b[1])), 0.1);
+    }
+}
 
 TEST(TopoSet, CellSetActionsCombineSourcesAndEarlierSets) {
     TopoSetCase t("cells");

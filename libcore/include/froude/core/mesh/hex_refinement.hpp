@@ -8,6 +8,7 @@
 // several faces by a finer neighbour is not one, and is reported). Cells on coupled patches
 // (processor, cyclic) are not split.
 #include <array>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -31,5 +32,15 @@ struct HexRefinement {
 /// InputError (naming the first offending cell and its centre) if a cell is not a hexahedron, if
 /// two directions pick the same axis of a cell, or if a cell lies on a coupled patch.
 HexRefinement refine_hex_cells(const PolyMesh& mesh, std::span<const label> cells, std::span<const Vec3> directions);
+
+/// The directions to split a cell in (one to three), per cell: refineMesh's patchLocal system.
+using CellDirections = std::function<std::vector<Vec3>(label cell)>;
+/// The same with each cell's own directions.
+HexRefinement refine_hex_cells(const PolyMesh& mesh, std::span<const label> cells, const CellDirections& directions);
+
+/// Per cell, the unit outward normal of a face of `patch`, carried from the patch's faces through
+/// the cells' faces (the first to arrive wins; zero where no face path leads): the `normal` of
+/// refineMesh's patchLocal system, as OpenFOAM propagates it from the patch.
+std::vector<Vec3> patch_normals_of_cells(const PolyMesh& mesh, label patch);
 
 }  // namespace froude
