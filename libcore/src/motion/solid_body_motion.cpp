@@ -1,6 +1,8 @@
 #include "froude/core/motion/solid_body_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <numbers>
 
 #include "froude/core/util/error.hpp"
@@ -111,6 +113,62 @@ private:
     scalar w_;
 };
 
+/// OpenFOAM's SDA ("ship design analysis"): a tank rolling about x through CofG, swaying in y and
+/// heaving in z with a roll period drifting linearly in time, Tp_i = Tp + dTp t/dTi, and a roll
+/// amplitude peaking where Tp_i meets the ship's natural period Tpn:
+///     roll  = A sin(w t + ph),   A = max(rollAmax exp(-(Tp_i - Tpn)^2/(2 Q)), rollAmin),   w = 2 pi/Tp_i,
+///     ph    = 2 pi ((Tp/u - 1) + ln u - ln Tp)/r,   r = dTp/dTi,  u = Tp + r t,
+///     sway  = swayA (sin(w t + ph + pi) - sin(ph + pi)),  heave = heaveA (sin(w t + ph + pi/2) - sin(ph + pi/2)),
+/// the points placed at CofG + (0, sway, heave) + R_x(roll)(x0 - CofG) (as OpenFOAM v1912 moves them,
+/// checked on its sloshingTank2D). With lamda > 1 the full-scale amplitudes and periods given are
+/// scaled down: lengths by lamda, times by sqrt(lamda). Velocities by central differences.
+class SdaMotion final : public SolidBodyMotion {
+public:
+    explicit SdaMotion(const Dict& d)
+        : cofg_(d.get<Vec3>("CofG")), roll_max_(d.get<scalar>("rollAmax")), roll_min_(d.get<scalar>("rollAmin")), heave_(d.get<scalar>("heaveA")),
+          sway_(d.get<scalar>("swayA")), q_(d.get<scalar>("Q")), tp_(d.get<scalar>("Tp")), tpn_(d.get<scalar>("Tpn")), dti_(d.get<scalar>("dTi")),
+          dtp_(d.get<scalar>("dTp")) {
+        const scalar lamda = d.get<scalar>("lamda");
+        if (!(lamda > 0)) d.at("lamda").fail("the model scale must be positive", "lamda 50; (1: full scale)");
+        if (!(q_ > 0)) d.at("Q").fail("must be positive", "Q 2;");
+        if (dti_ == 0) d.at("dTi").fail("must not be zero", "dTi 0.059;");
+        if (dtp_ == 0) d.at("dTp").fail("must not be zero (the phase formula divides by dTp/dTi)", "dTp -0.001;");
+        if (lamda > 1 + 1e-15) {
+            const scalar s = std::sqrt(lamda);
+            heave_ /= lamda;
+            sway_ /= lamda;
+            tp_ /= s;
+            tpn_ /= s;
+            dti_ /= s;
+            dtp_ /= s;
+        }
+    }
+    RigidPose pose(scalar t) const override {
+        const auto [roll, T] = motion(t);
+        constexpr scalar h = 1e-6;
+        const auto [roll_p, T_p] = motion(t + h);
+        const auto [roll_m, T_m] = motion(t - h);
+        const Vec3 ex{1, 0, 0};
+        RigidPose p = rotation_about(cofg_, axis_rotation(ex, roll), (roll_p - roll_m) / (2 * h) * ex);
+        p.c += T;
+        p.c_dot += (T_p - T_m) / (2 * h);
+        return p;
+    }
+
+private:
+    std::pair<scalar, Vec3> motion(scalar t) const {
+        const scalar pi = std::numbers::pi;
+        const scalar tpi = tp_ + dtp_ * (t / dti_), w = 2 * pi / tpi;
+        const scalar r = dtp_ / dti_, u = tp_ + r * t;
+        const scalar ph = 2 * pi * ((tp_ / u - 1) + std::log(std::abs(u)) - std::log(tp_)) / r;
+        const scalar amplitude = std::max(roll_max_ * std::exp(-(tpi - tpn_) * (tpi - tpn_) / (2 * q_)), roll_min_);
+        const Vec3 T{0, sway_ * (std::sin(w * t + ph + pi) - std::sin(ph + pi)), heave_ * (std::sin(w * t + ph + pi / 2) - std::sin(ph + pi / 2))};
+        return {amplitude * std::sin(w * t + ph), T};
+    }
+    Vec3 cofg_;
+    scalar roll_max_, roll_min_, heave_, sway_, q_, tp_, tpn_, dti_, dtp_;
+};
+
 using MotionRegistry = Registry<SolidBodyMotion, const Dict&>;
 
 class MultiMotion final : public SolidBodyMotion {
@@ -156,6 +214,19 @@ const MotionRegistry& registry() {
                   .required("origin", ParamKind::vector3, "centre of rotation", "m")
                   .required("amplitude", ParamKind::vector3, "angle amplitudes about x, y, z", "degrees")
                   .required("omega", ParamKind::number, "circular frequency", "rad/s"));
+        m.add("SDA", factory<SdaMotion>(),
+              ParamSchema("SDA", "ship-design-analysis roll, sway and heave of a tank (OpenFOAM's sloshing tutorials)")
+                  .required("CofG", ParamKind::vector3, "centre of the roll", "m")
+                  .required("lamda", ParamKind::number, "model scale (lengths / lamda, times / sqrt(lamda))")
+                  .required("rollAmax", ParamKind::number, "largest roll amplitude", "rad")
+                  .required("rollAmin", ParamKind::number, "smallest roll amplitude", "rad")
+                  .required("heaveA", ParamKind::number, "heave amplitude (full scale)", "m")
+                  .required("swayA", ParamKind::number, "sway amplitude (full scale)", "m")
+                  .required("Q", ParamKind::number, "width of the roll amplitude's peak", "s^2")
+                  .required("Tp", ParamKind::number, "roll period at t = 0 (full scale)", "s")
+                  .required("Tpn", ParamKind::number, "the ship's natural roll period (full scale)", "s")
+                  .required("dTi", ParamKind::number, "time over which the period changes by dTp (full scale)", "s")
+                  .required("dTp", ParamKind::number, "change of the period per dTi (full scale)", "s"));
         m.add("multiMotion", factory<MultiMotion>(), ParamSchema("multiMotion", "motions applied in order, each a sub-dictionary"));
         return m;
     }();

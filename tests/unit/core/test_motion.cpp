@@ -58,11 +58,33 @@ TEST(SolidBodyMotion, EveryMotionsVelocityIsTheRateOfItsPlacement) {
         "solidBodyMotionFunction oscillatingRotatingMotion; origin (1 0 0); amplitude (10 20 30); omega 1.7;",
         "solidBodyMotionFunction multiMotion; multiMotionCoeffs { turn { solidBodyMotionFunction rotatingMotion; origin (0 0 0); axis (0 0 1); omega 1; }"
         " heave { solidBodyMotionFunction oscillatingLinearMotion; amplitude (0 0.5 0); omega 2; } }",
+        "solidBodyMotionFunction SDA; CofG (0.2 0.1 -0.3); lamda 50; rollAmax 0.22654; rollAmin 0.10472; heaveA 3.79; swayA 2.34; Q 2;"
+        " Tp 13.93; Tpn 11.93; dTi 0.059; dTp -0.001;",
     };
     for (const char* spec : specs) {
         const auto m = make_solid_body_motion(dict(spec));
         for (const scalar t : {0.0, 0.37, 2.9}) EXPECT_LT(velocity_error(*m, {0.7, -0.2, 1.3}, t), 1e-8) << spec << " at t = " << t;
     }
+}
+
+TEST(SolidBodyMotion, SdaMovesTheTankAsOpenFOAMv1912Does) {
+    // OpenFOAM's sloshingTank2D coefficients; the reference poses are fitted to the points v1912's
+    // interFoam wrote at t = 1 and 2 s (6 significant digits): roll about x, then sway and heave.
+    const auto m = make_solid_body_motion(dict("solidBodyMotionFunction SDA; CofG (0 0 0); lamda 50; rollAmax 0.22654; rollAmin 0.10472;"
+                                               " heaveA 3.79; swayA 2.34; Q 2; Tp 13.93; Tpn 11.93; dTi 0.059; dTp -0.001;"));
+    struct Reference {
+        scalar t, roll, sway, heave;
+    };
+    for (const Reference& r : {Reference{1, -0.013711015, 0.0022337427, -0.15144876}, Reference{2, 0.033598766, -0.0096758044, -0.00074529601}}) {
+        const RigidPose p = m->pose(r.t);
+        EXPECT_NEAR(p.place({0, 0, 0})[1], r.sway, 2e-6) << "t = " << r.t;
+        EXPECT_NEAR(p.place({0, 0, 0})[2], r.heave, 2e-6) << "t = " << r.t;
+        const Vec3 z = p.place({0, 0, 1}) - p.place({0, 0, 0});  // the tank's z axis turned by the roll
+        EXPECT_NEAR(std::atan2(-z[1], z[2]), r.roll, 1e-8) << "t = " << r.t;
+    }
+    const std::string e = test::error_of([] { make_solid_body_motion(dict("solidBodyMotionFunction SDA; CofG (0 0 0); lamda 50; rollAmax 0.2;"
+                                                                          " rollAmin 0.1; heaveA 3.79; swayA 2.34; Q 2; Tp 13.93; Tpn 11.93; dTi 0.059; dTp 0;")); });
+    EXPECT_NE(e.find("dTp"), std::string::npos) << e;
 }
 
 TEST(SolidBodyMotion, AnUnknownFunctionListsTheAvailableOnes) {
