@@ -123,7 +123,7 @@ void reconstruct_receptor_fractions(const PolyMesh& mesh, const CellCoupling& co
         const Vec3 g = donor_gradient(centres, values);
         const scalar mg = mag(g);
         if (!(mg > 0) || cells.size() < 2) continue;
-        Vec3 m = g / (-mg);  // out of the water
+        const Vec3 m = g / (-mg);  // out of the water
         const scalar d = plane_offset(mesh, cells, m, water, total);
         const label r = coupling.receptors[k];
         // Within the donors' range, as the weighted mean is: a plane's value beyond it (a receptor
@@ -131,7 +131,8 @@ void reconstruct_receptor_fractions(const PolyMesh& mesh, const CellCoupling& co
         // made the ship-like test case unstable.
         out = std::clamp(clipped_volume(mesh, r, HalfSpace{m, d}) / V[static_cast<std::size_t>(r)], std::max(lo, scalar{0}), std::min(hi, scalar{1}));
     }
-    // Written after every receptor is computed: receptors that donate to others use the old values.
+    // Written after every receptor is computed: a receptor that donates to another gives it the
+    // value it had on entry (the caller's weighted-mean pass).
     for (std::size_t k = 0; k < coupling.receptors.size(); ++k) alpha[static_cast<std::size_t>(coupling.receptors[k])] = result[k];
 }
 
