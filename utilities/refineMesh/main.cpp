@@ -88,8 +88,6 @@ void map_sets(const fs::path& dir, const fs::path& out, const HexRefinement& r, 
     }
 }
 
-}  // namespace
-
 /// patchLocal: per cell, `normal` from the patch's face normals carried to the cells, tan1 the
 /// given vector made normal to it, tan2 = normal x tan1 (OpenFOAM's patchLocalCoeffs { patch; tan1; }).
 froude::CellDirections local_directions(const froude::PolyMesh& mesh, const froude::Dict& pl, const std::vector<std::string>& words) {
@@ -127,6 +125,8 @@ froude::CellDirections local_directions(const froude::PolyMesh& mesh, const frou
         return out;
     };
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
     return froude::run_tool([&] {
