@@ -108,7 +108,7 @@ froude::CellDirections local_directions(const froude::PolyMesh& mesh, const frou
         std::cout << "Calculated local coords for " << froude::format_vector(s / froude::mag(s)) << "\n";
     }
     std::cout << "\n";
-    const bool tangents = std::find(words.begin(), words.end(), "normal") == words.end() || words.size() > 1;
+    const bool tangents = words != std::vector<std::string>{"normal"};  // tan1 or tan2 asked for
     const froude::Entry& tan1_entry = pl.at("tan1");
     const froude::Entry& patch_entry = pl.at("patch");
     return [=, &mesh, &tan1_entry, &patch_entry](froude::label c) {

@@ -37,7 +37,8 @@ Errors receptor_errors(const Overset& o, const std::vector<scalar>& exact, const
         if (exact[i] <= 1e-12 || exact[i] >= 1 - 1e-12) continue;
         const scalar err = std::abs(got[i] - exact[i]);
         e.largest = std::max(e.largest, err);
-        (o.coupling->zones[i] == 0 ? e.zone0 : e.zone1) = std::max(o.coupling->zones[i] == 0 ? e.zone0 : e.zone1, err);
+        scalar& zone_largest = o.coupling->zones[i] == 0 ? e.zone0 : e.zone1;
+        zone_largest = std::max(zone_largest, err);
         e.mean += err;
         ++n;
     }
